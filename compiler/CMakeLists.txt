@@ -1,0 +1,17 @@
+# The offline tool: library rtmor_compiler (one folder per pipeline stage) and executable rtmor.
+add_library(rtmor_compiler STATIC)
+target_include_directories(rtmor_compiler PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(rtmor_compiler
+  PUBLIC Eigen3::Eigen fmt::fmt
+  PRIVATE rtmor_warnings yaml-cpp nlohmann_json::nlohmann_json)
+target_compile_definitions(rtmor_compiler PUBLIC RTMOR_VERSION="${PROJECT_VERSION}")
+
+# Each stage lists its own sources.
+foreach(stage support io model analysis reduce discretize realize emit verify)
+  add_subdirectory(${stage})
+endforeach()
+
+add_executable(rtmor)
+add_subdirectory(cli)
+target_link_libraries(rtmor PRIVATE rtmor_compiler rtmor_warnings CLI11::CLI11
+                      nlohmann_json::nlohmann_json yaml-cpp)

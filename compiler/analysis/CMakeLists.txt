@@ -1,0 +1,1 @@
+target_sources(rtmor_compiler PRIVATE poles.cpp modes.cpp dc_gain.cpp model_summary.cpp)

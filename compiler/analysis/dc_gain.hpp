@@ -1,0 +1,19 @@
+// Static (DC) gain of a model.
+//
+//   continuous:  G(0) = D - C A^{-1} B        exists when A is nonsingular (no pole at s = 0)
+//   discrete:    G(1) = D + C (I - A)^{-1} B  exists when I - A is nonsingular (no pole at z = 1)
+//
+// Numerical aspects: the matrix is factored by LU with partial pivoting; it counts as singular
+// when its reciprocal condition estimate is below n·ε·100, since then the gain is dominated by
+// round-off (a rigid-body mode gives rcond of order ε).
+#pragma once
+
+#include <optional>
+
+#include "model/state_space.hpp"
+
+namespace rtmor {
+
+std::optional<Matrix> dc_gain(const StateSpace& model);
+
+}  // namespace rtmor

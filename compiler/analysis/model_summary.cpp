@@ -1,0 +1,60 @@
+#include "analysis/model_summary.hpp"
+
+#include <Eigen/SparseLU>
+#include <algorithm>
+
+#include "analysis/dc_gain.hpp"
+
+namespace rtmor {
+namespace {
+
+// G(0) = D - C A^{-1} B straight from the sparse A (E does not enter at s = 0), for models too
+// large to densify. A structurally or numerically singular A gives no gain.
+std::optional<Matrix> sparse_dc_gain(const SparseStateSpace& model) {
+  Eigen::SparseLU<SparseMatrix> lu;
+  SparseMatrix M = model.A;
+  if (model.is_discrete()) {
+    SparseMatrix identity(M.rows(), M.cols());
+    identity.setIdentity();
+    M = (model.has_identity_E() ? identity : model.E) - M;
+  }
+  lu.compute(M);
+  if (lu.info() != Eigen::Success)
+    return std::nullopt;
+  const Matrix x = lu.solve(model.B);
+  if (lu.info() != Eigen::Success || !x.allFinite())
+    return std::nullopt;
+  return model.is_discrete() ? Matrix(model.D + model.C * x) : Matrix(model.D - model.C * x);
+}
+
+}  // namespace
+
+ModelSummary summarize(const SparseStateSpace& model, const SummaryOptions& options) {
+  ModelSummary summary;
+  summary.states = model.states();
+  summary.inputs = model.inputs();
+  summary.outputs = model.outputs();
+  summary.state_names = model.state_names;
+  summary.input_names = model.input_names;
+  summary.output_names = model.output_names;
+  summary.sample_time = model.sample_time;
+  summary.units = model.units;
+  summary.provenance = model.provenance;
+  summary.stability_margin = options.stability_margin;
+
+  if (model.states() <= options.max_dense_states) {
+    const StateSpace dense = to_dense(model);
+    const Eigen::VectorXcd p = poles(dense.A);
+    summary.poles = count_poles(p, dense.is_discrete(), options.stability_margin);
+    std::vector<Mode> modes = modes_of(p, dense.sample_time);
+    if (modes.size() > options.mode_count)
+      modes.resize(options.mode_count);
+    summary.lowest_modes = std::move(modes);
+    summary.dc_gain = dc_gain(dense);
+  } else {
+    summary.dc_gain = sparse_dc_gain(model);
+  }
+  return summary;
+}
+
+}  // namespace rtmor

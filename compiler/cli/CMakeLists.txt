@@ -1,0 +1,1 @@
+target_sources(rtmor PRIVATE main.cpp command_info.cpp)

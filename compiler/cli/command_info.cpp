@@ -1,0 +1,141 @@
+// `rtmor info MODEL [--json] [--stability-margin A]`: what a model is, before anything is done
+// with it.
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "analysis/model_summary.hpp"
+#include "cli/command.hpp"
+#include "io/load_model.hpp"
+
+namespace rtmor::cli {
+namespace {
+
+struct InfoOptions {
+  std::string model;
+  bool json = false;
+  double stability_margin = kDefaultStabilityMargin;
+};
+
+nlohmann::ordered_json matrix_json(const Matrix& m) {
+  auto rows = nlohmann::ordered_json::array();
+  for (Index i = 0; i < m.rows(); ++i) {
+    auto row = nlohmann::ordered_json::array();
+    for (Index j = 0; j < m.cols(); ++j)
+      row.push_back(m(i, j));
+    rows.push_back(std::move(row));
+  }
+  return rows;
+}
+
+nlohmann::ordered_json summary_json(const ModelSummary& s) {
+  nlohmann::ordered_json out;
+  out["states"] = s.states;
+  out["inputs"] = s.inputs;
+  out["outputs"] = s.outputs;
+  out["input_names"] = s.input_names;
+  out["output_names"] = s.output_names;
+  out["state_names"] = s.state_names;
+  out["sample_time"] = s.sample_time;
+  out["format"] = s.provenance.format;
+  out["source"] = s.provenance.source_path;
+  out["sha256"] = s.provenance.sha256;
+  out["units"] = {{"time", s.units.time}, {"length", s.units.length}, {"source", s.units.source}};
+  out["stability_margin"] = s.stability_margin;
+  if (s.poles) {
+    out["poles"] = {{"stable", s.poles->stable},
+                    {"marginal", s.poles->marginal},
+                    {"unstable", s.poles->unstable}};
+  } else {
+    out["poles"] = nullptr;
+  }
+  auto modes = nlohmann::ordered_json::array();
+  for (const auto& mode : s.lowest_modes) {
+    modes.push_back({{"freq_hz", mode.freq_hz}, {"damping", mode.damping}});
+  }
+  out["modes"] = std::move(modes);
+  out["dc_gain"] = s.dc_gain ? matrix_json(*s.dc_gain) : nlohmann::ordered_json(nullptr);
+  return out;
+}
+
+std::string short_names(const std::vector<std::string>& names) {
+  constexpr std::size_t kShown = 8;
+  if (names.size() <= kShown)
+    return fmt::format("{}", fmt::join(names, ", "));
+  std::vector<std::string> head(names.begin(), names.begin() + kShown);
+  return fmt::format("{}, ... ({} more)", fmt::join(head, ", "), names.size() - kShown);
+}
+
+void print_text(const ModelSummary& s) {
+  fmt::print("model        {}\n", s.provenance.source_path);
+  fmt::print("format       {}\n", s.provenance.format);
+  fmt::print("sha256       {}\n", s.provenance.sha256);
+  fmt::print("states       {}\n", s.states);
+  fmt::print("inputs       {}  [{}]\n", s.inputs, short_names(s.input_names));
+  fmt::print("outputs      {}  [{}]\n", s.outputs, short_names(s.output_names));
+  if (s.sample_time > 0.0) {
+    fmt::print("sample time  {} s (discrete, {:.6g} Hz)\n", s.sample_time, 1.0 / s.sample_time);
+  } else {
+    fmt::print("sample time  continuous\n");
+  }
+  fmt::print("units        time {}, length {} ({})\n", s.units.time, s.units.length,
+             s.units.source);
+  if (s.poles) {
+    fmt::print("poles        {} stable, {} marginal, {} unstable (margin {:g})\n", s.poles->stable,
+               s.poles->marginal, s.poles->unstable, s.stability_margin);
+    fmt::print("modes        {} lowest:\n", s.lowest_modes.size());
+    fmt::print("             {:>4} {:>14} {:>12}\n", "#", "freq [Hz]", "damping");
+    for (std::size_t i = 0; i < s.lowest_modes.size(); ++i) {
+      fmt::print("             {:>4} {:>14.6g} {:>12.6g}\n", i + 1, s.lowest_modes[i].freq_hz,
+                 s.lowest_modes[i].damping);
+    }
+  } else {
+    fmt::print("poles        not computed: {} states is beyond the dense eigensolver's range\n",
+               s.states);
+  }
+  if (s.dc_gain) {
+    fmt::print("dc gain      ");
+    for (Index i = 0; i < s.dc_gain->rows(); ++i) {
+      if (i > 0)
+        fmt::print("             ");
+      for (Index j = 0; j < s.dc_gain->cols(); ++j)
+        fmt::print("{:>14.6g}", (*s.dc_gain)(i, j));
+      fmt::print("\n");
+    }
+  } else {
+    fmt::print("dc gain      none (pole at {})\n", s.sample_time > 0.0 ? "z = 1" : "s = 0");
+  }
+}
+
+}  // namespace
+
+Command add_info_command(CLI::App& parent) {
+  auto options = std::make_shared<InfoOptions>();
+  CLI::App* app = parent.add_subcommand("info",
+                                        "Describe a model: sizes, names, poles, modes, "
+                                        "DC gain");
+  app->add_option("model", options->model, "Model: a MatrixMarket folder or an Adams export")
+      ->required();
+  app->add_flag("--json", options->json, "Print one JSON object instead of text");
+  app->add_option("--stability-margin", options->stability_margin,
+                  "Poles with |Re p| <= margin*max(1,|p|) count as marginal")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+  return {app, [options] {
+            SummaryOptions summary_options;
+            summary_options.stability_margin = options->stability_margin;
+            const ModelSummary summary =
+                summarize(load_sparse_model(options->model), summary_options);
+            if (options->json) {
+              std::cout << summary_json(summary).dump(2) << "\n";
+            } else {
+              print_text(summary);
+            }
+            return 0;
+          }};
+}
+
+}  // namespace rtmor::cli

@@ -1,0 +1,35 @@
+// MatrixMarket exchange format (NIST, Boisvert, Pozo & Remington 1996) for real matrices.
+//
+// Read: `array` and `coordinate` storage; fields `real`, `integer`, `pattern` (coordinate only;
+// every listed entry is 1); symmetry `general`, `symmetric` (lower triangle stored) and
+// `skew-symmetric` (strict lower triangle stored). `complex` and `hermitian` are refused.
+// Write: dense matrices as `array real general` with 17 significant digits (an exact round trip
+// of every double), sparse ones as `coordinate real general`, 1-based, in column order.
+#pragma once
+
+#include <string>
+#include <string_view>
+
+#include "model/state_space.hpp"
+
+namespace rtmor {
+
+// One matrix as read, in the storage the file used.
+struct MatrixMarketMatrix {
+  bool is_sparse = false;  // coordinate storage
+  Matrix dense;            // filled when !is_sparse
+  SparseMatrix sparse;     // filled when is_sparse
+  Index rows = 0, cols = 0;
+
+  Matrix to_dense() const;
+  SparseMatrix to_sparse() const;
+};
+
+// Parses the text of a MatrixMarket file; `file` names it in errors (InputError with line and
+// column of the offending token).
+MatrixMarketMatrix parse_matrix_market(std::string_view text, const std::string& file);
+
+std::string format_matrix_market(const Matrix& matrix);
+std::string format_matrix_market(const SparseMatrix& matrix);
+
+}  // namespace rtmor

@@ -1,0 +1,34 @@
+// A model stored as a folder of MatrixMarket files (rtmor's own exchange layout):
+//
+//   A.mtx  B.mtx  C.mtx   required
+//   D.mtx                 optional; zeros (p x m) when absent
+//   E.mtx                 optional; descriptor matrix, identity when absent
+//   signals.yaml          optional; `inputs`, `outputs`, `states` (lists of names) and
+//                         `sample_time` (seconds, 0 or absent for continuous time)
+//
+// Provenance: format "matrix-market", SHA-256 over the files present, taken in the order above,
+// each as its name, a newline, and its bytes.
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+#include "model/state_space.hpp"
+
+namespace rtmor {
+
+// True when `path` is a folder holding at least A.mtx.
+bool is_model_folder(const std::filesystem::path& path);
+
+// Reads the folder as a sparse descriptor model (matrices in whichever storage they use).
+SparseStateSpace read_sparse_model_folder(const std::filesystem::path& folder);
+
+// Reads the folder as a dense model; a non-identity E is folded in (A <- E^-1 A, B <- E^-1 B).
+StateSpace read_model_folder(const std::filesystem::path& folder);
+
+// Writes the model as a folder: dense matrices in `array` storage with 17 significant digits,
+// and signals.yaml with the names and sample time. The folder is written atomically.
+void write_model_folder(const StateSpace& model, const std::filesystem::path& folder);
+void write_model_folder(const SparseStateSpace& model, const std::filesystem::path& folder);
+
+}  // namespace rtmor

@@ -1,0 +1,82 @@
+// The model value every pipeline stage passes along.
+//
+//   continuous (sample_time == 0):   x'(t)   = A x(t) + B u(t),   y(t) = C x(t) + D u(t)
+//   discrete   (sample_time  > 0):   x[k+1]  = A x[k] + B u[k],   y[k] = C x[k] + D u[k]
+//
+// with n states, m inputs and p outputs: A is n x n, B n x m, C p x n, D p x m. Names are kept
+// as the source wrote them (for reports); emit/ derives C++ identifiers from them.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/SparseCore>
+#include <string>
+#include <vector>
+
+namespace rtmor {
+
+using Matrix = Eigen::MatrixXd;
+using Vector = Eigen::VectorXd;
+using SparseMatrix = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
+using Index = Eigen::Index;
+
+// Where a model came from: enough to tell two inputs apart and to put in generated headers.
+struct Provenance {
+  std::string source_path;  // as the user gave it (never made absolute)
+  std::string format;       // reader name, e.g. "matrix-market"
+  std::string sha256;       // of the bytes read (all files of a folder or bundle, in a fixed order)
+};
+
+// Physical units of the model's time axis and of its signals, as far as they are known.
+struct Units {
+  std::string time = "s";    // unit of t in the model's equations
+  std::string length = "m";  // unit of lengths in the model's states and signals
+  std::string source;        // "default", "option", "adm UNITS", ...: why these are in force
+};
+
+struct StateSpace {
+  Matrix A, B, C, D;
+  double sample_time = 0.0;  // seconds; 0 means continuous time
+  std::vector<std::string> state_names, input_names, output_names;
+  Units units;
+  Provenance provenance;
+
+  Index states() const { return A.rows(); }
+  Index inputs() const { return B.cols(); }
+  Index outputs() const { return C.rows(); }
+  bool is_discrete() const { return sample_time > 0.0; }
+};
+
+// Large models in descriptor form, E x' = A x + B u, y = C x + D u, with E and A sparse and
+// B, C, D dense and thin. An empty E (0 x 0) stands for the identity.
+struct SparseStateSpace {
+  SparseMatrix E, A;
+  Matrix B, C, D;
+  double sample_time = 0.0;
+  std::vector<std::string> state_names, input_names, output_names;
+  Units units;
+  Provenance provenance;
+
+  Index states() const { return A.rows(); }
+  Index inputs() const { return B.cols(); }
+  Index outputs() const { return C.rows(); }
+  bool is_discrete() const { return sample_time > 0.0; }
+  bool has_identity_E() const { return E.rows() == 0; }
+};
+
+// Default names `prefix1 .. prefixN`.
+std::vector<std::string> default_names(const std::string& prefix, Index count);
+
+// Fills every empty name list of `model` with the defaults `x1..`, `u1..`, `y1..`.
+void fill_default_names(StateSpace& model);
+void fill_default_names(SparseStateSpace& model);
+
+// Checks shapes, finiteness and names, and throws InputError at `source` naming the first
+// offending element: "B is 3x1 but A is 4x4", "A(3,2) is NaN" (1-based indices),
+// "input name 'f' appears twice", "2 output names for 3 outputs".
+void validate(const StateSpace& model, const std::string& source);
+void validate(const SparseStateSpace& model, const std::string& source);
+
+// The sparse model as a dense one (E must be the identity or is inverted: E^{-1}A, E^{-1}B).
+StateSpace to_dense(const SparseStateSpace& model);
+
+}  // namespace rtmor

@@ -1,0 +1,1 @@
+target_sources(rtmor_compiler PRIVATE errors.cpp sha256.cpp file_io.cpp)

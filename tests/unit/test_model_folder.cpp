@@ -1,0 +1,118 @@
+#include <doctest/doctest.h>
+
+#include <fstream>
+
+#include "io/model_folder.hpp"
+#include "support/errors.hpp"
+#include "support/sha256.hpp"
+#include "support/temp_dir.hpp"
+#include "support/two_mass.hpp"
+
+using rtmor::Matrix;
+using rtmor::test::TempDir;
+
+namespace {
+
+void write_text(const std::filesystem::path& path, const std::string& text) {
+  std::ofstream(path, std::ios::binary) << text;
+}
+
+}  // namespace
+
+TEST_CASE("a model folder round-trips with names and sample time") {
+  TempDir dir;
+  rtmor::StateSpace model = rtmor::test::TwoMass{}.model();
+  model.sample_time = 2e-4;
+  model.input_names = {"strut force"};  // a name that is not an identifier survives as written
+  model.output_names = {"x1", "123"};   // and so does one YAML would read as a number
+  rtmor::write_model_folder(model, dir / "m");
+  const rtmor::StateSpace back = rtmor::read_model_folder(dir / "m");
+  CHECK(back.A == model.A);
+  CHECK(back.B == model.B);
+  CHECK(back.C == model.C);
+  CHECK(back.D == model.D);
+  CHECK(back.sample_time == model.sample_time);
+  CHECK(back.input_names == model.input_names);
+  CHECK(back.output_names == model.output_names);
+  CHECK(back.state_names == model.state_names);
+  CHECK(back.provenance.format == "matrix-market");
+  CHECK(back.provenance.source_path == (dir / "m").string());
+  CHECK(back.provenance.sha256.size() == 64);
+}
+
+TEST_CASE("D defaults to zeros, names to x1.., and E is folded into the dense model") {
+  TempDir dir;
+  std::filesystem::create_directories(dir / "m");
+  write_text(dir / "m" / "A.mtx",
+             "%%MatrixMarket matrix coordinate real general\n2 2 2\n1 1 -2\n2 2 -4\n");
+  write_text(dir / "m" / "E.mtx",
+             "%%MatrixMarket matrix coordinate real general\n2 2 2\n1 1 2\n2 2 2\n");
+  write_text(dir / "m" / "B.mtx", "%%MatrixMarket matrix array real general\n2 1\n2\n2\n");
+  write_text(dir / "m" / "C.mtx", "%%MatrixMarket matrix array real general\n1 2\n1\n1\n");
+  const rtmor::SparseStateSpace sparse = rtmor::read_sparse_model_folder(dir / "m");
+  CHECK_FALSE(sparse.has_identity_E());
+  CHECK(sparse.D == Matrix::Zero(1, 1));
+  CHECK(sparse.input_names == std::vector<std::string>{"u1"});
+  const rtmor::StateSpace dense = rtmor::read_model_folder(dir / "m");
+  Matrix expected_a(2, 2);
+  expected_a << -1, 0, 0, -2;
+  CHECK(dense.A == expected_a);
+  CHECK(dense.B == Matrix::Ones(2, 1));
+  // The digest covers each file's name and bytes in the fixed order A, B, C, D, E.
+  std::string digest_input;
+  for (const char* name : {"A", "B", "C", "E"}) {
+    std::ifstream in(dir / "m" / (std::string(name) + ".mtx"), std::ios::binary);
+    digest_input +=
+        std::string(name) + ".mtx\n" + std::string(std::istreambuf_iterator<char>(in), {});
+  }
+  CHECK(dense.provenance.sha256 == rtmor::sha256_hex(digest_input));
+}
+
+TEST_CASE("signals.yaml errors name the file and line") {
+  TempDir dir;
+  rtmor::write_model_folder(rtmor::test::TwoMass{}.model(), dir / "m");
+  write_text(dir / "m" / "signals.yaml", "inputs: [force]\noutputs: [a, b]\ncolour: red\n");
+  try {
+    rtmor::read_model_folder(dir / "m");
+    FAIL("expected an error");
+  } catch (const rtmor::InputError& e) {
+    CHECK(e.where().line == 3);
+    CHECK(e.message() == "unknown key 'colour'; expected inputs, outputs, states or sample_time");
+  }
+  write_text(dir / "m" / "signals.yaml", "inputs: [force]\noutputs: [a]\n");
+  try {
+    rtmor::read_model_folder(dir / "m");
+    FAIL("expected an error");
+  } catch (const rtmor::InputError& e) {
+    CHECK(e.message() == "1 output names for 2 outputs");
+  }
+  write_text(dir / "m" / "signals.yaml", "inputs: force\n");
+  try {
+    rtmor::read_model_folder(dir / "m");
+    FAIL("expected an error");
+  } catch (const rtmor::InputError& e) {
+    CHECK(e.where().line == 1);
+    CHECK(e.message() == "'inputs' must be a list of names, e.g. [name1, name2]");
+  }
+}
+
+TEST_CASE("a folder without C.mtx is refused and writing replaces stale files") {
+  TempDir dir;
+  rtmor::SparseStateSpace descriptor;
+  descriptor.A = Matrix::Identity(2, 2).sparseView();
+  descriptor.E = (3.0 * Matrix::Identity(2, 2)).sparseView();
+  descriptor.B = Matrix::Ones(2, 1);
+  descriptor.C = Matrix::Ones(1, 2);
+  descriptor.D = Matrix::Zero(1, 1);
+  rtmor::fill_default_names(descriptor);
+  rtmor::write_model_folder(descriptor, dir / "m");
+  CHECK(std::filesystem::exists(dir / "m" / "E.mtx"));
+  // A dense model written over it must not inherit the old E.
+  rtmor::write_model_folder(rtmor::to_dense(descriptor), dir / "m");
+  CHECK_FALSE(std::filesystem::exists(dir / "m" / "E.mtx"));
+  std::filesystem::remove(dir / "m" / "C.mtx");
+  CHECK_THROWS_WITH_AS(
+      rtmor::read_model_folder(dir / "m"),
+      ((dir / "m" / "C.mtx").string() + ": missing: a model folder needs C.mtx").c_str(),
+      rtmor::InputError);
+}
