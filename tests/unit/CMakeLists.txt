@@ -1,0 +1,8 @@
+target_sources(rtmor_tests PRIVATE
+  test_sha256.cpp
+  test_number_token.cpp
+  test_matrix_market.cpp
+  test_state_space_validation.cpp
+  test_model_folder.cpp
+  test_two_mass_analysis.cpp
+)
