@@ -5,4 +5,5 @@ target_sources(rtmor_tests PRIVATE
   test_state_space_validation.cpp
   test_model_folder.cpp
   test_two_mass_analysis.cpp
+  test_identifiers.cpp
 )
