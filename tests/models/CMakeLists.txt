@@ -1,0 +1,2 @@
+target_sources(rtmor_tests PRIVATE test_washer_multibody.cpp)
+target_link_libraries(rtmor_tests PRIVATE rtmor_washer_model)
