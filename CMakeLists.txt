@@ -49,3 +49,21 @@ if(RTMOR_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+# Installation and the CMake package a rig build finds with find_package(rtmor).
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(TARGETS rtmor RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+set_target_properties(rtmor_runtime PROPERTIES EXPORT_NAME runtime)
+install(TARGETS rtmor_runtime EXPORT rtmorTargets)
+install(DIRECTORY runtime/rtmor DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT rtmorTargets NAMESPACE rtmor:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/rtmor)
+configure_package_config_file(cmake/rtmorConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/rtmorConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/rtmor
+  PATH_VARS CMAKE_INSTALL_BINDIR)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/rtmorConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/rtmorConfig.cmake
+  ${CMAKE_CURRENT_BINARY_DIR}/rtmorConfigVersion.cmake cmake/rtmorAddModel.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/rtmor)
