@@ -1,0 +1,256 @@
+// rtmor-rig-demo: the paper's 1-DOF washer model in closed loop with the simulated rig
+// (shaker Eq. 9 + strut Eq. 5 + load cell), run by the rtmor runtime at a fixed rate with
+// deadline statistics, safety, fault injection and a lossless log. See docs/runtime.md.
+//
+// Exit codes: 0 the run reached its end or stopped safely by policy (a trip ramped down);
+// 1 real-time setup refused in strict mode, or the log accounting did not balance;
+// 2 usage or input error (nothing written).
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "rig_config.hpp"
+#include "rtmor/rt/binary_log.hpp"
+#include "rtmor/rt/csv_log.hpp"
+#include "rtmor/rt/fault_injection.hpp"
+#include "rtmor/rt/hil_loop.hpp"
+#include "rtmor/rt/log_writer.hpp"
+#include "rtmor/rt/realtime_setup.hpp"
+#include "rtmor/rt/simulated_rig.hpp"
+#include "support/errors.hpp"
+#include "support/file_io.hpp"
+#include "washer_model.hpp"
+
+namespace {
+
+using namespace rtmor;
+using examples::RigConfig;
+
+struct Options {
+  std::optional<double> rate_hz, duration_s;
+  std::optional<std::string> controller, realtime, log;
+  std::vector<std::string> injects;
+  std::string summary, rig;
+};
+
+struct Sine {
+  double amplitude, omega;
+};
+
+double sine_excitation(double t, const void* context) noexcept {
+  const auto* s = static_cast<const Sine*>(context);
+  return s->amplitude * std::sin(s->omega * t);
+}
+
+std::uint64_t parse_count(const std::string& text, const std::string& spec) {
+  std::size_t used = 0;
+  unsigned long long value = 0;
+  try {
+    value = std::stoull(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != text.size() || text.empty() || text[0] == '-')
+    throw InputError({"--inject", 0, 0}, "'" + text + "' in '" + spec +
+                                             "' is not a non-negative integer; expected "
+                                             "overrun:CYCLE:MICROSECONDS[:COUNT] or nan:CYCLE");
+  return value;
+}
+
+void parse_inject(const std::string& spec, rt::FaultPlan& plan) {
+  std::vector<std::string> parts;
+  std::size_t start = 0;
+  for (;;) {
+    const std::size_t colon = spec.find(':', start);
+    parts.push_back(spec.substr(start, colon - start));
+    if (colon == std::string::npos)
+      break;
+    start = colon + 1;
+  }
+  if (parts[0] == "overrun" && (parts.size() == 3 || parts.size() == 4)) {
+    plan.overrun_cycle = parse_count(parts[1], spec);
+    plan.overrun_extra = static_cast<rt::Nanoseconds>(parse_count(parts[2], spec) * 1000);
+    plan.overrun_count = parts.size() == 4 ? parse_count(parts[3], spec) : 1;
+  } else if (parts[0] == "nan" && parts.size() == 2) {
+    plan.nan_cycle = parse_count(parts[1], spec);
+  } else {
+    throw InputError({"--inject", 0, 0}, "'" + spec +
+                                             "' is not a fault; expected "
+                                             "overrun:CYCLE:MICROSECONDS[:COUNT] or nan:CYCLE");
+  }
+}
+
+nlohmann::json latency_json(const rt::LatencyHistogram& h) {
+  const auto s = rt::summarize(h);
+  return {{"p50", s.p50_us}, {"p99", s.p99_us}, {"p999", s.p999_us}, {"max", s.max_us}};
+}
+
+template <class Model>
+int run(const RigConfig& config, const rt::FaultPlan& faults, const std::string& summary_path) {
+  Model model;
+  model.reset();
+  rt::SimulatedRigParameters rig_parameters = config.simulated;
+  rig_parameters.period_s = Model::kSamplePeriod;
+  rt::SimulatedRig rig(rig_parameters);
+  rt::FaultInjectingForceSensor force(rig, faults);
+
+  Sine sine{config.excitation_amplitude_n, 2.0 * M_PI * config.excitation_frequency_hz};
+  rt::HilLoopConfig loop;
+  loop.period = rt::from_seconds(Model::kSamplePeriod);
+  loop.releases = static_cast<std::uint64_t>(std::llround(config.duration_s * config.rate_hz));
+  loop.controller = config.controller;
+  loop.feedforward = config.feedforward;
+  loop.pid = config.pid;
+  loop.shaker = config.simulated.shaker;
+  loop.limits = config.limits;
+  loop.overrun = config.overrun;
+  loop.excitation = &sine_excitation;
+  loop.excitation_context = &sine;
+  loop.faults = faults;
+
+  rt::SpscRing<rt::CycleRecord> ring(config.log_capacity);
+  std::unique_ptr<rt::LogSink> sink;
+  if (!config.log_path.empty()) {
+    try {
+      if (config.log_format == examples::LogFormat::binary)
+        sink = std::make_unique<rt::BinaryLogSink>(config.log_path);
+      else
+        sink = std::make_unique<rt::CsvLogSink>(config.log_path);
+    } catch (const std::runtime_error& e) {
+      throw InputError({config.log_path, 0, 0}, e.what());
+    }
+  }
+  rt::HilLoop<Model> hil(model, force, &rig, rig, loop, sink ? &ring : nullptr);
+  // The writer thread starts before the loop thread raises its priority (threads inherit it).
+  std::unique_ptr<rt::LogWriter> writer;
+  if (sink)
+    writer = std::make_unique<rt::LogWriter>(ring, *sink);
+
+  const rt::RealtimeReport report = rt::apply_realtime_setup(config.realtime);
+  if (!report.ok()) {
+    std::fprintf(stderr, "rtmor-rig-demo: real-time setup:\n%s", report.describe().c_str());
+    if (config.realtime_mode == rt::RealtimeMode::strict) {
+      std::fprintf(stderr, "rtmor-rig-demo: strict real-time mode: refusing to start\n");
+      return 1;
+    }
+    std::fprintf(stderr, "rtmor-rig-demo: best-effort mode: running without the steps above\n");
+  }
+  const rt::HilRunResult result = hil.run();
+  rt::leave_realtime_priority();
+  if (writer)
+    writer->stop();
+
+  const auto& monitor = hil.monitor();
+  const auto& safety = hil.safety();
+  nlohmann::json trips = nlohmann::json::array();
+  for (std::size_t i = 0; i < safety.trip_count(); ++i)
+    trips.push_back(
+        {{"cycle", safety.trip_at(i).cycle}, {"cause", rt::to_string(safety.trip_at(i).cause)}});
+  const rt::LogAccounting log = writer ? writer->accounting() : rt::LogAccounting{};
+  nlohmann::json steps = nlohmann::json::array();
+  for (const auto& step : report.steps)
+    if (step.requested)
+      steps.push_back({{"step", step.name}, {"ok", step.succeeded}});
+  const nlohmann::json summary = {
+      {"rate_hz", config.rate_hz},
+      {"duration_s", config.duration_s},
+      {"controller", config.controller == rt::ControllerMode::pid ? "pid" : "none"},
+      {"realtime",
+       {{"mode", config.realtime_mode == rt::RealtimeMode::strict ? "strict" : "best-effort"},
+        {"steps", steps}}},
+      {"cycles", monitor.cycles()},
+      {"overruns", monitor.overruns()},
+      {"skipped_periods", monitor.skipped_periods()},
+      {"exec_us", latency_json(monitor.execution_time())},
+      {"wake_latency_us", latency_json(monitor.wake_latency())},
+      {"trips", trips},
+      {"stopped_safely", result.stopped_safely},
+      {"log", {{"produced", log.produced}, {"written", log.written}, {"dropped", log.dropped}}},
+      {"tracking", {{"rms_m", hil.tracking().rms()}, {"peak_m", hil.tracking().peak}}},
+      {"end_stop_hits", rig.end_stop_hits()},
+  };
+  if (!summary_path.empty())
+    write_file_atomically(summary_path, summary.dump(2) + "\n");
+  std::printf("%llu cycles, %llu overruns, wake latency p99 %.1f us, exec p99 %.1f us, %s\n",
+              static_cast<unsigned long long>(monitor.cycles()),
+              static_cast<unsigned long long>(monitor.overruns()),
+              rt::summarize(monitor.wake_latency()).p99_us,
+              rt::summarize(monitor.execution_time()).p99_us,
+              result.stopped_safely ? "stopped safely" : "ran to the end");
+  if (log.produced != log.written + log.dropped) {
+    std::fprintf(stderr, "rtmor-rig-demo: log accounting does not balance\n");
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"rtmor-rig-demo: the paper's 1-DOF washer model in the simulated HIL rig"};
+  Options o;
+  app.add_option("--rate", o.rate_hz, "loop rate in Hz (1000, 2000, 5000 or 10000)");
+  app.add_option("--duration", o.duration_s, "run length in seconds")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--controller", o.controller, "none|pid")->check(CLI::IsMember({"none", "pid"}));
+  app.add_option("--realtime", o.realtime, "strict|best-effort")
+      ->check(CLI::IsMember({"strict", "best-effort"}));
+  app.add_option("--inject", o.injects,
+                 "overrun:CYCLE:MICROSECONDS[:COUNT] or nan:CYCLE (repeatable)");
+  app.add_option("--log", o.log, "per-cycle log (CSV; binary when the name ends in .bin)");
+  app.add_option("--summary", o.summary, "summary JSON file");
+  app.add_option("--rig", o.rig, "rig YAML file (defaults: docs/runtime.md)");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : 2;
+  }
+  try {
+    RigConfig config = o.rig.empty() ? RigConfig{} : examples::load_rig_config(o.rig);
+    if (o.rate_hz)
+      config.rate_hz = *o.rate_hz;
+    if (o.duration_s)
+      config.duration_s = *o.duration_s;
+    if (o.controller)
+      config.controller =
+          *o.controller == "pid" ? rt::ControllerMode::pid : rt::ControllerMode::none;
+    if (o.realtime)
+      config.realtime_mode =
+          *o.realtime == "strict" ? rt::RealtimeMode::strict : rt::RealtimeMode::best_effort;
+    if (o.log) {
+      config.log_path = *o.log;
+      const bool binary = o.log->size() >= 4 && o.log->compare(o.log->size() - 4, 4, ".bin") == 0;
+      config.log_format = binary ? examples::LogFormat::binary : examples::LogFormat::csv;
+    }
+    if (config.backend != examples::Backend::simulated)
+      throw InputError({o.rig, 0, 0},
+                       "rtmor-rig-demo runs the simulated backend only; "
+                       "expected backend.kind: simulated");
+    rt::FaultPlan faults;
+    for (const auto& spec : o.injects)
+      parse_inject(spec, faults);
+    const int rate = static_cast<int>(std::lround(config.rate_hz));
+    if (rate == 1000 && config.rate_hz == 1000.0)
+      return run<examples::WasherModel<1000>>(config, faults, o.summary);
+    if (rate == 2000 && config.rate_hz == 2000.0)
+      return run<examples::WasherModel<2000>>(config, faults, o.summary);
+    if (rate == 5000 && config.rate_hz == 5000.0)
+      return run<examples::WasherModel<5000>>(config, faults, o.summary);
+    if (rate == 10000 && config.rate_hz == 10000.0)
+      return run<examples::WasherModel<10000>>(config, faults, o.summary);
+    throw InputError({"--rate", 0, 0},
+                     "the washer model is compiled for 1000, 2000, 5000 and "
+                     "10000 Hz; got " +
+                         std::to_string(config.rate_hz));
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "rtmor-rig-demo: error: %s\n", e.what());
+    return 2;
+  }
+}

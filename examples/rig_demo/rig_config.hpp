@@ -1,0 +1,55 @@
+// The rig YAML: everything a HIL run needs besides the model (loop period, real-time settings,
+// controller gains, safety limits, overrun policy, I/O backend, excitation, log), and its
+// strict loader.
+//
+// The loader lives with the demo, not in the runtime, because it uses yaml-cpp and the runtime
+// depends on the C++ standard library only. Strictness: every key must be known (an unknown
+// or misspelt key is an error naming the key, its line and column, and the keys allowed
+// there), every value must have the expected type and range; a missing key keeps its default.
+// Errors are rtmor::InputError (exit code 2). The keys are listed in docs/runtime.md.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "rtmor/rt/deadline_monitor.hpp"
+#include "rtmor/rt/hil_loop.hpp"
+#include "rtmor/rt/realtime_setup.hpp"
+#include "rtmor/rt/safety.hpp"
+#include "rtmor/rt/simulated_rig.hpp"
+#include "rtmor/rt/udp_rig_io.hpp"
+
+namespace rtmor::examples {
+
+enum class Backend { simulated, udp };
+enum class LogFormat { csv, binary };
+
+struct RigConfig {
+  double rate_hz = 5000.0;
+  double duration_s = 2.0;
+  rt::RealtimeMode realtime_mode = rt::RealtimeMode::best_effort;
+  rt::RealtimeSettings realtime;
+  rt::ControllerMode controller = rt::ControllerMode::pid;
+  bool feedforward = true;
+  rt::PidGains pid{/*kp=*/0.5,           /*ki=*/50.0,
+                   /*kd=*/0.0,           /*derivative_filter_s=*/0.0005,
+                   /*output_min=*/-0.05, /*output_max=*/0.05};
+  rt::SafetyLimits limits;
+  rt::OverrunPolicy overrun;
+  Backend backend = Backend::simulated;
+  rt::SimulatedRigParameters simulated;
+  rt::UdpSettings udp;
+  double excitation_amplitude_n = 40.0;
+  double excitation_frequency_hz = 1.5;
+  std::string log_path;  // empty: no log
+  LogFormat log_format = LogFormat::csv;
+  std::size_t log_capacity = 65536;
+};
+
+// Reads the rig YAML at `path` over the defaults above; throws rtmor::InputError.
+RigConfig load_rig_config(const std::string& path);
+
+// The same from text (`file` names it in messages).
+RigConfig parse_rig_config(const std::string& text, const std::string& file);
+
+}  // namespace rtmor::examples
