@@ -61,13 +61,14 @@ class DeadlineMonitor {
       max_consecutive_seen_ = consecutive_;
     bool stop = false;
     if (policy_.max_in_window > 0) {
+      // The ring holds the end times of the last M overruns; after storing the newest, the
+      // slot after it holds the oldest of them.
       const std::size_t capacity = policy_.max_in_window;
-      // The oldest of the last `capacity` overruns sits where the newest is about to go.
-      const std::size_t slot = static_cast<std::size_t>(overruns_in_ring_ % capacity);
-      if (overruns_in_ring_ >= capacity && end - window_times_[slot] <= policy_.window)
-        stop = true;
-      window_times_[slot] = end;
+      window_times_[static_cast<std::size_t>(overruns_in_ring_ % capacity)] = end;
       ++overruns_in_ring_;
+      const Nanoseconds oldest = window_times_[static_cast<std::size_t>(overruns_in_ring_ % capacity)];
+      if (overruns_in_ring_ >= capacity && end - oldest <= policy_.window)
+        stop = true;
     }
     if (policy_.max_consecutive > 0 && consecutive_ >= policy_.max_consecutive)
       stop = true;

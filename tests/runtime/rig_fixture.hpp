@@ -1,0 +1,51 @@
+// A HIL setup for the loop tests: the closed-form 1-DOF washer in the simulated rig, with the
+// demo's default gains and a sinusoidal excitation force on the washer.
+#pragma once
+
+#include <cmath>
+
+#include "rig_config.hpp"
+#include "rtmor/rt/hil_loop.hpp"
+#include "rtmor/rt/simulated_rig.hpp"
+#include "washer_1dof_closed_form.hpp"
+
+namespace rtmor::test {
+
+struct SineForce {
+  double amplitude, omega;
+};
+
+inline double sine_force(double t, const void* context) noexcept {
+  const auto* s = static_cast<const SineForce*>(context);
+  return s->amplitude * std::sin(s->omega * t);
+}
+
+template <int RateHz>
+struct RigFixture {
+  using Model = examples::Washer1DofClosedForm<RateHz>;
+  examples::RigConfig defaults;
+  SineForce sine{40.0, 2 * M_PI * 1.5};
+  Model model;
+  rt::SimulatedRigParameters rig_parameters = with_period(defaults.simulated);
+  rt::SimulatedRig rig{rig_parameters};
+  rt::HilLoopConfig config = make_config();
+
+  static rt::SimulatedRigParameters with_period(rt::SimulatedRigParameters p) {
+    p.period_s = Model::kSamplePeriod;
+    return p;
+  }
+  rt::HilLoopConfig make_config() {
+    rt::HilLoopConfig c;
+    c.period = rt::from_seconds(Model::kSamplePeriod);
+    c.releases = RateHz;  // one second
+    c.pid = defaults.pid;
+    c.shaker = defaults.simulated.shaker;
+    c.limits = defaults.limits;
+    c.overrun = defaults.overrun;
+    c.excitation = &sine_force;
+    c.excitation_context = &sine;
+    return c;
+  }
+};
+
+}  // namespace rtmor::test

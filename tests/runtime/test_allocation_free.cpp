@@ -1,0 +1,95 @@
+// Proof that the loop's cycles do not allocate: this translation unit replaces the global
+// operator new/delete with counting versions (they count only on the thread that enables
+// counting), runs the HIL loop with the simulated rig, fault injection and the log ring, and
+// requires zero allocations during run(). Setup (constructors, the writer thread) happens
+// before counting starts, as on the rig.
+#include <doctest/doctest.h>
+
+#include <cstdlib>
+#include <new>
+
+#include "rig_fixture.hpp"
+#include "rtmor/rt/log_writer.hpp"
+
+namespace {
+thread_local bool counting = false;
+thread_local std::size_t allocations = 0;
+
+void* counted_allocation(std::size_t size) {
+  if (counting)
+    ++allocations;
+  if (void* p = std::malloc(size == 0 ? 1 : size))
+    return p;
+  throw std::bad_alloc();
+}
+}  // namespace
+
+void* operator new(std::size_t size) {
+  return counted_allocation(size);
+}
+void* operator new[](std::size_t size) {
+  return counted_allocation(size);
+}
+void* operator new(std::size_t size, const std::nothrow_t&) noexcept {
+  try {
+    return counted_allocation(size);
+  } catch (...) {
+    return nullptr;
+  }
+}
+void* operator new[](std::size_t size, const std::nothrow_t&) noexcept {
+  try {
+    return counted_allocation(size);
+  } catch (...) {
+    return nullptr;
+  }
+}
+void operator delete(void* p) noexcept {
+  std::free(p);
+}
+void operator delete[](void* p) noexcept {
+  std::free(p);
+}
+void operator delete(void* p, std::size_t) noexcept {
+  std::free(p);
+}
+void operator delete[](void* p, std::size_t) noexcept {
+  std::free(p);
+}
+
+TEST_CASE("allocation hook: counts an allocation made while counting") {
+  counting = true;
+  allocations = 0;
+  auto* p = new int(3);
+  counting = false;
+  delete p;
+  CHECK(allocations == 1);
+}
+
+TEST_CASE("hil loop: no cycle allocates (counting operator new)") {
+  rtmor::test::RigFixture<2000> f;
+  f.config.releases = 1000;
+  f.config.overrun.max_consecutive = 0;  // a trip would end the run early; not tested here
+  f.config.overrun.max_in_window = 0;
+  f.config.faults.overrun_cycle = 100;  // exercise the overrun path too
+  f.config.faults.overrun_count = 2;
+  f.config.faults.overrun_extra = 1'000'000;
+  rtmor::rt::FaultPlan nan;
+  nan.nan_cycle = 300;  // and the trip and ramp path
+  rtmor::rt::FaultInjectingForceSensor force(f.rig, nan);
+  rtmor::rt::SpscRing<rtmor::rt::CycleRecord> ring(1024);
+  class NullSink final : public rtmor::rt::LogSink {
+    void write(const rtmor::rt::CycleRecord&) override {}
+  } sink;
+  rtmor::rt::LogWriter writer(ring, sink);
+  rtmor::rt::HilLoop<decltype(f.model)> loop(f.model, force, &f.rig, f.rig, f.config, &ring);
+
+  counting = true;
+  allocations = 0;
+  const auto result = loop.run();
+  counting = false;
+  writer.stop();
+  CHECK(result.stopped_safely);
+  CHECK(result.cycles > 300);
+  CHECK(allocations == 0);
+}

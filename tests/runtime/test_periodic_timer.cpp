@@ -1,0 +1,30 @@
+// PeriodicTimer: releases on the grid t0 + kT, missed periods skipped (never caught up).
+#include <doctest/doctest.h>
+
+#include "rtmor/rt/periodic_timer.hpp"
+
+using rtmor::rt::PeriodicTimer;
+
+TEST_CASE("periodic timer: on time no skip; after an overrun it skips to the next future release") {
+  const rtmor::rt::Nanoseconds T = 200'000, t0 = 1'000'000;
+  PeriodicTimer timer(T);
+  timer.start(t0);
+  CHECK(timer.advance(t0 + 150'000) == 0);  // work ended before the deadline t0 + T
+  CHECK(timer.release() == t0 + T);
+  CHECK(timer.advance(t0 + 2 * T) == 0);  // ending exactly at the deadline is on time
+  CHECK(timer.release() == t0 + 2 * T);
+  // The cycle released at t0 + 2T ends 2.5 periods after its deadline: releases t0+3T, t0+4T
+  // and t0+5T have passed, so three are skipped and the next is t0 + 6T.
+  const rtmor::rt::Nanoseconds end = t0 + 3 * T + 5 * T / 2;
+  CHECK(timer.advance(end) == 3);
+  CHECK(timer.release() == t0 + 6 * T);
+  CHECK(timer.release() > end);
+  CHECK((timer.release() - t0) % T == 0);
+}
+
+TEST_CASE("periodic timer: wait() sleeps to the release, never earlier") {
+  PeriodicTimer timer(1'000'000);
+  const auto release = rtmor::rt::monotonic_now() + 2'000'000;
+  timer.start(release);
+  CHECK(timer.wait() >= release);
+}

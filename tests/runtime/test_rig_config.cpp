@@ -1,0 +1,94 @@
+// The rig YAML loader: values land in the config, unknown keys and bad values are errors
+// naming the key and its line.
+#include <doctest/doctest.h>
+
+#include "rig_config.hpp"
+#include "support/errors.hpp"
+
+using rtmor::InputError;
+using rtmor::examples::parse_rig_config;
+
+TEST_CASE("rig yaml: every section is read into the config") {
+  const auto c = parse_rig_config(R"(rate_hz: 10000
+duration_s: 0.5
+realtime:
+  mode: strict
+  fifo_priority: 70
+  cpu: 1
+controller:
+  mode: none
+  kp: 1.5
+  output_limit_a: 0.02
+limits:
+  max_force_n: 250
+  ramp_time_s: 0.1
+overrun_policy:
+  max_consecutive: 4
+  window_s: 0.5
+backend:
+  kind: simulated
+  simulated:
+    substeps: 20
+    strut: {friction_n: 10, smoothing_velocity_m_s: 0.002}
+    load_cell: {noise_std_n: 0.3}
+log:
+  path: out.csv
+  format: binary
+)",
+                                  "rig.yaml");
+  CHECK(c.rate_hz == 10000);
+  CHECK(c.duration_s == 0.5);
+  CHECK(c.realtime_mode == rtmor::rt::RealtimeMode::strict);
+  CHECK(c.realtime.fifo_priority == 70);
+  CHECK(c.realtime.cpu == 1);
+  CHECK(c.controller == rtmor::rt::ControllerMode::none);
+  CHECK(c.pid.kp == 1.5);
+  CHECK(c.pid.output_min == -0.02);
+  CHECK(c.limits.max_force_n == 250);
+  CHECK(c.limits.ramp_time_s == 0.1);
+  CHECK(c.overrun.max_consecutive == 4);
+  CHECK(c.overrun.window == 500'000'000);
+  CHECK(c.simulated.substeps == 20);
+  CHECK(c.simulated.strut.friction_n == 10);
+  CHECK(c.simulated.strut.smoothing_velocity_m_s == 0.002);
+  CHECK(c.simulated.load_cell.noise_std_n == 0.3);
+  CHECK(c.simulated.shaker.stiffness_n_m == 35000);  // untouched default (Table 1)
+  CHECK(c.log_path == "out.csv");
+  CHECK(c.log_format == rtmor::examples::LogFormat::binary);
+}
+
+TEST_CASE("rig yaml: an unknown key is rejected with its name, line and the allowed keys") {
+  try {
+    parse_rig_config("rate_hz: 5000\ncontroller:\n  mode: pid\n  kpp: 3\n", "rig.yaml");
+    FAIL("expected an InputError");
+  } catch (const InputError& e) {
+    CHECK(e.where().file == "rig.yaml");
+    CHECK(e.where().line == 4);
+    CHECK(e.where().column == 3);
+    CHECK(e.message().find("unknown key 'kpp' in controller") != std::string::npos);
+    CHECK(e.message().find("kp, ki, kd") != std::string::npos);
+  }
+}
+
+TEST_CASE("rig yaml: wrong types and ranges name the key and line") {
+  auto line_of = [](const std::string& text) {
+    try {
+      parse_rig_config(text, "r.yaml");
+    } catch (const InputError& e) {
+      return std::make_pair(e.where().line, e.message());
+    }
+    return std::make_pair(0L, std::string());
+  };
+  auto [l1, m1] = line_of("limits:\n  max_force_n: lots\n");
+  CHECK(l1 == 2);
+  CHECK(m1 == "'limits.max_force_n' must be a number");
+  auto [l2, m2] = line_of("backend:\n  simulated:\n    substeps: 4\n");
+  CHECK(l2 == 3);
+  CHECK(m2.find("'backend.simulated.substeps' must be in [10, 10000]") != std::string::npos);
+  auto [l3, m3] = line_of("realtime:\n  mode: sometimes\n");
+  CHECK(l3 == 2);
+  CHECK(m3.find("expected one of: strict, best-effort") != std::string::npos);
+  auto [l4, m4] = line_of("controller: [1, 2]\n");
+  CHECK(l4 == 1);
+  CHECK(m4 == "'controller' must be a mapping of keys");
+}

@@ -1,0 +1,106 @@
+// rtmor-rig-demo end to end: the summary keys, the log accounting against the CSV file, the
+// injected faults ending in a safe stop, and bad input (exit 2, nothing written).
+#include <doctest/doctest.h>
+
+#include <nlohmann/json.hpp>
+
+#include <fstream>
+#include <string>
+
+#include "support/run_command.hpp"
+#include "support/temp_dir.hpp"
+
+using rtmor::test::run_command;
+using rtmor::test::slurp;
+using rtmor::test::TempDir;
+
+namespace {
+rtmor::test::CommandResult demo(const std::string& arguments) {
+  return run_command(std::string("'") + RTMOR_RIG_DEMO_EXE + "' " + arguments);
+}
+std::size_t count_lines(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  std::string line;
+  std::size_t n = 0;
+  while (std::getline(in, line))
+    ++n;
+  return n;
+}
+}  // namespace
+
+TEST_CASE("rig demo: a PID run writes the summary with every key and a CSV row per cycle") {
+  TempDir dir;
+  const auto summary = dir / "s.json", log = dir / "log.csv";
+  const auto r = demo("--rate 5000 --duration 0.5 --controller pid --realtime best-effort --log '" +
+                      log.string() + "' --summary '" + summary.string() + "'");
+  REQUIRE_MESSAGE(r.exit_code == 0, r.err);
+  const auto s = nlohmann::json::parse(slurp(summary));
+  for (const char* key : {"cycles", "overruns", "exec_us", "wake_latency_us", "trips",
+                          "stopped_safely", "log", "tracking"})
+    CHECK_MESSAGE(s.contains(key), key);
+  for (const char* key : {"p50", "p99", "p999", "max"}) {
+    CHECK(s["exec_us"][key].is_number());
+    CHECK(s["wake_latency_us"][key].is_number());
+  }
+  CHECK(s["exec_us"]["p50"].get<double>() <= s["exec_us"]["p99"].get<double>());
+  CHECK(s["wake_latency_us"]["p99"].get<double>() <= s["wake_latency_us"]["max"].get<double>());
+  const auto cycles = s["cycles"].get<std::uint64_t>();
+  const auto produced = s["log"]["produced"].get<std::uint64_t>();
+  const auto written = s["log"]["written"].get<std::uint64_t>();
+  const auto dropped = s["log"]["dropped"].get<std::uint64_t>();
+  CHECK(produced == cycles);
+  CHECK(produced == written + dropped);
+  CHECK(count_lines(log) == 1 + written);  // header + one row per record written
+  CHECK(s["trips"].empty());
+  CHECK(s["stopped_safely"] == false);
+  CHECK(s["tracking"]["rms_m"].get<double>() < s["tracking"]["peak_m"].get<double>() + 1e-12);
+}
+
+TEST_CASE("rig demo: --inject nan trips at that cycle and stops safely (exit 0)") {
+  TempDir dir;
+  const auto summary = dir / "s.json";
+  const auto r =
+      demo("--rate 2000 --duration 2 --inject nan:1000 --summary '" + summary.string() + "'");
+  REQUIRE_MESSAGE(r.exit_code == 0, r.err);
+  const auto s = nlohmann::json::parse(slurp(summary));
+  CHECK(s["stopped_safely"] == true);
+  REQUIRE(s["trips"].size() >= 1);
+  CHECK(s["trips"][0]["cause"] == "force_not_finite");
+  CHECK(s["trips"][0]["cycle"] == 1000);
+  CHECK(s["cycles"].get<std::uint64_t>() < 4000);
+}
+
+TEST_CASE("rig demo: --inject overrun with COUNT trips the overrun policy and stops safely") {
+  TempDir dir;
+  const auto summary = dir / "s.json";
+  const auto r = demo("--rate 1000 --duration 3 --inject overrun:1000:5000:15 --summary '" +
+                      summary.string() + "'");
+  REQUIRE_MESSAGE(r.exit_code == 0, r.err);
+  const auto s = nlohmann::json::parse(slurp(summary));
+  CHECK(s["stopped_safely"] == true);
+  CHECK(s["overruns"].get<std::uint64_t>() >= 10);
+  bool policy = false;
+  for (const auto& trip : s["trips"])
+    policy = policy || trip["cause"] == "overrun_policy";
+  CHECK(policy);
+}
+
+TEST_CASE("rig demo: bad input exits 2 and writes nothing") {
+  TempDir dir;
+  const auto summary = dir / "s.json";
+  auto r = demo("--inject overrun:x:5 --summary '" + summary.string() + "'");
+  CHECK(r.exit_code == 2);
+  CHECK(r.err.find("'x' in 'overrun:x:5' is not a non-negative integer") != std::string::npos);
+  r = demo("--rate 3000 --summary '" + summary.string() + "'");
+  CHECK(r.exit_code == 2);
+  CHECK(r.err.find("1000, 2000, 5000 and 10000 Hz") != std::string::npos);
+  {
+    std::ofstream rig(dir / "rig.yaml");
+    rig << "rate_hz: 1000\nlimits:\n  max_forse_n: 3\n";
+  }
+  r = demo("--rig '" + (dir / "rig.yaml").string() + "' --summary '" + summary.string() + "'");
+  CHECK(r.exit_code == 2);
+  CHECK(r.err.find("rig.yaml:3:3") != std::string::npos);
+  CHECK(r.err.find("unknown key 'max_forse_n' in limits") != std::string::npos);
+  CHECK_FALSE(std::filesystem::exists(summary));
+}

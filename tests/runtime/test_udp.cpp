@@ -1,0 +1,98 @@
+// The UDP backend with the fake target on loopback: the datagram layout, round trips,
+// sequence-gap loss accounting, malformed datagrams, and timeouts.
+#include <doctest/doctest.h>
+
+#include "fake_udp_target.hpp"
+#include "rtmor/rt/udp_datagram.hpp"
+#include "rtmor/rt/udp_rig_io.hpp"
+
+using namespace rtmor::rt;
+
+TEST_CASE("udp datagram: the documented little-endian layout, byte by byte") {
+  Datagram d;
+  d.kind = DatagramKind::sensors;
+  d.sequence = 0x01020304;
+  d.ack = 7;
+  d.send_ns = 0x1122334455667788;
+  d.values[0] = 1.0;  // IEEE-754 0x3FF0000000000000
+  d.flags = kFlagDisplacementValid | kFlagAccelerationValid;
+  unsigned char b[kDatagramSize];
+  encode(d, b);
+  CHECK(std::string(reinterpret_cast<const char*>(b), 4) == "RTMR");
+  CHECK(b[4] == 1);     // version
+  CHECK(b[6] == 2);     // kind: sensors
+  CHECK(b[8] == 0x04);  // sequence, least significant byte first
+  CHECK(b[11] == 0x01);
+  CHECK(b[16] == 0x88);
+  CHECK(b[23] == 0x11);
+  CHECK(b[38] == 0xF0);
+  CHECK(b[39] == 0x3F);
+  CHECK(b[56] == 3);
+  Datagram back;
+  REQUIRE(decode(b, kDatagramSize, back));
+  CHECK(back.sequence == d.sequence);
+  CHECK(back.send_ns == d.send_ns);
+  CHECK(back.values[0] == 1.0);
+  CHECK_FALSE(decode(b, kDatagramSize - 1, back));
+  b[4] = 2;
+  CHECK_FALSE(decode(b, kDatagramSize, back));
+}
+
+namespace {
+// One HIL-like exchange: send the command, then read (waiting at most the timeout).
+ReadStatus exchange(UdpRigIo& io, double current, double& force) {
+  io.write_current(current);
+  return io.read_force(force);
+}
+}  // namespace
+
+TEST_CASE("udp backend: round trip with the fake target, loss counted from sequence gaps") {
+  rtmor::test::FakeUdpTarget target(1000.0);
+  UdpSettings settings;
+  settings.target_port = target.port();
+  settings.receive_timeout = 50'000'000;  // 50 ms: generous on a loaded machine
+  UdpRigIo io(settings);
+  double force = 0;
+  for (int k = 1; k <= 20; ++k) {
+    REQUIRE(exchange(io, 0.001 * k, force) == ReadStatus::fresh);
+    CHECK(force == doctest::Approx(1.0 * k));
+  }
+  double x = 0, a = 0;
+  CHECK(io.read_motion(x, a) == ReadStatus::fresh);
+  CHECK(x == doctest::Approx(0.020));
+  CHECK(io.last_round_trip() > 0);
+
+  target.drop_every(4);  // every 4th reply is lost on the wire
+  int stale = 0;
+  for (int k = 0; k < 41; ++k)  // replies 21..61; 24, 28, ..., 60 are dropped
+    stale += exchange(io, 0.0, force) == ReadStatus::stale ? 1 : 0;
+  // The lost replies show as stale reads now and as sequence gaps at the next arrival.
+  CHECK(target.replies_dropped() == 10);
+  CHECK(stale == 10);
+  CHECK(io.statistics().lost == 10);
+  CHECK(io.statistics().received == 20 + 31);
+  CHECK(io.statistics().sent == 61);
+
+  target.drop_every(0);
+  target.send_garbage_next();
+  CHECK(exchange(io, 0.0, force) == ReadStatus::stale);
+  CHECK(io.statistics().malformed == 1);
+}
+
+TEST_CASE("udp backend: a silent target times out after the receive timeout, reads go stale") {
+  rtmor::test::FakeUdpTarget target(1.0);
+  UdpSettings settings;
+  settings.target_port = target.port();
+  settings.receive_timeout = 2'000'000;  // 2 ms
+  UdpRigIo io(settings);
+  double force = 0;
+  REQUIRE(exchange(io, 0.5, force) == ReadStatus::fresh);
+  target.set_silent(true);
+  const Nanoseconds start = monotonic_now();
+  for (int k = 0; k < 5; ++k)
+    CHECK(exchange(io, 0.5, force) == ReadStatus::stale);
+  const Nanoseconds elapsed = monotonic_now() - start;
+  CHECK(elapsed >= 5 * settings.receive_timeout);  // each read waited its full timeout
+  CHECK(force == doctest::Approx(0.5));            // the previous value is held
+  CHECK(io.statistics().stale == 5);
+}
