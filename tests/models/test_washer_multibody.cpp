@@ -7,7 +7,7 @@
 #include <Eigen/LU>
 #include <numbers>
 
-#include "washer_model.hpp"
+#include "washer_multibody_model.hpp"
 
 namespace {
 

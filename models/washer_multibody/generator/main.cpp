@@ -1,4 +1,4 @@
-// rtmor-washer-model: writes the linearized front-loader of washer_model.hpp in the layouts an
+// rtmor-washer-model: writes the linearized front-loader of washer_multibody_model.hpp in the layouts an
 // Adams export uses (docs/formats.md):
 //   BASE.m              Adams/Controls plant script: input and output names, VARIABLE ids
 //   BASE.a .b .c .d     numeric tables, one matrix per file (CRLF, 17 significant digits)
@@ -9,7 +9,7 @@
 #include <fstream>
 #include <string>
 
-#include "washer_model.hpp"
+#include "washer_multibody_model.hpp"
 
 namespace {
 

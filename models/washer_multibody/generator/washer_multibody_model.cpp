@@ -1,4 +1,4 @@
-#include "washer_model.hpp"
+#include "washer_multibody_model.hpp"
 
 #include <Eigen/Dense>
 #include <cmath>
