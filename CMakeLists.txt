@@ -33,6 +33,13 @@ if(RTMOR_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+option(RTMOR_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only; see tests/fuzz/run.sh)" OFF)
+if(RTMOR_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(fmt REQUIRED)
 find_package(yaml-cpp REQUIRED)
@@ -47,4 +54,8 @@ if(RTMOR_BUILD_TESTS)
   find_package(doctest REQUIRED)
   enable_testing()
   add_subdirectory(tests)
+endif()
+
+if(RTMOR_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

@@ -13,5 +13,6 @@ struct Command {
 };
 
 Command add_info_command(CLI::App& parent);
+Command add_convert_command(CLI::App& parent);
 
 }  // namespace rtmor::cli

@@ -9,6 +9,7 @@
 
 #include "analysis/model_summary.hpp"
 #include "cli/command.hpp"
+#include "cli/load_options.hpp"
 #include "io/load_model.hpp"
 
 namespace rtmor::cli {
@@ -18,6 +19,7 @@ struct InfoOptions {
   std::string model;
   bool json = false;
   double stability_margin = kDefaultStabilityMargin;
+  LoadOptions load;
 };
 
 nlohmann::ordered_json matrix_json(const Matrix& m) {
@@ -124,11 +126,15 @@ Command add_info_command(CLI::App& parent) {
                   "Poles with |Re p| <= margin*max(1,|p|) count as marginal")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
+  add_load_options(app, options->load);
   return {app, [options] {
             SummaryOptions summary_options;
             summary_options.stability_margin = options->stability_margin;
-            const ModelSummary summary =
-                summarize(load_sparse_model(options->model), summary_options);
+            Diagnostics diagnostics;
+            const SparseStateSpace model =
+                load_sparse_model(options->model, options->load, &diagnostics);
+            print_diagnostics(diagnostics);
+            const ModelSummary summary = summarize(model, summary_options);
             if (options->json) {
               std::cout << summary_json(summary).dump(2) << "\n";
             } else {

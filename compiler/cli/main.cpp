@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
 
   const std::vector<rtmor::cli::Command> commands = {
       rtmor::cli::add_info_command(app),
+      rtmor::cli::add_convert_command(app),
   };
 
   try {

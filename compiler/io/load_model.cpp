@@ -1,5 +1,8 @@
 #include "io/load_model.hpp"
 
+#include <type_traits>
+
+#include "io/bundle.hpp"
 #include "io/model_folder.hpp"
 #include "support/errors.hpp"
 
@@ -10,29 +13,94 @@ namespace {
 
 [[noreturn]] void unknown_model(const fs::path& path) {
   std::error_code ec;
-  if (!fs::exists(path, ec))
-    throw InputError({path.string()}, "no such file or folder");
   if (fs::is_directory(path, ec)) {
     throw InputError({path.string()},
                      "this folder holds no model: expected A.mtx, B.mtx, C.mtx "
                      "(and optionally D.mtx, E.mtx, signals.yaml)");
   }
   throw InputError({path.string()},
-                   "not a model rtmor can read: expected a MatrixMarket model "
-                   "folder");
+                   "no such file or folder, and no bundle {base}.a/.b/.c/.d, {base}.mat, "
+                   "{base}.m or {base}.adm beside it");
+}
+
+bool has_units(const UnitOptions& units) {
+  return !units.time.empty() || !units.length.empty() || !units.input_factors.empty() ||
+         !units.output_factors.empty();
+}
+
+// Units options on a MatrixMarket folder: the folder is taken to be in those units.
+template <typename Model>
+void rescale_folder(Model& model, const UnitOptions& units) {
+  if (!has_units(units))
+    return;
+  StateSpace dense;
+  if constexpr (std::is_same_v<Model, StateSpace>) {
+    dense = model;
+  } else {
+    dense = to_dense(model);
+  }
+  const auto tau = units.time.empty() ? std::optional<double>(1.0) : seconds_per(units.time);
+  const auto meters = units.length.empty() ? std::optional<double>(1.0) : meters_per(units.length);
+  if (!tau || !meters) {
+    throw InputError({}, "unknown unit '" + (tau ? units.length : units.time) +
+                             "'; expected s, ms, us, min, h or m, cm, mm, km, in, ft");
+  }
+  std::vector<double> outputs = units.output_factors;
+  if (outputs.empty() && *meters != 1.0)
+    outputs.assign(static_cast<std::size_t>(dense.outputs()), *meters);
+  rescale_to_si(dense, *tau, units.input_factors, outputs,
+                "options; converted from time " + (units.time.empty() ? "s" : units.time) +
+                    ", length " + (units.length.empty() ? "m" : units.length));
+  if constexpr (std::is_same_v<Model, StateSpace>) {
+    model = dense;
+  } else {
+    model.E = SparseMatrix();
+    model.A = dense.A.sparseView();
+    model.B = dense.B;
+    model.C = dense.C;
+    model.D = dense.D;
+    model.sample_time = dense.sample_time;
+    model.units = dense.units;
+  }
+}
+
+SparseStateSpace to_sparse(const StateSpace& dense) {
+  SparseStateSpace model;
+  model.A = dense.A.sparseView();
+  model.B = dense.B;
+  model.C = dense.C;
+  model.D = dense.D;
+  model.sample_time = dense.sample_time;
+  model.state_names = dense.state_names;
+  model.input_names = dense.input_names;
+  model.output_names = dense.output_names;
+  model.units = dense.units;
+  model.provenance = dense.provenance;
+  return model;
 }
 
 }  // namespace
 
-StateSpace load_model(const fs::path& path) {
-  if (is_model_folder(path))
-    return read_model_folder(path);
+StateSpace load_model(const fs::path& path, const LoadOptions& options, Diagnostics* diagnostics) {
+  if (is_model_folder(path)) {
+    StateSpace model = read_model_folder(path);
+    rescale_folder(model, options.units);
+    return model;
+  }
+  if (is_adams_model(path, options.reader))
+    return read_adams_model(path, options.reader, options.units, diagnostics);
   unknown_model(path);
 }
 
-SparseStateSpace load_sparse_model(const fs::path& path) {
-  if (is_model_folder(path))
-    return read_sparse_model_folder(path);
+SparseStateSpace load_sparse_model(const fs::path& path, const LoadOptions& options,
+                                   Diagnostics* diagnostics) {
+  if (is_model_folder(path)) {
+    SparseStateSpace model = read_sparse_model_folder(path);
+    rescale_folder(model, options.units);
+    return model;
+  }
+  if (is_adams_model(path, options.reader))
+    return to_sparse(read_adams_model(path, options.reader, options.units, diagnostics));
   unknown_model(path);
 }
 

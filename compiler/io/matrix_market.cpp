@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "io/number_token.hpp"
+#include "io/text_lines.hpp"
 #include "support/errors.hpp"
 
 namespace rtmor {
@@ -21,72 +22,6 @@ std::string lower(std::string_view text) {
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return out;
 }
-
-struct Token {
-  std::string_view text;
-  long column = 0;  // 1-based
-};
-
-// Reads the text line by line (LF, CRLF or CR), splitting each line into blank-separated tokens.
-class LineReader {
- public:
-  LineReader(std::string_view text, const std::string& file) : text_(text), file_(file) {
-    if (text_.substr(0, 3) == "\xEF\xBB\xBF")
-      text_.remove_prefix(3);  // UTF-8 byte-order mark
-  }
-
-  // Next line that is neither blank nor a `%` comment; false at the end of the text.
-  bool next_data_line(std::vector<Token>& tokens) {
-    while (next_line()) {
-      split(tokens);
-      if (!tokens.empty() && tokens.front().text.front() != '%')
-        return true;
-    }
-    return false;
-  }
-
-  bool next_line() {
-    if (pos_ >= text_.size())
-      return false;
-    const std::size_t end = text_.find_first_of("\r\n", pos_);
-    line_ = text_.substr(pos_, end == std::string_view::npos ? std::string_view::npos : end - pos_);
-    if (end == std::string_view::npos) {
-      pos_ = text_.size();
-    } else {
-      pos_ =
-          end + ((text_[end] == '\r' && end + 1 < text_.size() && text_[end + 1] == '\n') ? 2 : 1);
-    }
-    ++line_number_;
-    return true;
-  }
-
-  void split(std::vector<Token>& tokens) const {
-    tokens.clear();
-    std::size_t i = 0;
-    while (i < line_.size()) {
-      while (i < line_.size() && (line_[i] == ' ' || line_[i] == '\t'))
-        ++i;
-      const std::size_t start = i;
-      while (i < line_.size() && line_[i] != ' ' && line_[i] != '\t')
-        ++i;
-      if (i > start)
-        tokens.push_back({line_.substr(start, i - start), static_cast<long>(start + 1)});
-    }
-  }
-
-  std::string_view line() const { return line_; }
-  SourceLocation at(long column = 0) const { return {file_, line_number_, column}; }
-  [[noreturn]] void fail(long column, const std::string& message) const {
-    throw InputError(at(column), message);
-  }
-
- private:
-  std::string_view text_;
-  const std::string& file_;
-  std::size_t pos_ = 0;
-  std::string_view line_;
-  long line_number_ = 0;
-};
 
 long long read_size(const LineReader& reader, const Token& token, const char* what) {
   const auto value = parse_integer_token(token.text);

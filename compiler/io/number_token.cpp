@@ -5,6 +5,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <limits>
 #include <string>
 #include <system_error>
 
@@ -35,6 +36,103 @@ std::optional<double> parse_real_token(std::string_view token) {
   if (ec != std::errc())
     return std::nullopt;
   return value;
+}
+
+std::optional<double> convert_decimal(std::string_view token) {
+  const auto value = parse_real_token(token);
+  if (!value || std::isinf(*value))
+    return std::nullopt;
+  return value;
+}
+
+namespace {
+
+char lower_ascii(char c) {
+  return (c >= 'A' && c <= 'Z') ? static_cast<char>(c - 'A' + 'a') : c;
+}
+
+bool is_digit(char c) {
+  return c >= '0' && c <= '9';
+}
+
+bool equals_lower(std::string_view text, std::string_view lower) {
+  if (text.size() != lower.size())
+    return false;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    if (lower_ascii(text[i]) != lower[i])
+      return false;
+  }
+  return true;
+}
+
+// The non-finite spellings without their sign; true means NaN, false infinity.
+std::optional<bool> non_finite_kind(std::string_view body) {
+  for (std::string_view nan : {"nan", "1.#ind", "1.#qnan", "1.#snan", "nan(ind)", "nan(snan)"}) {
+    if (equals_lower(body, nan))
+      return true;
+  }
+  for (std::string_view inf : {"inf", "infinity", "1.#inf"}) {
+    if (equals_lower(body, inf))
+      return false;
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+bool is_non_finite_spelling(std::string_view token) {
+  if (!token.empty() && (token.front() == '+' || token.front() == '-'))
+    token.remove_prefix(1);
+  return non_finite_kind(token).has_value();
+}
+
+FreeNumber parse_free_number(std::string_view token) {
+  std::string_view body = token;
+  const bool negative = !body.empty() && body.front() == '-';
+  if (!body.empty() && (body.front() == '+' || body.front() == '-'))
+    body.remove_prefix(1);
+  if (const auto is_nan = non_finite_kind(body)) {
+    const double v = *is_nan ? std::numeric_limits<double>::quiet_NaN()
+                             : std::numeric_limits<double>::infinity();
+    return {NumberStatus::kNonFinite, negative ? -v : v};
+  }
+  // Check the grammar by hand; std::from_chars alone would accept "inf", "1e" prefixes etc.
+  std::size_t i = 0;
+  std::size_t mantissa_digits = 0;
+  while (i < body.size() && is_digit(body[i])) {
+    ++i;
+    ++mantissa_digits;
+  }
+  if (i < body.size() && body[i] == '.') {
+    ++i;
+    while (i < body.size() && is_digit(body[i])) {
+      ++i;
+      ++mantissa_digits;
+    }
+  }
+  if (mantissa_digits == 0)
+    return {};
+  std::string normalized(token);
+  if (i < body.size()) {
+    const char letter = lower_ascii(body[i]);
+    if (letter != 'e' && letter != 'd')
+      return {};
+    normalized[token.size() - body.size() + i] = 'e';
+    ++i;
+    if (i < body.size() && (body[i] == '+' || body[i] == '-'))
+      ++i;
+    std::size_t exponent_digits = 0;
+    while (i < body.size() && is_digit(body[i])) {
+      ++i;
+      ++exponent_digits;
+    }
+    if (exponent_digits == 0 || i != body.size())
+      return {};
+  }
+  const auto value = convert_decimal(normalized);
+  if (!value)
+    return {NumberStatus::kOverflow, 0.0};
+  return {NumberStatus::kFinite, *value};
 }
 
 std::optional<long long> parse_integer_token(std::string_view token) {

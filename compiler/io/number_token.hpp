@@ -12,6 +12,38 @@ namespace rtmor {
 // character of the token is not part of the number, or when a finite spelling overflows.
 std::optional<double> parse_real_token(std::string_view token);
 
+// The outcome of reading one free-format number (adams-formats.md §8.1).
+enum class NumberStatus {
+  kFinite,     // a finite value (subnormals included)
+  kNonFinite,  // a recognized spelling of NaN or +-Inf; `value` holds it, validation rejects it
+  kOverflow,   // a finite spelling whose magnitude exceeds the double range
+  kInvalid,    // not a number of the grammar
+};
+
+struct FreeNumber {
+  NumberStatus status = NumberStatus::kInvalid;
+  double value = 0.0;
+};
+
+// Reads a whole token with the free-format grammar of the Adams, MATLAB and Fortran texts,
+// case-insensitive:  [+-]? ( digits [. digits?]? | . digits ) ( [E|D] [+-]? digits )?
+// `D` is the Fortran double-precision exponent letter (1.0D+03). The non-finite spellings NaN,
+// Inf, Infinity (any case, optionally signed) and the MSVC runtime's 1.#INF, 1.#IND, 1.#QNAN,
+// 1.#SNAN and nan(ind) are recognized so that validation can name the element that holds them.
+// Everything else is kInvalid: hexadecimal floats, a decimal comma, digit grouping, a letter
+// after the number, a second point, an exponent letter without digits, a sign without an `E`
+// (`1-2`; only fixed-width Fortran fields allow that, io/fortran_format.hpp).
+// Conversion is exact (correctly rounded) and locale-independent (std::from_chars).
+FreeNumber parse_free_number(std::string_view token);
+
+// True when `token` is a non-finite spelling of parse_free_number (for lexers that must tell a
+// name from a number, such as `Inf` inside a MATLAB matrix).
+bool is_non_finite_spelling(std::string_view token);
+
+// Converts a token that already matches [+-]?(digits[.digits]|.digits)(e[+-]?digits)? exactly,
+// locale-independently, keeping subnormals. nullopt on overflow.
+std::optional<double> convert_decimal(std::string_view token);
+
 // Parses a whole token as a decimal integer with an optional sign.
 std::optional<long long> parse_integer_token(std::string_view token);
 

@@ -86,7 +86,9 @@ TEST_CASE("exit codes: 0 for help and version, 2 for usage and input errors") {
 
   const auto missing = run_rtmor("info /nonexistent/model");
   CHECK(missing.exit_code == 2);
-  CHECK(missing.err == "rtmor: error: /nonexistent/model: no such file or folder\n");
+  CHECK(missing.err ==
+        "rtmor: error: /nonexistent/model: no such file or folder, and no bundle "
+        "{base}.a/.b/.c/.d, {base}.mat, {base}.m or {base}.adm beside it\n");
 
   rtmor::test::TempDir dir;
   std::filesystem::create_directories(dir / "bad");

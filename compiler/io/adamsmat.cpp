@@ -1,0 +1,181 @@
+#include "io/adamsmat.hpp"
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+
+#include "io/matrix_records.hpp"
+#include "io/number_token.hpp"
+
+namespace rtmor {
+namespace {
+
+std::string upper(std::string_view text) {
+  std::string out(text);
+  std::transform(out.begin(), out.end(), out.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::toupper(c)); });
+  return out;
+}
+
+long long read_whole(const LineReader& reader, const Token& token, const std::string& what) {
+  const auto value = parse_integer_token(token.text);
+  if (!value || *value < 0 || *value > 100000000) {
+    reader.fail(token.column,
+                fmt::format("expected {} (a whole number >= 0), found '{}'", what, token.text));
+  }
+  return *value;
+}
+
+}  // namespace
+
+SourceContent read_adamsmat(std::string_view text, const std::string& file,
+                            const ReaderOptions& options, Diagnostics* diagnostics) {
+  SourceContent content;
+  content.format = "adamsmat";
+  content.file = file;
+  LineReader reader(text, file);
+  if (!reader.next_line() || reader.line().substr(0, 8) != "ADAMSMAT")
+    reader.fail(1, "expected the header 'ADAMSMAT' in columns 1-8");
+  std::vector<Token> tokens;
+  if (!reader.next_data_line(tokens, '\0'))
+    reader.fail(0, "expected record 2: the number of matrices");
+  if (tokens.size() != 1)
+    reader.fail(tokens[1].column, "record 2 holds only the number of matrices");
+  const long long count = read_whole(reader, tokens[0], "the number of matrices");
+  std::vector<std::string> names;
+  while (static_cast<long long>(names.size()) < count) {
+    if (!reader.next_data_line(tokens, '\0')) {
+      reader.fail(
+          0, fmt::format("expected the names of the {} matrices; found {}", count, names.size()));
+    }
+    for (const Token& t : tokens) {
+      if (static_cast<long long>(names.size()) == count) {
+        reader.fail(t.column,
+                    fmt::format("more names than the {} matrices record 2 declares", count));
+      }
+      names.emplace_back(t.text);
+    }
+  }
+  std::vector<std::string> others;
+  for (long long matrix = 0; matrix < count; ++matrix) {
+    if (!reader.next_data_line(tokens, '\0')) {
+      reader.fail(0, fmt::format("expected the header of matrix '{}' ({} of {})",
+                                 names[static_cast<std::size_t>(matrix)], matrix + 1, count));
+    }
+    const HeaderLine header = split_header_line(reader);
+    if (header.words.size() != 6) {
+      reader.fail(header.words.empty() ? 1 : header.words.front().column,
+                  fmt::format("expected a matrix header 'NAME FULL|SPARSE RORDER|CORDER rows "
+                              "cols count (format)', found {} words",
+                              header.words.size()));
+    }
+    const std::string name(header.words[0].text);
+    if (std::find(names.begin(), names.end(), name) == names.end()) {
+      reader.fail(header.words[0].column,
+                  fmt::format("matrix '{}' is not in the list of names of record 3 ({})", name,
+                              fmt::join(names, " ")));
+    }
+    const SourceLocation where = reader.at(header.words[0].column);
+    const std::string storage = upper(header.words[1].text);
+    const std::string order = upper(header.words[2].text);
+    if (storage != "FULL" && storage != "SPARSE") {
+      reader.fail(header.words[1].column, fmt::format("{}: expected FULL or SPARSE, found '{}'",
+                                                      name, header.words[1].text));
+    }
+    if (order != "RORDER" && order != "CORDER") {
+      reader.fail(header.words[2].column, fmt::format("{}: expected RORDER or CORDER, found '{}'",
+                                                      name, header.words[2].text));
+    }
+    const auto rows = static_cast<Index>(read_whole(reader, header.words[3], "the rows"));
+    const auto cols = static_cast<Index>(read_whole(reader, header.words[4], "the columns"));
+    const auto values = static_cast<Index>(read_whole(reader, header.words[5], "the count"));
+    std::optional<FortranFormat> format;
+    if (header.format)
+      format = parse_fortran_format(*header.format, reader.at(header.format_column));
+    check_declared_size(reader, header.words[3].column, name, rows, cols,
+                        storage == "FULL" ? values : 3 * values, format,
+                        options.max_matrix_elements);
+    Matrix m = Matrix::Zero(rows, cols);
+    if (storage == "FULL") {
+      if (values != rows * cols) {
+        reader.fail(header.words[5].column,
+                    fmt::format("{}: a FULL {}x{} matrix has {} values, but the count is {}", name,
+                                rows, cols, rows * cols, values));
+      }
+      const bool by_rows = order == "RORDER";
+      const auto position = [&](Index k) {
+        return by_rows ? std::pair{k / std::max<Index>(cols, 1), k % std::max<Index>(cols, 1)}
+                       : std::pair{k % std::max<Index>(rows, 1), k / std::max<Index>(rows, 1)};
+      };
+      read_matrix_values(
+          reader, format, values,
+          [&](Index k) {
+            const auto [i, j] = position(k);
+            return fmt::format("{}({},{})", name, i + 1, j + 1);
+          },
+          [&](Index k, double v) {
+            const auto [i, j] = position(k);
+            m(i, j) = v;
+          },
+          diagnostics);
+    } else {
+      if (values > rows * cols) {
+        reader.fail(header.words[5].column,
+                    fmt::format("{}: {} entries for a {}x{} matrix", name, values, rows, cols));
+      }
+      double row = 0.0, col = 0.0;
+      const char* parts[] = {"row", "column", "value"};
+      read_matrix_values(
+          reader, format, 3 * values,
+          [&](Index k) { return fmt::format("{} entry {} ({})", name, k / 3 + 1, parts[k % 3]); },
+          [&](Index k, double v) {
+            if (k % 3 == 0) {
+              row = v;
+              return;
+            }
+            if (k % 3 == 1) {
+              col = v;
+              return;
+            }
+            const auto bad = [&](double index, Index limit) {
+              return !(index >= 1.0 && index <= static_cast<double>(limit) &&
+                       index == std::floor(index));
+            };
+            if (bad(row, rows) || bad(col, cols)) {
+              throw InputError(reader.at(), fmt::format("{} entry {}: index ({:g},{:g}) is "
+                                                        "outside the {}x{} matrix",
+                                                        name, k / 3 + 1, row, col, rows, cols));
+            }
+            m(static_cast<Index>(row) - 1, static_cast<Index>(col) - 1) = v;
+          },
+          diagnostics);
+    }
+    const int index = model_matrix_index(options, name);
+    if (index < 0) {
+      others.push_back(fmt::format("{} ({}x{})", name, rows, cols));
+      continue;
+    }
+    const auto slot = static_cast<std::size_t>(index);
+    if (content.matrices[slot]) {
+      throw InputError(
+          where, fmt::format("'{}' is a second matrix for {}", name, model_matrix_name(index)));
+    }
+    content.matrices[slot] = std::move(m);
+    content.matrix_locations[slot] = where;
+  }
+  if (reader.next_data_line(tokens, '\0')) {
+    reader.fail(tokens.front().column,
+                fmt::format("text after the {} matrices record 2 declares", count));
+  }
+  if (!others.empty()) {
+    warn(diagnostics, {file},
+         fmt::format("matrices kept out of the model (not A, B, C or D): {}",
+                     fmt::join(others, ", ")));
+  }
+  return content;
+}
+
+}  // namespace rtmor

@@ -1,0 +1,292 @@
+#include "io/adm_dataset.hpp"
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include <algorithm>
+#include <cctype>
+#include <map>
+
+#include "io/number_token.hpp"
+#include "io/text_lines.hpp"
+
+namespace rtmor {
+namespace {
+
+std::string upper(std::string_view text) {
+  std::string out(text);
+  std::transform(out.begin(), out.end(), out.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::toupper(c)); });
+  return out;
+}
+
+std::string_view trim(std::string_view s) {
+  while (!s.empty() && (s.front() == ' ' || s.front() == '\t'))
+    s.remove_prefix(1);
+  while (!s.empty() && (s.back() == ' ' || s.back() == '\t'))
+    s.remove_suffix(1);
+  return s;
+}
+
+// `KEYWORD/` at the start of a (trimmed) line: letters and underscores, then a slash.
+std::size_t keyword_length(std::string_view line) {
+  std::size_t i = 0;
+  while (i < line.size() && (std::isalpha(static_cast<unsigned char>(line[i])) || line[i] == '_'))
+    ++i;
+  return (i > 0 && i < line.size() && line[i] == '/') ? i : 0;
+}
+
+struct Argument {
+  std::string key;  // upper case
+  std::vector<std::string> values;
+  long column = 0;
+};
+
+struct Statement {
+  std::string keyword;  // upper case
+  long id = 0;
+  std::string view_name;  // from the adams_view_name comment before it
+  std::vector<Argument> arguments;
+  long line = 0;
+};
+
+// Splits the argument text (after `KEYWORD/id`, continuation lines joined with ',') into
+// `KEY = v1, v2, ...` groups: an item without `=` continues the previous key's list.
+void parse_arguments(std::string_view text, long line, Statement& statement) {
+  std::size_t start = 0;
+  while (start <= text.size()) {
+    std::size_t comma = text.find(',', start);
+    if (comma == std::string_view::npos)
+      comma = text.size();
+    const std::string_view item = trim(text.substr(start, comma - start));
+    if (!item.empty()) {
+      const std::size_t eq = item.find('=');
+      if (eq != std::string_view::npos) {
+        Argument a;
+        a.key = upper(trim(item.substr(0, eq)));
+        a.values.emplace_back(trim(item.substr(eq + 1)));
+        a.column = static_cast<long>(start + 1);
+        statement.arguments.push_back(std::move(a));
+      } else if (!statement.arguments.empty()) {
+        statement.arguments.back().values.emplace_back(item);
+      } else {
+        Argument a;
+        a.key = upper(item);
+        a.column = static_cast<long>(start + 1);
+        statement.arguments.push_back(std::move(a));
+      }
+    }
+    start = comma + 1;
+  }
+  (void)line;
+}
+
+const Argument* find_argument(const Statement& s, std::string_view key) {
+  for (const auto& a : s.arguments) {
+    // Adams accepts abbreviations of argument names (VAR for VARIABLES).
+    if (a.key == key || (a.key.size() >= 3 && key.substr(0, a.key.size()) == a.key))
+      return &a;
+  }
+  return nullptr;
+}
+
+std::vector<Statement> scan_statements(std::string_view text, const std::string& file) {
+  LineReader reader(text, file);
+  std::vector<Statement> statements;
+  std::string pending_name;
+  std::string arguments;
+  reader.next_line();  // the title
+  const auto finish = [&] {
+    if (!statements.empty())
+      parse_arguments(arguments, statements.back().line, statements.back());
+    arguments.clear();
+  };
+  while (reader.next_line()) {
+    const std::string_view line = trim(reader.line());
+    if (line.empty())
+      continue;
+    if (line.front() == '!') {
+      const std::size_t key = line.find("adams_view_name='");
+      if (key != std::string_view::npos) {
+        const std::size_t begin = key + 17;
+        const std::size_t end = line.find('\'', begin);
+        if (end == std::string_view::npos) {
+          reader.fail(static_cast<long>(begin), "adams_view_name has no closing quote");
+        }
+        pending_name = std::string(line.substr(begin, end - begin));
+      }
+      continue;
+    }
+    if (line.front() == ',') {  // continuation of the current statement
+      arguments += std::string(line);
+      continue;
+    }
+    const std::size_t length = keyword_length(line);
+    finish();
+    if (length == 0)
+      continue;  // not a statement we recognize (e.g. END)
+    Statement s;
+    s.keyword = upper(line.substr(0, length));
+    s.line = reader.line_number();
+    std::string_view rest = line.substr(length + 1);
+    std::size_t digits = 0;
+    while (digits < rest.size() && std::isdigit(static_cast<unsigned char>(rest[digits])))
+      ++digits;
+    if (digits > 0) {
+      const auto id = parse_integer_token(rest.substr(0, std::min<std::size_t>(digits, 12)));
+      s.id = id ? static_cast<long>(*id) : 0;
+    }
+    rest.remove_prefix(digits);
+    arguments = std::string(rest);
+    s.view_name = std::move(pending_name);
+    pending_name.clear();
+    statements.push_back(std::move(s));
+  }
+  finish();
+  return statements;
+}
+
+std::vector<long> variable_ids(const Statement& s, const std::string& file) {
+  const Argument* list = find_argument(s, "VARIABLES");
+  if (list == nullptr) {
+    throw InputError({file, s.line, 0},
+                     fmt::format("{}/{} has no VARIABLES = list", s.keyword, s.id));
+  }
+  std::vector<long> ids;
+  for (const auto& v : list->values) {
+    const auto id = parse_integer_token(v);
+    if (!id || *id < 1 || *id > 1000000000) {
+      throw InputError({file, s.line, 0},
+                       fmt::format("{}/{}: VARIABLES lists '{}'; expected a VARIABLE id (a whole "
+                                   "number >= 1)",
+                                   s.keyword, s.id, v));
+    }
+    ids.push_back(static_cast<long>(*id));
+  }
+  return ids;
+}
+
+// The one statement of `keyword` to use: by id, by element name, or the only one.
+const Statement* choose(const std::vector<const Statement*>& candidates, long wanted_id,
+                        const std::vector<std::string>& element_names, const char* keyword,
+                        const char* option, const std::string& file) {
+  if (candidates.empty())
+    return nullptr;
+  if (wanted_id > 0) {
+    for (const auto* s : candidates) {
+      if (s->id == wanted_id)
+        return s;
+    }
+    throw InputError({file},
+                     fmt::format("there is no {}/{} (option {})", keyword, wanted_id, option));
+  }
+  if (candidates.size() == 1)
+    return candidates.front();
+  if (element_names.size() == 1) {
+    const std::string& name = element_names.front();
+    for (const auto* s : candidates) {
+      const std::string& v = s->view_name;
+      if (v == name || (v.size() > name.size() && v.substr(v.size() - name.size()) == name &&
+                        v[v.size() - name.size() - 1] == '.'))
+        return s;
+    }
+  }
+  std::vector<std::string> ids;
+  for (const auto* s : candidates)
+    ids.push_back(fmt::format("{}/{} '{}'", keyword, s->id, s->view_name));
+  throw InputError({file, candidates[1]->line, 0},
+                   fmt::format("the file holds {} {} statements ({}); choose one with the option "
+                               "{}",
+                               candidates.size(), keyword, fmt::join(ids, ", "), option));
+}
+
+}  // namespace
+
+bool is_adm_dataset(std::string_view text) {
+  LineReader reader(text, "");
+  reader.next_line();  // title
+  int seen = 0;
+  while (reader.next_line() && seen < 20) {
+    const std::string_view line = trim(reader.line());
+    if (line.empty() || line.front() == '!')
+      continue;
+    ++seen;
+    if (line.front() == ',')
+      continue;
+    const std::size_t length = keyword_length(line);
+    if (length == 0)
+      return false;
+    return true;
+  }
+  return false;
+}
+
+SourceContent read_adm_dataset(std::string_view text, const std::string& file,
+                               const ReaderOptions& options,
+                               const std::vector<std::string>& pinput_elements,
+                               const std::vector<std::string>& poutput_elements,
+                               Diagnostics* diagnostics) {
+  SourceContent content;
+  content.format = "adm-dataset";
+  content.file = file;
+  const auto statements = scan_statements(text, file);
+  std::map<long, const Statement*> variables;
+  std::vector<const Statement*> pinputs, poutputs, pstates;
+  for (const auto& s : statements) {
+    if (s.keyword == "VARIABLE") {
+      if (!variables.emplace(s.id, &s).second) {
+        throw InputError({file, s.line, 0}, fmt::format("VARIABLE/{} is defined twice", s.id));
+      }
+    } else if (s.keyword == "PINPUT") {
+      pinputs.push_back(&s);
+    } else if (s.keyword == "POUTPUT") {
+      poutputs.push_back(&s);
+    } else if (s.keyword == "PSTATE") {
+      pstates.push_back(&s);
+    } else if (s.keyword == "UNITS") {
+      AdamsUnits units;
+      units.where = {file, s.line, 0};
+      for (const auto& a : s.arguments) {
+        const std::string value = a.values.empty() ? std::string() : upper(a.values.front());
+        if (a.key == "FORCE")
+          units.force = value;
+        else if (a.key == "MASS")
+          units.mass = value;
+        else if (a.key == "LENGTH")
+          units.length = value;
+        else if (a.key == "TIME")
+          units.time = value;
+      }
+      content.units = units;
+    }
+  }
+  const auto names_of = [&](const Statement& s) {
+    std::vector<std::string> names;
+    for (long id : variable_ids(s, file)) {
+      const auto it = variables.find(id);
+      if (it == variables.end()) {
+        throw InputError({file, s.line, 0},
+                         fmt::format("{}/{} lists VARIABLE/{}, which the file does not define",
+                                     s.keyword, s.id, id));
+      }
+      const Statement& v = *it->second;
+      names.push_back(v.view_name.empty() ? fmt::format("VARIABLE_{}", id) : v.view_name);
+      if (v.view_name.empty()) {
+        warn(diagnostics, {file, v.line, 0},
+             fmt::format("VARIABLE/{} has no adams_view_name comment; named VARIABLE_{}", id, id));
+      }
+    }
+    return names;
+  };
+  if (const auto* s =
+          choose(pinputs, options.pinput_id, pinput_elements, "PINPUT", "pinput_id", file))
+    content.input_names = names_of(*s);
+  if (const auto* s =
+          choose(poutputs, options.poutput_id, poutput_elements, "POUTPUT", "poutput_id", file))
+    content.output_names = names_of(*s);
+  if (const auto* s = choose(pstates, 0, {}, "PSTATE", "(none)", file))
+    content.state_names = names_of(*s);
+  return content;
+}
+
+}  // namespace rtmor

@@ -1,0 +1,40 @@
+// Adams dataset `.adm` (adams-formats.md §6), read for names, ids and units only — not a full
+// ADM parser. Confirmed from a real export (ref 15 of the specification).
+//
+// Line 1 is a title. Statements are `KEYWORD/id` followed by arguments; a continuation line
+// starts with `,`; `!` starts a comment. The Adams View name of an element is in the comment
+// just before it: `!  adams_view_name='Force_of_carry'`. From
+//   VARIABLE/id            the name of each VARIABLE id,
+//   PINPUT/id, VARIABLES = i1, i2, ...    the ordered input VARIABLE ids (B and D columns),
+//   POUTPUT/id, VARIABLES = ...           the ordered output VARIABLE ids (C and D rows),
+//   PSTATE/id, VARIABLES = ...            the state VARIABLE ids (state order [I]),
+//   UNITS/ FORCE = ..., MASS = ..., LENGTH = ..., TIME = ...
+// come the input, output and state names and the model's units. With several PINPUT (POUTPUT)
+// statements the one to use is chosen by ReaderOptions::pinput_id (poutput_id) or by the element
+// name a Controls script gives; otherwise it is an error listing them. Numbers in other
+// statements are not read, so `90D` angles (degrees, not a D exponent) never reach the number
+// grammar.
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "io/diagnostics.hpp"
+#include "io/reader_options.hpp"
+#include "io/source_content.hpp"
+
+namespace rtmor {
+
+// True when, after the title line, the first statement-like lines are `!` comments and
+// `KEYWORD/` statements (§9.1 rule 5).
+bool is_adm_dataset(std::string_view text);
+
+// `pinput_elements` / `poutput_elements`: element names from a Controls script (may be empty).
+SourceContent read_adm_dataset(std::string_view text, const std::string& file,
+                               const ReaderOptions& options,
+                               const std::vector<std::string>& pinput_elements,
+                               const std::vector<std::string>& poutput_elements,
+                               Diagnostics* diagnostics);
+
+}  // namespace rtmor

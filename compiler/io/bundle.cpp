@@ -1,0 +1,468 @@
+#include "io/bundle.hpp"
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <optional>
+
+#include "io/adamsmat.hpp"
+#include "io/adm_dataset.hpp"
+#include "io/controls_script.hpp"
+#include "io/format_detection.hpp"
+#include "io/matlab_script.hpp"
+#include "io/matrix_market.hpp"
+#include "io/matrixx_fsave.hpp"
+#include "io/numeric_table.hpp"
+#include "io/text_lines.hpp"
+#include "support/errors.hpp"
+#include "support/file_io.hpp"
+#include "support/sha256.hpp"
+
+namespace rtmor {
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string lower(std::string text) {
+  std::transform(text.begin(), text.end(), text.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return text;
+}
+
+bool is_file(const fs::path& path) {
+  std::error_code ec;
+  return fs::is_regular_file(path, ec);
+}
+
+struct LoadedFile {
+  fs::path path;
+  std::string bytes;
+  FileFormat format = FileFormat::kNumericTable;
+  SourceContent content;
+};
+
+// The sibling of `base` whose name matches `pattern` for matrix letter `letter`, if it exists
+// (case-insensitive on the part after the base).
+std::optional<fs::path> find_table(const fs::path& base, const std::string& pattern, char letter) {
+  const std::size_t at = pattern.find("{base}");
+  if (at != 0)
+    return std::nullopt;
+  std::string suffix = pattern.substr(6);
+  const std::size_t m = suffix.find("{m}");
+  if (m != std::string::npos)
+    suffix.replace(m, 3, std::string(1, letter));
+  const fs::path folder = base.parent_path().empty() ? fs::path(".") : base.parent_path();
+  const std::string wanted = lower(base.filename().string() + suffix);
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(folder, ec)) {
+    if (entry.is_regular_file(ec) && lower(entry.path().filename().string()) == wanted)
+      return base.parent_path().empty() ? entry.path().filename() : entry.path();
+  }
+  return std::nullopt;
+}
+
+// The base and letter when `file`'s name matches a table pattern.
+std::optional<std::pair<fs::path, char>> table_base_of(const fs::path& file,
+                                                       const ReaderOptions& options) {
+  const std::string name = lower(file.filename().string());
+  for (const auto& pattern : options.table_patterns) {
+    if (pattern.rfind("{base}", 0) != 0)
+      continue;
+    for (char letter : {'a', 'b', 'c', 'd'}) {
+      std::string suffix = pattern.substr(6);
+      const std::size_t m = suffix.find("{m}");
+      if (m != std::string::npos)
+        suffix.replace(m, 3, std::string(1, letter));
+      suffix = lower(suffix);
+      if (name.size() > suffix.size() &&
+          name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0) {
+        const std::string stem =
+            file.filename().string().substr(0, file.filename().string().size() - suffix.size());
+        return std::pair{file.parent_path() / stem, letter};
+      }
+    }
+  }
+  return std::nullopt;
+}
+
+LoadedFile read_file(const fs::path& path, const ReaderOptions& options,
+                     const std::vector<std::string>& pinput_elements,
+                     const std::vector<std::string>& poutput_elements,
+                     const std::string& table_name, Diagnostics* diagnostics) {
+  LoadedFile loaded;
+  loaded.path = path;
+  loaded.bytes = read_file_bytes(path);
+  const std::string file = path.string();
+  const std::string_view text = prepare_text(loaded.bytes, file, diagnostics);
+  loaded.format =
+      table_name.empty() ? detect_format(text, file, options) : FileFormat::kNumericTable;
+  switch (loaded.format) {
+    case FileFormat::kMatrixxFsave:
+      loaded.content = read_matrixx_fsave(text, file, options, diagnostics);
+      break;
+    case FileFormat::kAdamsmat:
+      loaded.content = read_adamsmat(text, file, options, diagnostics);
+      break;
+    case FileFormat::kControlsScript:
+      loaded.content = read_controls_script(text, file, options, diagnostics);
+      break;
+    case FileFormat::kMatlabScript:
+      loaded.content = read_matlab_script(text, file, options, diagnostics);
+      break;
+    case FileFormat::kAdmDataset:
+      loaded.content =
+          read_adm_dataset(text, file, options, pinput_elements, poutput_elements, diagnostics);
+      break;
+    case FileFormat::kMatrixMarket:
+      throw InputError({file},
+                       "a single MatrixMarket file is one matrix; give the model folder "
+                       "that holds A.mtx, B.mtx, C.mtx");
+    case FileFormat::kNumericTable: {
+      const std::string name = table_name.empty() ? std::string("A") : table_name;
+      loaded.content.format = "numeric-table";
+      loaded.content.file = file;
+      const int index = name[0] - 'A';
+      loaded.content.matrices[static_cast<std::size_t>(index)] =
+          parse_numeric_table(text, file, name, options, diagnostics);
+      loaded.content.matrix_locations[static_cast<std::size_t>(index)] = {file};
+      break;
+    }
+  }
+  return loaded;
+}
+
+struct Sources {
+  std::vector<LoadedFile> files;  // in the fixed order: tables a..d, matrix file, .m, .adm
+};
+
+// The names of one kind from the first source that has them, with that source's file.
+std::pair<std::vector<std::string>, std::string> pick_names(
+    const std::vector<const SourceContent*>& order,
+    std::vector<std::string> SourceContent::*member) {
+  for (const auto* c : order) {
+    if (!(c->*member).empty())
+      return {c->*member, c->file};
+  }
+  return {{}, {}};
+}
+
+void check_name_count(const std::pair<std::vector<std::string>, std::string>& names, Index count,
+                      const char* kind, const char* dimension) {
+  if (names.first.empty() || static_cast<Index>(names.first.size()) == count)
+    return;
+  throw InputError({names.second},
+                   fmt::format("{} {} names for {} {}s ({}); the names do not fit the matrices",
+                               names.first.size(), kind, count, kind, dimension));
+}
+
+void warn_large_values(const StateSpace& model, const std::string& source,
+                       Diagnostics* diagnostics) {
+  const Matrix* matrices[] = {&model.A, &model.B, &model.C, &model.D};
+  for (int k = 0; k < 4; ++k) {
+    const Matrix& m = *matrices[k];
+    for (Index j = 0; j < m.cols(); ++j) {
+      for (Index i = 0; i < m.rows(); ++i) {
+        if (std::isfinite(m(i, j)) && std::abs(m(i, j)) > 1e12) {
+          warn(diagnostics, {source},
+               fmt::format("{}({},{}) = {:g} exceeds 1e12 in magnitude: check the units and "
+                           "scaling of the export",
+                           model_matrix_name(k), i + 1, j + 1, m(i, j)));
+          return;
+        }
+      }
+    }
+  }
+}
+
+StateSpace merge(const Sources& sources, const std::string& source_path,
+                 const ReaderOptions& options, const UnitOptions& units, Diagnostics* diagnostics) {
+  (void)options;
+  // Matrices from one source only; a table set counts as one source.
+  std::vector<const LoadedFile*> matrix_files;
+  bool tables = false;
+  for (const auto& f : sources.files) {
+    if (!f.content.has_matrices())
+      continue;
+    if (f.format == FileFormat::kNumericTable) {
+      if (tables)
+        continue;
+      tables = true;
+    }
+    matrix_files.push_back(&f);
+  }
+  if (matrix_files.empty()) {
+    std::vector<std::string> listed;
+    for (const auto& f : sources.files)
+      listed.push_back(fmt::format("{} ({})", f.path.string(), f.content.format));
+    throw InputError({source_path},
+                     fmt::format("no state matrices: {} hold{} names only (a non-linear Controls "
+                                 "export or a dataset); expected A, B, C, D from a MATRIXx, "
+                                 "MATLAB, ADAMSMAT or table export",
+                                 fmt::join(listed, ", "), listed.size() == 1 ? "s" : ""));
+  }
+  if (matrix_files.size() > 1) {
+    throw InputError({source_path},
+                     fmt::format("two sources hold matrices: {} and {}; keep one",
+                                 matrix_files[0]->path.string(), matrix_files[1]->path.string()));
+  }
+  std::array<std::optional<Matrix>, 4> m;
+  const SourceContent* matrix_content = &matrix_files[0]->content;
+  for (const auto& f : sources.files) {
+    if (f.format == FileFormat::kNumericTable || &f.content == matrix_content) {
+      for (std::size_t k = 0; k < 4; ++k) {
+        if (f.content.matrices[k])
+          m[k] = f.content.matrices[k];
+      }
+    }
+  }
+  if (!m[0])
+    throw InputError({matrix_files[0]->path.string()}, "A is absent; a model needs A");
+  const Index n = m[0]->rows();
+  // Names, per kind from the first source that has them (§9.4).
+  std::vector<const SourceContent*> order = {matrix_content};
+  for (const auto& f : sources.files) {
+    if (f.format == FileFormat::kControlsScript)
+      order.push_back(&f.content);
+  }
+  for (const auto& f : sources.files) {
+    if (f.format == FileFormat::kAdmDataset)
+      order.push_back(&f.content);
+  }
+  const auto inputs = pick_names(order, &SourceContent::input_names);
+  const auto outputs = pick_names(order, &SourceContent::output_names);
+  const auto states = pick_names(order, &SourceContent::state_names);
+
+  const auto nonempty = [](const std::optional<Matrix>& x) { return x && x->size() > 0; };
+  Index mm = nonempty(m[1])   ? m[1]->cols()
+             : nonempty(m[3]) ? m[3]->cols()
+                              : static_cast<Index>(inputs.first.size());
+  Index p = nonempty(m[2])   ? m[2]->rows()
+            : nonempty(m[3]) ? m[3]->rows()
+                             : static_cast<Index>(outputs.first.size());
+  const std::string matrix_file = matrix_files[0]->path.string();
+  const auto absent = [&](int k, Index needed, const char* why) {
+    throw InputError({matrix_file},
+                     fmt::format("{} is absent, but the model has {} {} (Adams leaves {} out when "
+                                 "the export has no plant {})",
+                                 model_matrix_name(k), needed, k == 1 ? "inputs" : "outputs",
+                                 k == 1 ? "B and D" : "C and D", why));
+  };
+  if (!m[1]) {
+    if (mm > 0)
+      absent(1, mm, "input");
+    m[1] = Matrix(n, 0);
+  }
+  if (!m[2]) {
+    if (p > 0)
+      absent(2, p, "output");
+    m[2] = Matrix(0, n);
+  }
+  // An empty table (0 rows, unknown columns) takes its shape from the rest of the set (§3.2).
+  if (m[1]->size() == 0 && mm == 0)
+    m[1] = Matrix(n, 0);
+  if (m[2]->size() == 0 && p == 0)
+    m[2] = Matrix(0, n);
+  if (!m[3]) {
+    if (mm > 0 && p > 0) {
+      warn(diagnostics, {matrix_file}, fmt::format("D is absent; taken as zero ({}x{})", p, mm));
+    }
+    m[3] = Matrix::Zero(p, mm);
+  } else if (m[3]->size() == 0 && (mm == 0 || p == 0)) {
+    m[3] = Matrix(p, mm);
+  }
+
+  StateSpace model;
+  model.A = std::move(*m[0]);
+  model.B = std::move(*m[1]);
+  model.C = std::move(*m[2]);
+  model.D = std::move(*m[3]);
+  if (matrix_content->sample_time)
+    model.sample_time = *matrix_content->sample_time;
+  {
+    // Shapes first (with the standard messages), then the names against them.
+    StateSpace shapes = model;
+    shapes.input_names.clear();
+    shapes.output_names.clear();
+    shapes.state_names.clear();
+    fill_default_names(shapes);
+    validate(shapes, source_path);
+  }
+  check_name_count(inputs, model.inputs(), "input", "columns of B");
+  check_name_count(outputs, model.outputs(), "output", "rows of C");
+  check_name_count(states, model.states(), "state", "rows of A");
+  model.input_names = inputs.first;
+  model.output_names = outputs.first;
+  model.state_names = states.first;
+  fill_default_names(model);
+
+  std::string digest_input;
+  std::vector<std::string> formats;
+  for (const auto& f : sources.files) {
+    digest_input += f.path.filename().string() + "\n" + f.bytes;
+    if (std::find(formats.begin(), formats.end(), f.content.format) == formats.end())
+      formats.push_back(f.content.format);
+  }
+  model.provenance = {source_path, fmt::format("{}", fmt::join(formats, "+")),
+                      sha256_hex(digest_input)};
+  if (n > 5000) {
+    warn(diagnostics, {matrix_file},
+         fmt::format("{} states: more than 5000; check the export (flexible bodies with many "
+                     "modes?) — dense analysis will be slow",
+                     n));
+  }
+  warn_large_values(model, matrix_file, diagnostics);
+
+  // Units: the user's options, else the .adm UNITS, else the default.
+  std::optional<AdamsUnits> adm_units;
+  for (const auto& f : sources.files) {
+    if (f.content.units)
+      adm_units = f.content.units;
+  }
+  std::string time = units.time, length = units.length;
+  std::string source;
+  if (!time.empty() || !length.empty() || !units.input_factors.empty() ||
+      !units.output_factors.empty()) {
+    source = "options";
+    if (adm_units) {
+      warn(diagnostics, adm_units->where,
+           fmt::format("the .adm says UNITS LENGTH={} TIME={}; the options given take precedence",
+                       adm_units->length, adm_units->time));
+      if (time.empty())
+        time = adm_units->time;
+      if (length.empty())
+        length = adm_units->length;
+    }
+  } else if (adm_units) {
+    time = adm_units->time;
+    length = adm_units->length;
+    source = fmt::format("adm UNITS (LENGTH={}, TIME={}, FORCE={}, MASS={})", adm_units->length,
+                         adm_units->time, adm_units->force, adm_units->mass);
+  }
+  if (source.empty()) {
+    model.units.source = "default (the export states no units; s and m assumed)";
+    validate(model, source_path);
+    return model;
+  }
+  const std::optional<double> tau = time.empty() ? 1.0 : seconds_per(time);
+  const std::optional<double> meters = length.empty() ? 1.0 : meters_per(length);
+  if (!tau)
+    throw InputError({source_path}, fmt::format("unknown time unit '{}'; expected s, ms, us, "
+                                                "min, h or an Adams name such as MILLISECOND",
+                                                time));
+  if (!meters)
+    throw InputError({source_path}, fmt::format("unknown length unit '{}'; expected m, cm, mm, "
+                                                "km, in, ft or an Adams name such as MILLIMETER",
+                                                length));
+  std::vector<double> output_factors = units.output_factors;
+  if (output_factors.empty() && *meters != 1.0)
+    output_factors.assign(static_cast<std::size_t>(model.outputs()), *meters);
+  rescale_to_si(model, *tau, units.input_factors, output_factors,
+                fmt::format("{}; converted from time {}, length {}", source,
+                            time.empty() ? "s" : time, length.empty() ? "m" : length));
+  validate(model, source_path);
+  return model;
+}
+
+}  // namespace
+
+bool is_adams_model(const fs::path& path, const ReaderOptions& options) {
+  if (is_file(path))
+    return true;
+  std::error_code ec;
+  if (fs::is_directory(path, ec))
+    return false;
+  for (const char* ext : {".mat", ".m", ".adm"}) {
+    if (is_file(fs::path(path.string() + ext)))
+      return true;
+  }
+  for (const auto& pattern : options.table_patterns) {
+    if (find_table(path, pattern, 'a'))
+      return true;
+  }
+  return false;
+}
+
+StateSpace read_adams_model(const fs::path& path, const ReaderOptions& options,
+                            const UnitOptions& units, Diagnostics* diagnostics) {
+  Sources sources;
+  fs::path base = path;
+  std::optional<fs::path> single;
+  if (is_file(path)) {
+    const std::string bytes = read_file_bytes(path);
+    const std::string_view text = prepare_text(bytes, path.string(), nullptr);
+    if (detect_format(text, path.string(), options) == FileFormat::kNumericTable) {
+      const auto table = table_base_of(path, options);
+      if (!table) {
+        throw InputError({path.string()},
+                         fmt::format("a numeric table holds one matrix, and its name does not say "
+                                     "which: name the files by one of the patterns {} (m = a, b, "
+                                     "c, d) and give the base",
+                                     fmt::join(options.table_patterns, ", ")));
+      }
+      base = table->first;
+    } else {
+      single = path;
+      base = path.parent_path() / path.stem();
+    }
+  } else if (!is_adams_model(path, options)) {
+    throw InputError({path.string()},
+                     "no such file, and no bundle {base}.a/.b/.c/.d, "
+                     "{base}.mat, {base}.m or {base}.adm beside it");
+  }
+  // Tables first, then the matrix file, the Controls script and the dataset.
+  if (!single) {
+    for (char letter : {'a', 'b', 'c', 'd'}) {
+      for (const auto& pattern : options.table_patterns) {
+        if (const auto file = find_table(base, pattern, letter)) {
+          const std::string name(1, static_cast<char>(std::toupper(letter)));
+          sources.files.push_back(read_file(*file, options, {}, {}, name, diagnostics));
+          break;
+        }
+      }
+    }
+  }
+  std::vector<fs::path> others;
+  if (single)
+    others.push_back(*single);
+  for (const char* ext : {".mat", ".m", ".adm"}) {
+    const fs::path candidate(base.string() + ext);
+    if (is_file(candidate) && (!single || !fs::equivalent(candidate, *single)))
+      others.push_back(candidate);
+  }
+  // The Controls script names the PINPUT/POUTPUT elements the .adm choice depends on: read the
+  // others in two passes, datasets last.
+  std::vector<std::string> pinputs, poutputs;
+  std::vector<fs::path> datasets;
+  bool single_has_matrices = false;
+  for (const auto& file : others) {
+    {
+      const std::string bytes = read_file_bytes(file);
+      const std::string_view text = prepare_text(bytes, file.string(), nullptr);
+      if (detect_format(text, file.string(), options) == FileFormat::kAdmDataset) {
+        datasets.push_back(file);
+        continue;
+      }
+    }
+    LoadedFile loaded = read_file(file, options, {}, {}, "", diagnostics);
+    if (loaded.format == FileFormat::kControlsScript) {
+      pinputs = loaded.content.pinput_elements;
+      poutputs = loaded.content.poutput_elements;
+    }
+    if (single && file == *single) {
+      single_has_matrices = loaded.content.has_matrices();
+    } else if (single_has_matrices && loaded.content.has_matrices()) {
+      warn(diagnostics, {file.string()},
+           fmt::format("matrices in this sibling ignored; they come from {}", single->string()));
+      loaded.content.matrices = {};
+    }
+    sources.files.push_back(std::move(loaded));
+  }
+  for (const auto& file : datasets)
+    sources.files.push_back(read_file(file, options, pinputs, poutputs, "", diagnostics));
+  return merge(sources, path.string(), options, units, diagnostics);
+}
+
+}  // namespace rtmor

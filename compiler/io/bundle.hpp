@@ -1,0 +1,39 @@
+// Turning one Adams / MotionSolve export — a single file or a bundle of sibling files — into a
+// validated StateSpace (adams-formats.md §9).
+//
+// A path that names a file is read with the reader its content calls for (io/format_detection).
+// A numeric table holds one matrix, so its name must match one of the table patterns
+// (ReaderOptions::table_patterns, `{base}.a` etc.), and the bundle of that base is read. A path
+// that names no file is a bundle base: `{base}.a/.b/.c/.d` (per the patterns), `{base}.mat`,
+// `{base}.m`, `{base}.adm`. Matrices come from one source only (two sources holding matrices is
+// an error naming both); names come, per kind, from the first source that has them: the matrix
+// file itself, then the Controls script (`ADAMS_inputs`/`ADAMS_outputs`), then the .adm
+// (PINPUT/POUTPUT VARIABLE names, PSTATE), then the defaults u1.., y1.., x1... A file given
+// alone also takes names from its siblings `{stem}.m` and `{stem}.adm` when it has none.
+//
+// Matrices the export leaves out (§1: no plant input means no B and D, no plant output no C and
+// D) are reported as absent: an absent B (C) is only accepted when there are no inputs (outputs);
+// an absent D with B and C present is taken as zero with a warning. An empty table takes its
+// other dimension from the rest of the set. Then: names checked against the dimensions, model
+// validation (model/state_space.hpp: shapes, finiteness with the element named), warnings above
+// 5000 states or for |value| > 1e12, and units (model/unit_scaling.hpp): the user's options, else
+// the .adm UNITS statement, else the default (s, m) — the source of the units in force is
+// recorded in model.units.source.
+#pragma once
+
+#include <filesystem>
+
+#include "io/diagnostics.hpp"
+#include "io/reader_options.hpp"
+#include "model/state_space.hpp"
+#include "model/unit_scaling.hpp"
+
+namespace rtmor {
+
+// True when `path` is a file one of the Adams readers takes, or the base of a bundle.
+bool is_adams_model(const std::filesystem::path& path, const ReaderOptions& options);
+
+StateSpace read_adams_model(const std::filesystem::path& path, const ReaderOptions& options,
+                            const UnitOptions& units, Diagnostics* diagnostics);
+
+}  // namespace rtmor

@@ -1,0 +1,87 @@
+#include "io/format_detection.hpp"
+
+#include <algorithm>
+#include <cctype>
+
+#include "io/adm_dataset.hpp"
+#include "io/controls_script.hpp"
+#include "support/errors.hpp"
+
+namespace rtmor {
+namespace {
+
+bool is_identifier_char(char c) {
+  return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
+}
+
+// Rule 4: an identifier, optional blanks, '=', optional blanks, '['.
+bool holds_matrix_assignment(std::string_view text) {
+  std::size_t at = 0;
+  while ((at = text.find('[', at)) != std::string_view::npos) {
+    std::size_t i = at;
+    while (i > 0 && (text[i - 1] == ' ' || text[i - 1] == '\t'))
+      --i;
+    if (i > 0 && text[i - 1] == '=') {
+      --i;
+      while (i > 0 && (text[i - 1] == ' ' || text[i - 1] == '\t'))
+        --i;
+      if (i > 0 && is_identifier_char(text[i - 1]))
+        return true;
+    }
+    ++at;
+  }
+  return false;
+}
+
+}  // namespace
+
+const char* format_name(FileFormat format) {
+  switch (format) {
+    case FileFormat::kMatrixxFsave:
+      return "matrixx-fsave";
+    case FileFormat::kAdamsmat:
+      return "adamsmat";
+    case FileFormat::kControlsScript:
+      return "controls-script";
+    case FileFormat::kMatlabScript:
+      return "matlab-script";
+    case FileFormat::kAdmDataset:
+      return "adm-dataset";
+    case FileFormat::kNumericTable:
+      return "numeric-table";
+    case FileFormat::kMatrixMarket:
+      return "matrix-market";
+  }
+  return "unknown";
+}
+
+FileFormat detect_format(std::string_view text, const std::string& file,
+                         const ReaderOptions& options) {
+  if (text.substr(0, 7) == "MATRIXx")
+    return FileFormat::kMatrixxFsave;
+  if (text.substr(0, 7) == "MATSAVE") {
+    throw InputError({file, 1, 1},
+                     "this is a MATRIXx MATSAVE file; MATSAVE is not supported "
+                     "(its layout is unknown): save it with FSAVE");
+  }
+  if (text.substr(0, 8) == "ADAMSMAT")
+    return FileFormat::kAdamsmat;
+  if (options.lenient) {
+    std::string head(text.substr(0, 7));
+    std::transform(head.begin(), head.end(), head.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::toupper(c)); });
+    if (head == "MATRIXX")
+      return FileFormat::kMatrixxFsave;
+  }
+  if (text.substr(0, 14) == "%%MatrixMarket")
+    return FileFormat::kMatrixMarket;
+  if (is_controls_script(text))
+    return FileFormat::kControlsScript;
+  if (holds_matrix_assignment(text))
+    return FileFormat::kMatlabScript;
+  if (is_adm_dataset(text))
+    return FileFormat::kAdmDataset;
+  return FileFormat::kNumericTable;
+}
+
+}  // namespace rtmor

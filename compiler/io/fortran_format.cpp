@@ -1,0 +1,245 @@
+#include "io/fortran_format.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include "io/number_token.hpp"
+
+namespace rtmor {
+namespace {
+
+bool is_digit(char c) {
+  return c >= '0' && c <= '9';
+}
+
+char upper_ascii(char c) {
+  return (c >= 'a' && c <= 'z') ? static_cast<char>(c - 'a' + 'A') : c;
+}
+
+// Reads an unsigned decimal integer at text[i...], advancing i; -1 when there is none.
+long read_count(std::string_view text, std::size_t& i) {
+  if (i >= text.size() || !is_digit(text[i]))
+    return -1;
+  long value = 0;
+  while (i < text.size() && is_digit(text[i])) {
+    value = value * 10 + (text[i] - '0');
+    if (value > 100000)
+      return -1;
+    ++i;
+  }
+  return value;
+}
+
+}  // namespace
+
+FortranFormat parse_fortran_format(std::string_view text, const SourceLocation& where) {
+  std::string compact;  // blanks are not significant inside a format
+  for (char c : text) {
+    if (c != ' ' && c != '\t')
+      compact.push_back(upper_ascii(c));
+  }
+  const auto unsupported = [&](const std::string& why) -> FortranFormat {
+    throw InputError(where, fmt::format("unsupported format '{}': {}; expected one repeated "
+                                        "descriptor such as (1P3E25.17), (8F8.5) or (6I10)",
+                                        text, why));
+  };
+  if (compact.size() < 3 || compact.front() != '(' || compact.back() != ')')
+    return unsupported("a format is enclosed in parentheses");
+  const std::string_view body = std::string_view(compact).substr(1, compact.size() - 2);
+  FortranFormat format;
+  format.text = std::string(text);
+  std::size_t i = 0;
+  long first = read_count(body, i);
+  if (i < body.size() && body[i] == 'P') {  // scale factor kP (k may be signed in Fortran)
+    format.scale = static_cast<int>(first < 0 ? 0 : first);
+    if (first < 0)
+      return unsupported("a scale factor needs its count, as in 1P");
+    ++i;
+    if (i < body.size() && body[i] == ',')
+      ++i;
+    first = read_count(body, i);
+  }
+  format.repeat = first < 0 ? 1 : static_cast<int>(first);
+  if (format.repeat < 1)
+    return unsupported("the repeat count must be at least 1");
+  if (i >= body.size())
+    return unsupported("no edit descriptor");
+  format.kind = body[i];
+  if (format.kind != 'E' && format.kind != 'D' && format.kind != 'F' && format.kind != 'G' &&
+      format.kind != 'I') {
+    return unsupported(fmt::format("descriptor '{}' is not one of E, D, F, G, I", body[i]));
+  }
+  ++i;
+  const long width = read_count(body, i);
+  if (width < 1)
+    return unsupported("the field width is missing");
+  format.width = static_cast<int>(width);
+  if (format.kind != 'I') {
+    if (i >= body.size() || body[i] != '.')
+      return unsupported("a real descriptor needs its decimals, as in E25.17");
+    ++i;
+    const long decimals = read_count(body, i);
+    if (decimals < 0)
+      return unsupported("the number of decimals is missing");
+    format.decimals = static_cast<int>(decimals);
+    if (i < body.size() && body[i] == 'E') {  // Ew.dEe: exponent width, irrelevant on input
+      ++i;
+      if (read_count(body, i) < 0)
+        return unsupported("the exponent width after 'E' is missing");
+    }
+  }
+  if (i != body.size())
+    return unsupported("more than one descriptor, or text after it");
+  return format;
+}
+
+FieldValue read_fortran_field(std::string_view field, const FortranFormat& format) {
+  std::string text;  // Fortran's blank rule BN: blanks inside the field do not count
+  for (char c : field) {
+    if (c != ' ' && c != '\t')
+      text.push_back(c);
+  }
+  if (text.empty())
+    return {FieldStatus::kBlank, 0.0, false};
+  if (text.find_first_not_of('*') == std::string::npos)
+    return {FieldStatus::kOverflow, 0.0, false};
+  if (format.kind == 'I') {
+    const auto value = parse_integer_token(text);
+    if (!value)
+      return {};
+    return {FieldStatus::kValue, static_cast<double>(*value), false};
+  }
+  if (is_non_finite_spelling(text))
+    return {FieldStatus::kNonFinite, parse_free_number(text).value, false};
+
+  // [+-] digits [. digits] | [+-] . digits, then [E|D|Q]? [+-]? digits
+  std::size_t i = 0;
+  std::string mantissa;
+  if (text[i] == '+' || text[i] == '-')
+    mantissa.push_back(text[i++]);
+  std::size_t digits = 0;
+  bool point = false;
+  long fraction_digits = 0;
+  while (i < text.size() && (is_digit(text[i]) || (text[i] == '.' && !point))) {
+    if (text[i] == '.') {
+      point = true;
+    } else {
+      ++digits;
+      if (point)
+        ++fraction_digits;
+    }
+    mantissa.push_back(text[i++]);
+  }
+  if (digits == 0)
+    return {};
+  bool has_exponent = false;
+  long exponent = 0;
+  if (i < text.size()) {
+    const char letter = upper_ascii(text[i]);
+    if (letter == 'E' || letter == 'D' || letter == 'Q') {
+      ++i;
+    } else if (text[i] != '+' && text[i] != '-') {
+      return {};
+    }
+    bool negative = false;
+    if (i < text.size() && (text[i] == '+' || text[i] == '-'))
+      negative = text[i++] == '-';
+    std::size_t exponent_digits = 0;
+    while (i < text.size() && is_digit(text[i])) {
+      if (exponent < 100000)
+        exponent = exponent * 10 + (text[i] - '0');
+      ++i;
+      ++exponent_digits;
+    }
+    if (exponent_digits == 0 || i != text.size())
+      return {};
+    has_exponent = true;
+    if (negative)
+      exponent = -exponent;
+  }
+  // Without a point the last d digits are the fraction (Fortran 13.7.2.3.2).
+  long decimal_shift = 0;
+  if (!point)
+    decimal_shift -= format.decimals;
+  const bool scaled = !has_exponent && format.scale != 0;
+  if (scaled)
+    decimal_shift -= format.scale;
+  const long total_exponent = exponent + decimal_shift;
+  const std::string number = mantissa + "e" + std::to_string(total_exponent);
+  const auto value = convert_decimal(number);
+  if (!value)
+    return {FieldStatus::kOverflow, 0.0, false};
+  (void)fraction_digits;
+  return {FieldStatus::kValue, *value, scaled};
+}
+
+void read_formatted_values(LineReader& reader, const FortranFormat& format, Index count,
+                           const std::function<std::string(Index)>& element,
+                           const std::function<void(Index, double)>& store,
+                           Diagnostics* diagnostics) {
+  const auto width = static_cast<std::size_t>(format.width);
+  const auto per_record = static_cast<std::size_t>(format.repeat);
+  Index k = 0;
+  std::string padded;
+  std::vector<Token> tokens;
+  while (k < count) {
+    if (!reader.next_line()) {
+      reader.fail(0, fmt::format("the file ends before {} is read ({} of {} values)", element(k), k,
+                                 count));
+    }
+    const std::string_view record = reader.line();
+    const std::size_t used = width * per_record;
+    if (record.size() > used && record.substr(used).find_first_not_of(" \t") != std::string::npos) {
+      reader.fail(static_cast<long>(used + 1),
+                  fmt::format("text beyond the {} fields of {} characters the format {} declares",
+                              per_record, width, format.text));
+    }
+    padded.assign(record.substr(0, std::min(record.size(), used)));
+    padded.resize(used, ' ');
+    for (std::size_t f = 0; f < per_record && k < count; ++f, ++k) {
+      const std::string_view field = std::string_view(padded).substr(f * width, width);
+      const long column = static_cast<long>(f * width + 1);
+      const FieldValue value = read_fortran_field(field, format);
+      switch (value.status) {
+        case FieldStatus::kValue:
+        case FieldStatus::kNonFinite:
+          if (value.scaled) {
+            warn(diagnostics, reader.at(column),
+                 fmt::format("{}: field '{}' has no exponent, so the scale factor {}P divides it "
+                             "by 10^{}",
+                             element(k), field, format.scale, format.scale));
+          }
+          store(k, value.value);
+          break;
+        case FieldStatus::kBlank:
+          warn(diagnostics, reader.at(column),
+               fmt::format("{}: blank field (columns {}-{}) read as 0", element(k), column,
+                           column + format.width - 1));
+          store(k, 0.0);
+          break;
+        case FieldStatus::kOverflow:
+          reader.fail(column, fmt::format("{}: field '{}' (columns {}-{}) is a Fortran overflow "
+                                          "marker or out of range; the value did not fit its "
+                                          "field when it was written",
+                                          element(k), field, column, column + format.width - 1));
+        case FieldStatus::kInvalid: {
+          reader.split(tokens);
+          const std::string hint =
+              tokens.size() == per_record
+                  ? fmt::format(
+                        "; the record holds {} blank-separated numbers, so the declared "
+                        "format {} probably does not match the layout",
+                        tokens.size(), format.text)
+                  : std::string();
+          reader.fail(column,
+                      fmt::format("{}: field '{}' (columns {}-{}) is not a number for {}{}{}",
+                                  element(k), field, column, column + format.width - 1, format.kind,
+                                  format.width, hint));
+        }
+      }
+    }
+  }
+}
+
+}  // namespace rtmor

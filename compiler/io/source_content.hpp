@@ -1,0 +1,47 @@
+// What one Adams or MotionSolve file contributes to a model: some of the matrices A, B, C, D,
+// some signal names, maybe units. A bundle (io/bundle.hpp) merges several of these.
+#pragma once
+
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "io/diagnostics.hpp"
+#include "model/state_space.hpp"
+
+namespace rtmor {
+
+// Units as an Adams `UNITS/` statement writes them (FORCE=NEWTON, LENGTH=MILLIMETER, ...).
+struct AdamsUnits {
+  std::string force, mass, length, time;
+  SourceLocation where;
+};
+
+struct SourceContent {
+  std::string format;  // reader name: "controls-script", "matrixx-fsave", ...
+  std::string file;
+  // A, B, C, D in that order; an absent matrix stays nullopt (Adams omits B and D without plant
+  // inputs, C and D without plant outputs: §1).
+  std::array<std::optional<Matrix>, 4> matrices;
+  std::array<SourceLocation, 4> matrix_locations;
+  // Names as the source writes them; empty when the source has none.
+  std::vector<std::string> input_names, output_names, state_names;
+  std::optional<AdamsUnits> units;
+  std::optional<double> sample_time;
+  // Controls script: the PINPUT / POUTPUT element names it was exported with.
+  std::vector<std::string> pinput_elements, poutput_elements;
+
+  bool has_matrices() const {
+    for (const auto& m : matrices) {
+      if (m)
+        return true;
+    }
+    return false;
+  }
+};
+
+// "A", "B", "C", "D" for 0..3.
+const char* model_matrix_name(int index);
+
+}  // namespace rtmor
