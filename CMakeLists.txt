@@ -33,6 +33,13 @@ if(RTMOR_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+option(RTMOR_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only; see tests/fuzz/run.sh)" OFF)
+if(RTMOR_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(fmt REQUIRED)
 find_package(yaml-cpp REQUIRED)
@@ -68,3 +75,6 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/rtmorConfigVersion.
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/rtmorConfig.cmake
   ${CMAKE_CURRENT_BINARY_DIR}/rtmorConfigVersion.cmake cmake/rtmorAddModel.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/rtmor)
+if(RTMOR_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
