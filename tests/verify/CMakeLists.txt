@@ -1,0 +1,4 @@
+target_sources(rtmor_tests PRIVATE
+  test_signals_and_csv.cpp
+  test_time_response.cpp
+)
