@@ -2,4 +2,5 @@ target_sources(rtmor_tests PRIVATE
   test_signals_and_csv.cpp
   test_time_response.cpp
   test_metrics.cpp
+  test_html_report.cpp
 )

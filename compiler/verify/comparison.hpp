@@ -1,0 +1,90 @@
+// The regression of `rtmor compare`: responses of the full, reduced and discretized models to
+// the same inputs, the metrics that compare them, and the verdict of the tolerances.
+//
+// Models compared (design.md, "verify"):
+//   full      G   the continuous model as read (after selecting inputs and outputs)
+//   reduced   Gr  the continuous reduced model
+//   discrete  Gd  the discretized reduced model at the rig period T (optional)
+// Time responses of G and Gr are exact for the held inputs (verify/time_response.hpp); Gd is
+// run as its recursion. All three see the same samples at the step T (or, without Gd, at
+// 1/(20·f_max) so that the chirp's highest frequency has 20 samples per period).
+//
+// Signals: step, impulse, chirp (f_min..f_max, the band) and noise (band-limited to f_max,
+// seed `noise_seed + j` for input j) each drive one input j at a time (run "step(force)"), so
+// every input-output path is checked on its own; a recorded CSV drives all inputs together
+// and must be sampled at T.
+//
+// Metrics (verify/metric.hpp names), per output channel and run, for `reduced` and `discrete`:
+//   time_max_abs, time_rms, time_peak_relative, time_rms_relative (verify/error_measures.hpp;
+//   the peak floor is 1e-6 of the largest channel peak of the run);
+// per input-output pair over `frequency_points` log-spaced frequencies of the band (discrete:
+// only those below the Nyquist frequency 1/(2T), which is marked in the result):
+//   magnitude_relative, phase_deg;
+// for the whole model:
+//   hinf_relative = ‖G − Gr‖∞ / ‖G‖∞ (analysis/hinf_norm.hpp on the difference system
+//   [A 0; 0 Ar], [B; Br], [C  −Cr], D − Dr) when G is stable; when G has marginal or unstable
+//   poles ‖G‖∞ is infinite and the ratio is taken over the band instead: max_ω σ(G−Gr) /
+//   max_ω σ(G) on the grid (signal `band` instead of `all`);
+//   dc_gain_relative per pair = |Gr(0) − G(0)| / max(|G(0)|, 1e-3·max|G(0)|), when G has a DC
+//   gain (analysis/dc_gain.hpp; a rigid-body mode has none), for the reduced and discrete model.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "model/state_space.hpp"
+#include "verify/metric.hpp"
+#include "verify/test_signals.hpp"
+
+namespace rtmor {
+
+enum class SignalKind { kStep, kImpulse, kChirp, kNoise, kRecorded };
+
+struct SignalRequest {
+  SignalKind kind = SignalKind::kStep;
+  SampledSignal recorded;  // kRecorded only: read by verify/csv_signal.hpp
+};
+
+struct VerifyOptions {
+  std::vector<SignalRequest> signals;  // default (empty): step, chirp, noise
+  double duration = 2.0;               // seconds of simulated time
+  double band_min_hz = 0.01, band_max_hz = 100.0;
+  Tolerances tolerances;
+  Index frequency_points = 400;
+  std::uint64_t noise_seed = 1;
+};
+
+// What the reduction reported, for the report's Hankel singular value plot.
+struct ReductionSummary {
+  Vector hsv;                // stable part, descending
+  Index stable_order = 0;    // σ's kept
+  Index kept_unstable = 0;   // marginal and unstable states kept exactly
+  double error_bound = 0.0;  // 2·Σ discarded σ
+};
+
+struct TimeRun {
+  SampledSignal input;
+  Matrix full, reduced, discrete;  // N x p each; `discrete` empty without Gd
+};
+
+struct ComparisonResult {
+  std::vector<std::string> input_names, output_names;
+  Vector frequency_hz;
+  double nyquist_hz = 0.0;  // 0 without Gd
+  // Per frequency, p x m; `discrete` holds entries only below the Nyquist frequency.
+  std::vector<Eigen::MatrixXcd> full_response, reduced_response, discrete_response;
+  std::vector<TimeRun> runs;
+  ReductionSummary reduction;
+  Index full_order = 0, reduced_order = 0;
+  std::vector<Metric> metrics;
+  bool pass = true;
+};
+
+ComparisonResult compare_models(const StateSpace& full, const StateSpace& reduced,
+                                const std::optional<StateSpace>& discrete,
+                                const ReductionSummary& reduction, const VerifyOptions& options);
+
+}  // namespace rtmor

@@ -1,0 +1,25 @@
+// The report engineers look at: one standalone HTML page of a comparison run.
+//
+// Contents: the verdict and the metric table (failing rows first and highlighted; every row in
+// a collapsible full table), Bode magnitude and phase of full vs reduced vs discrete for a
+// chosen input-output pair with the Nyquist frequency marked, the Hankel singular values with
+// the kept/discarded cut and the a-priori bound 2·Σ(discarded σ), and for a chosen run and
+// output the time responses and their errors against the full model. Plots zoom (drag; double
+// click resets) and show values on hover.
+//
+// The page needs no network: the plotting library (verify/plot_library.hpp) and the data (as
+// JSON) are inlined. Time series longer than 4000 samples are plotted at every k-th sample
+// (stated under the plot); the metrics are always computed from every sample. The page sets
+// `data-plots` on <body> to the number of plots it drew and `data-errors` to the text of any
+// script error, so a headless browser can check that it rendered.
+#pragma once
+
+#include <string>
+
+#include "verify/comparison.hpp"
+
+namespace rtmor {
+
+std::string html_report(const ComparisonResult& result, const std::string& title);
+
+}  // namespace rtmor
