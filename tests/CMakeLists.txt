@@ -15,5 +15,6 @@ add_subdirectory(unit)
 add_subdirectory(cli)
 add_subdirectory(models)
 add_subdirectory(runtime)
+add_subdirectory(verify)
 
 doctest_discover_tests(rtmor_tests WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
