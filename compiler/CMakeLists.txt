@@ -7,7 +7,7 @@ target_link_libraries(rtmor_compiler
 target_compile_definitions(rtmor_compiler PUBLIC RTMOR_VERSION="${PROJECT_VERSION}")
 
 # Each stage lists its own sources.
-foreach(stage support io model analysis reduce discretize realize emit verify)
+foreach(stage support io model analysis reduce discretize realize emit verify pipeline)
   add_subdirectory(${stage})
 endforeach()
 

@@ -13,5 +13,7 @@ struct Command {
 };
 
 Command add_info_command(CLI::App& parent);
+Command add_discretize_command(CLI::App& parent);
+Command add_compile_command(CLI::App& parent);
 
 }  // namespace rtmor::cli

@@ -1,1 +1,3 @@
-# Sources of this stage are listed here as they are written (see docs/architecture.md).
+#Sources of this stage are listed here as they are written(see docs / architecture.md).
+target_sources(
+    rtmor_compiler PRIVATE matrix_exponential.cpp discretize.cpp zoh.cpp foh.cpp tustin.cpp)

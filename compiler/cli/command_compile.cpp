@@ -1,0 +1,97 @@
+// `rtmor compile SPEC.yaml [--check] [--strict] [-o DIR]`: the whole pipeline from one spec
+// (docs/spec.md) to the generated header.
+//
+// Without --check the files are written atomically into the spec's emit.dir (or DIR). With
+// --check nothing is written: the files are generated in memory and compared with those on
+// disk; exit 0 when identical, 1 with a summary of what differs. When the precision analysis
+// finds the chosen scalar unsafe, compile warns on stderr; with --strict it writes nothing and
+// exits 3 (numerical failure).
+#include <fmt/core.h>
+
+#include <filesystem>
+#include <memory>
+
+#include "cli/command.hpp"
+#include "pipeline/compile.hpp"
+#include "support/file_io.hpp"
+
+namespace rtmor::cli {
+namespace {
+
+struct CompileOptions {
+  std::string spec, out;
+  bool check = false, strict = false;
+};
+
+// 1-based number of the first line where a and b differ.
+std::size_t first_different_line(const std::string& a, const std::string& b) {
+  std::size_t line = 1;
+  for (std::size_t i = 0; i < a.size() && i < b.size() && a[i] == b[i]; ++i)
+    line += a[i] == '\n';
+  return line;
+}
+
+int check_files(const std::filesystem::path& dir, const CompileOutput& output) {
+  int differences = 0;
+  for (const auto& [name, bytes] : output.files) {
+    const auto path = dir / name;
+    if (!std::filesystem::exists(path)) {
+      fmt::print("missing  {}\n", path.string());
+      ++differences;
+      continue;
+    }
+    const std::string on_disk = read_file_bytes(path);
+    if (on_disk != bytes) {
+      fmt::print("differs  {} (from line {})\n", path.string(),
+                 first_different_line(on_disk, bytes));
+      ++differences;
+    }
+  }
+  if (differences == 0) {
+    fmt::print("up to date: {} file(s) in {}\n", output.files.size(), dir.string());
+    return 0;
+  }
+  fmt::print("{} of {} file(s) differ from what the spec generates\n", differences,
+             output.files.size());
+  return static_cast<int>(ExitCode::kCheckFailed);
+}
+
+}  // namespace
+
+Command add_compile_command(CLI::App& parent) {
+  auto options = std::make_shared<CompileOptions>();
+  CLI::App* app = parent.add_subcommand(
+      "compile", "Compile a model to a fixed-size C++ header from a YAML spec (docs/spec.md)");
+  app->add_option("spec", options->spec, "The compile spec (YAML)")->required();
+  app->add_flag("--check", options->check,
+                "Compare the generated files with those on disk instead of writing");
+  app->add_flag("--strict", options->strict,
+                "Fail (exit 3) when the precision analysis finds the scalar type unsafe");
+  app->add_option("-o,--output", options->out, "Output folder (overrides emit.dir)");
+  return {app, [options] {
+            const CompileSpec spec = load_compile_spec(options->spec);
+            const CompileOutput output = compile_model(spec);
+            const std::filesystem::path dir =
+                options->out.empty() ? spec.dir : std::filesystem::path(options->out);
+            if (!options->check)
+              fmt::print("{}", output.summary);
+            if (!output.precision.safe) {
+              fmt::print(stderr,
+                         "rtmor: warning: scalar {} is unsafe for this model (see the precision "
+                         "analysis); use scalar: double or realization: modal\n",
+                         to_string(output.precision.scalar));
+              if (options->strict)
+                return static_cast<int>(ExitCode::kNumerical);
+            }
+            if (options->check)
+              return check_files(dir, output);
+            for (const auto& [name, bytes] : output.files) {
+              std::filesystem::create_directories(dir);
+              write_file_atomically(dir / name, bytes);
+              fmt::print("wrote        {}\n", (dir / name).string());
+            }
+            return 0;
+          }};
+}
+
+}  // namespace rtmor::cli

@@ -1,0 +1,111 @@
+#include "pipeline/compile.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+
+#include "emit/cpp_header.hpp"
+#include "io/load_model.hpp"
+
+namespace rtmor {
+namespace {
+
+std::vector<Index> indices_of(const std::vector<std::string>& wanted,
+                              const std::vector<std::string>& available, const std::string& what,
+                              const SourceLocation& where) {
+  std::vector<Index> out;
+  for (const auto& name : wanted) {
+    const auto it = std::find(available.begin(), available.end(), name);
+    if (it == available.end()) {
+      std::string list;
+      for (const auto& a : available)
+        list += (list.empty() ? "" : ", ") + a;
+      throw InputError(where, fmt::format("the model has no {} named '{}'; its {}s are: {}", what,
+                                          name, what, list));
+    }
+    out.push_back(static_cast<Index>(it - available.begin()));
+  }
+  return out;
+}
+
+}  // namespace
+
+StateSpace select_signals(const StateSpace& model,
+                          const std::optional<std::vector<std::string>>& inputs,
+                          const SourceLocation& inputs_at,
+                          const std::optional<std::vector<std::string>>& outputs,
+                          const SourceLocation& outputs_at) {
+  StateSpace out = model;
+  if (inputs) {
+    const auto columns = indices_of(*inputs, model.input_names, "input", inputs_at);
+    out.B = model.B(Eigen::all, columns);
+    out.D = model.D(Eigen::all, columns);
+    out.input_names = *inputs;
+  }
+  if (outputs) {
+    const auto rows = indices_of(*outputs, model.output_names, "output", outputs_at);
+    out.C = model.C(rows, Eigen::all);
+    out.D = Matrix(out.D(rows, Eigen::all));
+    out.output_names = *outputs;
+  }
+  return out;
+}
+
+CompileOutput compile_model(const CompileSpec& spec) {
+  StateSpace model = load_model(spec.model);
+  fill_default_names(model);
+  CompileOutput result;
+  result.summary += fmt::format("model        {} ({} states, {} inputs, {} outputs)\n",
+                                spec.model_name, model.states(), model.inputs(), model.outputs());
+  model = select_signals(model, spec.inputs, spec.inputs_at, spec.outputs, spec.outputs_at);
+
+  HeaderProvenance provenance;
+  provenance.source_name = spec.model_name;
+  provenance.source_sha256 = model.provenance.sha256;
+  provenance.options = spec.options;
+
+  if (spec.reduce) {
+    throw InputError(spec.reduce_at,
+                     "reduce: balanced truncation is not part of this build of rtmor yet; remove "
+                     "the reduce section to compile the full model");
+  }
+
+  if (spec.discretize) {
+    if (model.is_discrete())
+      throw InputError(spec.discretize_at,
+                       fmt::format("the model is already discrete (sample time {} s); remove the "
+                                   "discretize section",
+                                   model.sample_time));
+    model = discretize(model, *spec.discretize, to_string(spec.discretize_at));
+  } else if (!model.is_discrete()) {
+    throw InputError({spec.file.string()},
+                     "the model is continuous: the spec needs a discretize section "
+                     "(sample_time, method)");
+  }
+
+  result.realization = realize(model, spec.realization, spec.max_condition);
+  PrecisionOptions precision_options;
+  precision_options.tolerance = spec.precision_tolerance;
+  result.precision = analyze_precision(result.realization.model, spec.scalar, precision_options);
+  provenance.precision_report = result.precision.text("");
+
+  EmitOptions emit_options;
+  emit_options.name = spec.name;
+  emit_options.name_space = spec.name_space;
+  emit_options.scalar = spec.scalar;
+  result.files[spec.name + ".hpp"] = emit_cpp_header(result.realization, emit_options, provenance);
+
+  result.summary +=
+      fmt::format("selected     {} inputs, {} outputs\n", model.inputs(), model.outputs());
+  result.summary +=
+      fmt::format("discrete     {} states, period {} s\n", model.states(), model.sample_time);
+  result.summary +=
+      fmt::format("realization  {} (basis condition {:.3e})\n", to_string(result.realization.form),
+                  result.realization.basis_condition);
+  if (!result.realization.notes.empty())
+    result.summary += "             " + result.realization.notes + "\n";
+  result.summary += result.precision.text("");
+  return result;
+}
+
+}  // namespace rtmor

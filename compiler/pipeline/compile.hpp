@@ -1,0 +1,34 @@
+// The whole `rtmor compile` pipeline as one function from a spec to the bytes of the files it
+// generates: read → select inputs and outputs → reduce → discretize → realize → analyze
+// precision → emit. Nothing is written here; the caller writes the files (atomically) or, for
+// `--check`, compares them with what is on disk.
+#pragma once
+
+#include <filesystem>
+#include <map>
+#include <string>
+
+#include "pipeline/spec.hpp"
+#include "realize/precision.hpp"
+#include "realize/realization.hpp"
+
+namespace rtmor {
+
+struct CompileOutput {
+  std::map<std::string, std::string> files;  // file name (in spec.dir) -> bytes
+  Realization realization;
+  PrecisionReport precision;
+  std::string summary;  // human-readable lines: sizes, reduction, realization, precision
+};
+
+CompileOutput compile_model(const CompileSpec& spec);
+
+// The model restricted to the named inputs and outputs, in the given order (InputError at
+// `where` naming the first unknown name and the available ones).
+StateSpace select_signals(const StateSpace& model,
+                          const std::optional<std::vector<std::string>>& inputs,
+                          const SourceLocation& inputs_at,
+                          const std::optional<std::vector<std::string>>& outputs,
+                          const SourceLocation& outputs_at);
+
+}  // namespace rtmor

@@ -1,0 +1,309 @@
+#include "pipeline/spec.hpp"
+
+#include <fmt/format.h>
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+
+#include "io/number_token.hpp"
+#include "model/identifiers.hpp"
+#include "support/file_io.hpp"
+
+namespace rtmor {
+namespace {
+
+class SpecReader {
+ public:
+  explicit SpecReader(std::string file) : file_(std::move(file)) {}
+
+  SourceLocation at(const YAML::Node& node) const {
+    const YAML::Mark mark = node.Mark();
+    if (mark.is_null())
+      return {file_};
+    return {file_, mark.line + 1, mark.column + 1};
+  }
+  [[noreturn]] void fail(const YAML::Node& node, const std::string& message) const {
+    throw InputError(at(node), message);
+  }
+
+  // One key of a mapping: its name and what to do with its value.
+  struct Key {
+    std::string name;
+    std::function<void(const YAML::Node&)> read;
+  };
+
+  // Reads every entry of `node` (a mapping called `what`) with the matching key's reader;
+  // unknown and repeated keys are errors.
+  void mapping(const YAML::Node& node, const std::string& what, const std::vector<Key>& keys) {
+    std::string allowed;
+    for (const auto& key : keys)
+      allowed += (allowed.empty() ? "" : ", ") + key.name;
+    if (!node.IsMap())
+      fail(node, fmt::format("{} must be a mapping with the keys {}", what, allowed));
+    std::vector<std::string> seen;
+    for (const auto& entry : node) {
+      const std::string name = entry.first.Scalar();
+      const auto key =
+          std::find_if(keys.begin(), keys.end(), [&](const Key& k) { return k.name == name; });
+      if (key == keys.end())
+        fail(entry.first,
+             fmt::format("unknown key '{}' in {}; expected one of: {}", name, what, allowed));
+      if (std::find(seen.begin(), seen.end(), name) != seen.end())
+        fail(entry.first, fmt::format("key '{}' appears twice in {}", name, what));
+      seen.push_back(name);
+      key->read(entry.second);
+    }
+  }
+
+  std::string text(const YAML::Node& node, const std::string& key) const {
+    if (!node.IsScalar() || node.Scalar().empty())
+      fail(node, fmt::format("'{}' must be a non-empty text", key));
+    return node.Scalar();
+  }
+  double number(const YAML::Node& node, const std::string& key) const {
+    const auto value = node.IsScalar() ? parse_real_token(node.Scalar()) : std::nullopt;
+    if (!value || !std::isfinite(*value))
+      fail(node, fmt::format("'{}' must be a finite number", key));
+    return *value;
+  }
+  double positive(const YAML::Node& node, const std::string& key) const {
+    const double value = number(node, key);
+    if (!(value > 0.0))
+      fail(node, fmt::format("'{}' must be > 0, got {}", key, value));
+    return value;
+  }
+  Index count(const YAML::Node& node, const std::string& key) const {
+    const auto value = node.IsScalar() ? parse_integer_token(node.Scalar()) : std::nullopt;
+    if (!value || *value < 1)
+      fail(node, fmt::format("'{}' must be a whole number >= 1", key));
+    return static_cast<Index>(*value);
+  }
+  std::vector<std::string> names(const YAML::Node& node, const std::string& key) const {
+    if (!node.IsSequence() || node.size() == 0)
+      fail(node, fmt::format("'{}' must be a non-empty list of names, e.g. [a, b]", key));
+    std::vector<std::string> out;
+    for (const auto& item : node) {
+      if (!item.IsScalar())
+        fail(item, fmt::format("each entry of '{}' must be a name", key));
+      if (std::find(out.begin(), out.end(), item.Scalar()) != out.end())
+        fail(item, fmt::format("'{}' lists '{}' twice", key, item.Scalar()));
+      out.push_back(item.Scalar());
+    }
+    return out;
+  }
+  std::string identifier(const YAML::Node& node, const std::string& key) const {
+    const std::string value = text(node, key);
+    if (to_identifier(value) != value)
+      fail(node, fmt::format("'{}' must be a C++ identifier (letters, digits, _; not a keyword), "
+                             "e.g. {}",
+                             key, to_identifier(value)));
+    return value;
+  }
+
+ private:
+  std::string file_;
+};
+
+// The spellings of balanced_truncation.hpp (kept here so that reading a spec does not need the
+// reduction stage linked in).
+constexpr std::pair<const char*, TruncationMethod> kTruncationMethods[] = {
+    {"sr", TruncationMethod::kSquareRoot},
+    {"bfsr", TruncationMethod::kBalancingFree},
+    {"spa", TruncationMethod::kSingularPerturbation},
+};
+
+std::string joined(const std::vector<std::string>& names) {
+  std::string out = "[";
+  for (std::size_t i = 0; i < names.size(); ++i)
+    out += (i ? ", " : "") + names[i];
+  return out + "]";
+}
+
+}  // namespace
+
+CompileSpec load_compile_spec(const std::filesystem::path& file) {
+  const std::string bytes = read_file_bytes(file);
+  const std::string where = file.string();
+  SpecReader in(where);
+  YAML::Node root;
+  try {
+    root = YAML::Load(bytes);
+  } catch (const YAML::Exception& e) {
+    throw InputError({where, e.mark.line + 1, e.mark.column + 1}, "not valid YAML: " + e.msg);
+  }
+  const std::filesystem::path base = file.parent_path();
+  CompileSpec spec;
+  spec.file = file;
+  spec.dir = base.empty() ? "." : base;
+  bool has_model = false, has_emit_name = false;
+
+  const std::vector<SpecReader::Key> reduce_keys = {
+      {"method",
+       [&](const YAML::Node& v) {
+         const std::string name = in.text(v, "reduce.method");
+         bool known = false;
+         for (const auto& [spelling, method] : kTruncationMethods) {
+           if (name == spelling) {
+             spec.reduce->method = method;
+             known = true;
+           }
+         }
+         if (!known)
+           in.fail(v, fmt::format("reduce.method must be sr, bfsr or spa, got '{}'", name));
+       }},
+      {"order", [&](const YAML::Node& v) { spec.reduce->order = in.count(v, "reduce.order"); }},
+      {"error_budget",
+       [&](const YAML::Node& v) {
+         spec.reduce->error_budget = in.positive(v, "reduce.error_budget");
+       }},
+      {"hsv_tol",
+       [&](const YAML::Node& v) { spec.reduce->hsv_tolerance = in.positive(v, "reduce.hsv_tol"); }},
+  };
+  const std::vector<SpecReader::Key> discretize_keys = {
+      {"sample_time",
+       [&](const YAML::Node& v) {
+         spec.discretize->sample_time = in.positive(v, "discretize.sample_time");
+       }},
+      {"method",
+       [&](const YAML::Node& v) {
+         const std::string name = in.text(v, "discretize.method");
+         if (!parse_discretization_method(name, spec.discretize->method))
+           in.fail(v, fmt::format("discretize.method must be zoh, foh, tustin or prewarp, got "
+                                  "'{}'",
+                                  name));
+       }},
+      {"prewarp_hz",
+       [&](const YAML::Node& v) {
+         spec.discretize->prewarp_hz = in.positive(v, "discretize.prewarp_hz");
+       }},
+  };
+  const std::vector<SpecReader::Key> emit_keys = {
+      {"name",
+       [&](const YAML::Node& v) {
+         spec.name = in.identifier(v, "emit.name");
+         has_emit_name = true;
+       }},
+      {"namespace",
+       [&](const YAML::Node& v) {
+         spec.name_space = in.text(v, "emit.namespace");
+         std::string rest = spec.name_space;
+         while (true) {
+           const auto cut = rest.find("::");
+           const std::string part = rest.substr(0, cut);
+           if (part.empty() || to_identifier(part) != part)
+             in.fail(v, fmt::format("emit.namespace must be C++ identifiers joined by ::, e.g. "
+                                    "rig::washer; '{}' is not one",
+                                    part));
+           if (cut == std::string::npos)
+             break;
+           rest = rest.substr(cut + 2);
+         }
+       }},
+      {"scalar",
+       [&](const YAML::Node& v) {
+         if (!parse_scalar_type(in.text(v, "emit.scalar"), spec.scalar))
+           in.fail(v, "emit.scalar must be float or double");
+       }},
+      {"realization",
+       [&](const YAML::Node& v) {
+         if (!parse_realization_form(in.text(v, "emit.realization"), spec.realization))
+           in.fail(v, "emit.realization must be dense, modal or schur");
+       }},
+      {"dir", [&](const YAML::Node& v) { spec.dir = base / in.text(v, "emit.dir"); }},
+      {"max_condition",
+       [&](const YAML::Node& v) { spec.max_condition = in.positive(v, "emit.max_condition"); }},
+      {"precision_tolerance",
+       [&](const YAML::Node& v) {
+         spec.precision_tolerance = in.positive(v, "emit.precision_tolerance");
+       }},
+  };
+  const std::vector<SpecReader::Key> top_keys = {
+      {"model",
+       [&](const YAML::Node& v) {
+         const std::filesystem::path model = in.text(v, "model");
+         spec.model = base / model;
+         // Only the last component goes into the output ("." and "plant/washer/" name folders,
+         // so the name is taken from the absolute path; the path itself never leaves here).
+         std::filesystem::path full = std::filesystem::absolute(spec.model).lexically_normal();
+         if (full.filename().empty())
+           full = full.parent_path();
+         spec.model_name = full.filename().string();
+         has_model = true;
+       }},
+      {"inputs",
+       [&](const YAML::Node& v) {
+         spec.inputs = in.names(v, "inputs");
+         spec.inputs_at = in.at(v);
+       }},
+      {"outputs",
+       [&](const YAML::Node& v) {
+         spec.outputs = in.names(v, "outputs");
+         spec.outputs_at = in.at(v);
+       }},
+      {"reduce",
+       [&](const YAML::Node& v) {
+         spec.reduce.emplace();
+         spec.reduce_at = in.at(v);
+         in.mapping(v, "reduce", reduce_keys);
+         const int given = spec.reduce->order.has_value() + spec.reduce->error_budget.has_value() +
+                           spec.reduce->hsv_tolerance.has_value();
+         if (given != 1)
+           in.fail(v, "reduce needs exactly one of order, error_budget, hsv_tol");
+       }},
+      {"discretize",
+       [&](const YAML::Node& v) {
+         spec.discretize.emplace();
+         spec.discretize_at = in.at(v);
+         in.mapping(v, "discretize", discretize_keys);
+         if (!(spec.discretize->sample_time > 0.0))
+           in.fail(v, "discretize needs sample_time (seconds)");
+         const bool prewarp = spec.discretize->method == DiscretizationMethod::kPrewarp;
+         if (prewarp != (spec.discretize->prewarp_hz > 0.0))
+           in.fail(v, "discretize.prewarp_hz is required with method prewarp, and only there");
+       }},
+      {"emit", [&](const YAML::Node& v) { in.mapping(v, "emit", emit_keys); }},
+  };
+  if (root.IsNull())
+    throw InputError({where}, "the spec is empty; it needs at least 'model' and 'emit'");
+  in.mapping(root, "the spec", top_keys);
+  if (!has_model)
+    throw InputError({where}, "the spec has no 'model' (the path of the model to compile)");
+  if (!has_emit_name)
+    throw InputError({where}, "the spec has no 'emit.name' (the class and file name)");
+
+  auto& o = spec.options;
+  o.emplace_back("model", spec.model_name);
+  if (spec.inputs)
+    o.emplace_back("inputs", joined(*spec.inputs));
+  if (spec.outputs)
+    o.emplace_back("outputs", joined(*spec.outputs));
+  if (spec.reduce) {
+    for (const auto& [spelling, method] : kTruncationMethods) {
+      if (method == spec.reduce->method)
+        o.emplace_back("reduce.method", spelling);
+    }
+    if (spec.reduce->order)
+      o.emplace_back("reduce.order", fmt::format("{}", *spec.reduce->order));
+    if (spec.reduce->error_budget)
+      o.emplace_back("reduce.error_budget", fmt::format("{}", *spec.reduce->error_budget));
+    if (spec.reduce->hsv_tolerance)
+      o.emplace_back("reduce.hsv_tol", fmt::format("{}", *spec.reduce->hsv_tolerance));
+  }
+  if (spec.discretize) {
+    o.emplace_back("discretize.sample_time", fmt::format("{}", spec.discretize->sample_time));
+    o.emplace_back("discretize.method", to_string(spec.discretize->method));
+    if (spec.discretize->method == DiscretizationMethod::kPrewarp)
+      o.emplace_back("discretize.prewarp_hz", fmt::format("{}", spec.discretize->prewarp_hz));
+  }
+  o.emplace_back("emit.name", spec.name);
+  o.emplace_back("emit.namespace", spec.name_space.empty() ? "(global)" : spec.name_space);
+  o.emplace_back("emit.scalar", to_string(spec.scalar));
+  o.emplace_back("emit.realization", to_string(spec.realization));
+  o.emplace_back("emit.max_condition", fmt::format("{}", spec.max_condition));
+  o.emplace_back("emit.precision_tolerance", fmt::format("{}", spec.precision_tolerance));
+  return spec;
+}
+
+}  // namespace rtmor
