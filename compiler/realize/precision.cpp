@@ -27,6 +27,8 @@ std::complex<double> continuous_equivalent(std::complex<double> z, double sample
   return sample_time > 0.0 ? std::log(z) / sample_time : z;
 }
 
+}  // namespace
+
 double relative_deviation(const Matrix& implemented, const Matrix& reference) {
   double worst = 0.0;
   for (Index i = 0; i < reference.rows(); ++i) {
@@ -39,6 +41,8 @@ double relative_deviation(const Matrix& implemented, const Matrix& reference) {
   }
   return worst;
 }
+
+namespace {
 
 Matrix implementation_outputs(const StateSpace& model, const Matrix& inputs, ScalarType scalar) {
   return scalar == ScalarType::kFloat ? simulate<float>(model, inputs)

@@ -58,6 +58,11 @@ struct PrecisionReport {
 PrecisionReport analyze_precision(const StateSpace& realized, ScalarType scalar,
                                   const PrecisionOptions& options = {});
 
+// max over outputs i of (max over k of |implemented(i,k) - reference(i,k)|) / max over k of
+// |reference(i,k)|, skipping outputs whose reference stays 0; infinity when a value is not
+// finite.
+double relative_deviation(const Matrix& implemented, const Matrix& reference);
+
 // The test signals of the analysis, m × steps: all inputs equal to 1, and the chirp above.
 Matrix step_input(Index inputs, Index steps);
 Matrix chirp_input(Index inputs, Index steps, double sample_time, double f0_hz, double f1_hz);

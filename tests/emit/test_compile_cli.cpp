@@ -1,0 +1,136 @@
+// `rtmor compile` end to end: reproducible bytes, --check, --strict, and spec errors.
+#include <doctest/doctest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "emit/number_format.hpp"
+#include "support/run_command.hpp"
+#include "support/temp_dir.hpp"
+
+using rtmor::test::run_command;
+using rtmor::test::run_rtmor;
+using rtmor::test::slurp;
+
+namespace {
+
+const std::string kShippedDir = std::string(RTMOR_SOURCE_DIR) + "/models/two_mass_chain";
+
+// A copy of the shipped model and its spec in `root`/<sub>, so tests can write next to it.
+std::filesystem::path copy_example(const rtmor::test::TempDir& root, const std::string& sub) {
+  const auto dir = root / sub;
+  std::filesystem::create_directories(dir);
+  for (const char* name : {"A.mtx", "B.mtx", "C.mtx", "signals.yaml", "compile.yaml"})
+    std::filesystem::copy_file(std::filesystem::path(kShippedDir) / name, dir / name);
+  return dir;
+}
+
+std::string quoted(const std::filesystem::path& p) {
+  return "'" + p.string() + "'";
+}
+
+}  // namespace
+
+TEST_CASE("compile gives byte-identical files from different working directories") {
+  rtmor::test::TempDir root;
+  const auto a = copy_example(root, "one/chain");
+  const auto b = copy_example(root, "two/deeper/chain");
+  // Relative spec path from inside the folder, and an absolute one from elsewhere.
+  const auto first =
+      run_command("cd " + quoted(a) + " && '" + RTMOR_EXE + "' compile compile.yaml");
+  REQUIRE_MESSAGE(first.exit_code == 0, first.err);
+  const auto second = run_command("cd " + quoted(root.path()) + " && '" + RTMOR_EXE + "' compile " +
+                                  quoted(b / "compile.yaml"));
+  REQUIRE_MESSAGE(second.exit_code == 0, second.err);
+  const std::string one = slurp(a / "generated" / "TwoMassChain.hpp");
+  const std::string two = slurp(b / "generated" / "TwoMassChain.hpp");
+  CHECK(!one.empty());
+  CHECK(one == two);
+  CHECK(one.find(root.path().string()) == std::string::npos);
+}
+
+TEST_CASE("compile --check exits 0 when up to date and 1 naming what differs") {
+  rtmor::test::TempDir root;
+  const auto dir = copy_example(root, "m");
+  const auto spec = quoted(dir / "compile.yaml");
+  const auto missing = run_rtmor("compile --check " + spec);
+  CHECK(missing.exit_code == 1);
+  CHECK(missing.out.find("missing") != std::string::npos);
+  REQUIRE(run_rtmor("compile " + spec).exit_code == 0);
+  const auto clean = run_rtmor("compile --check " + spec);
+  CHECK(clean.exit_code == 0);
+  CHECK(clean.out.find("up to date") != std::string::npos);
+  const auto header = dir / "generated" / "TwoMassChain.hpp";
+  std::string text = slurp(header);
+  text.insert(text.find("#pragma once"), "// edited\n");
+  std::ofstream(header, std::ios::binary) << text;
+  const auto changed = run_rtmor("compile --check " + spec);
+  CHECK(changed.exit_code == 1);
+  CHECK(changed.out.find("differs") != std::string::npos);
+  CHECK(changed.out.find("TwoMassChain.hpp") != std::string::npos);
+  CHECK(slurp(header) == text);  // --check writes nothing
+}
+
+TEST_CASE("compile -o overrides emit.dir and --strict fails without writing when float is unsafe") {
+  rtmor::test::TempDir root;
+  const auto dir = copy_example(root, "m");
+  // A tolerance below float round-off makes float unsafe for any model.
+  std::ofstream(dir / "strict.yaml")
+      << "model: .\ndiscretize: {sample_time: 1.0e-4, method: zoh}\n"
+         "emit: {name: Tight, scalar: float, realization: modal, precision_tolerance: 1.0e-12}\n";
+  const auto warned =
+      run_rtmor("compile " + quoted(dir / "strict.yaml") + " -o " + quoted(root / "out1"));
+  CHECK(warned.exit_code == 0);
+  CHECK(warned.err.find("warning: scalar float is unsafe") != std::string::npos);
+  CHECK(std::filesystem::exists(root / "out1" / "Tight.hpp"));
+  const auto strict =
+      run_rtmor("compile --strict " + quoted(dir / "strict.yaml") + " -o " + quoted(root / "out2"));
+  CHECK(strict.exit_code == 3);
+  CHECK(!std::filesystem::exists(root / "out2"));
+}
+
+TEST_CASE("compile spec errors name the file, line and key and exit 2 without output") {
+  rtmor::test::TempDir root;
+  const auto dir = copy_example(root, "m");
+  const auto run_spec = [&](const std::string& text) {
+    std::ofstream(dir / "bad.yaml") << text;
+    return run_rtmor("compile " + quoted(dir / "bad.yaml") + " -o " + quoted(root / "out"));
+  };
+  const std::string base = "model: .\ndiscretize: {sample_time: 1.0e-4, method: zoh}\n";
+  const auto unknown = run_spec(base + "emit: {name: M}\nverfy: {}\n");
+  CHECK(unknown.exit_code == 2);
+  CHECK(unknown.err.find("bad.yaml:4:1") != std::string::npos);
+  CHECK(unknown.err.find("unknown key 'verfy'") != std::string::npos);
+  const auto nested = run_spec(base + "emit:\n  name: M\n  scaler: float\n");
+  CHECK(nested.err.find("bad.yaml:5:3") != std::string::npos);
+  CHECK(nested.err.find("'scaler'") != std::string::npos);
+  const auto input = run_spec(base + "inputs: [torque]\nemit: {name: M}\n");
+  CHECK(input.exit_code == 2);
+  CHECK(input.err.find("no input named 'torque'") != std::string::npos);
+  CHECK(input.err.find("force") != std::string::npos);
+  const auto method = run_spec(
+      "model: .\ndiscretize: {sample_time: 1.0e-4, method: euler}\n"
+      "emit: {name: M}\n");
+  CHECK(method.err.find("bad.yaml:2:43") != std::string::npos);
+  const auto name = run_spec(base + "emit: {name: 3way}\n");
+  CHECK(name.err.find("C++ identifier") != std::string::npos);
+  const auto reduce = run_spec(base +
+                               "reduce: {method: bfsr, order: 2, hsv_tol: 1e-3}\n"
+                               "emit: {name: M}\n");
+  CHECK(reduce.exit_code == 2);
+  CHECK(reduce.err.find("exactly one of order, error_budget, hsv_tol") != std::string::npos);
+  const auto model = run_spec(
+      "model: nowhere\ndiscretize: {sample_time: 1.0e-4, method: zoh}\n"
+      "emit: {name: M}\n");
+  CHECK(model.exit_code == 2);
+  CHECK(!std::filesystem::exists(root / "out"));
+}
+
+TEST_CASE("coefficient literals round-trip and read the same everywhere") {
+  CHECK(rtmor::double_literal(1.0) == "1.0");
+  CHECK(rtmor::double_literal(-0.1) == "-0.10000000000000001");
+  CHECK(rtmor::double_literal(2.5e-7) == "2.4999999999999999e-07");
+  CHECK(rtmor::float_literal(1.0) == "1.0f");
+  CHECK(rtmor::float_literal(0.1) == "0.100000001f");
+  CHECK_THROWS(rtmor::float_literal(1e39));
+}

@@ -1,0 +1,130 @@
+// Every generated header is compiled with the contract's flags, run, and compared with the
+// reference recursion; step() must not allocate.
+#include <doctest/doctest.h>
+
+#include <fstream>
+
+#include "emit/generated_code.hpp"
+#include "pipeline/compile.hpp"
+#include "realize/simulate.hpp"
+#include "support/run_command.hpp"
+#include "support/temp_dir.hpp"
+
+using namespace rtmor;
+
+namespace {
+
+const std::string kShippedModel = std::string(RTMOR_SOURCE_DIR) + "/models/two_mass_chain";
+
+struct Compiled {
+  CompileSpec spec;
+  CompileOutput output;
+  std::string header;  // file name
+};
+
+// Writes a spec for the shipped model with the given discretize and emit settings into `dir`,
+// runs `rtmor compile` on it (the CLI writes the header) and the pipeline in process (for the
+// reference).
+Compiled compile_spec(const test::TempDir& dir, const std::string& discretize,
+                      const std::string& emit) {
+  std::ofstream(dir / "spec.yaml") << "model: " << kShippedModel << "\n"
+                                   << "discretize: " << discretize << "\n"
+                                   << "emit: " << emit << "\n";
+  const auto cli = test::run_rtmor("compile '" + (dir / "spec.yaml").string() + "' -o '" +
+                                   dir.path().string() + "'");
+  REQUIRE_MESSAGE(cli.exit_code == 0, cli.err);
+  Compiled c;
+  c.spec = load_compile_spec(dir / "spec.yaml");
+  c.output = compile_model(c.spec);
+  REQUIRE(c.output.files.size() == 1);
+  c.header = c.output.files.begin()->first;
+  CHECK(test::slurp(dir / c.header) == c.output.files.begin()->second);
+  return c;
+}
+
+void check_against_reference(const std::string& discretize, const std::string& emit,
+                             const std::string& qualified) {
+  test::TempDir dir;
+  const Compiled c = compile_spec(dir, discretize, emit);
+  const StateSpace& model = c.output.realization.model;
+  const PrecisionReport& report = c.output.precision;
+  const Matrix step = step_input(model.inputs(), report.steps);
+  const Matrix chirp = chirp_input(model.inputs(), report.steps, model.sample_time,
+                                   report.chirp_f0_hz, report.chirp_f1_hz);
+  for (const Matrix* inputs : {&step, &chirp}) {
+    const test::GeneratedRun run = test::build_and_run(dir.path(), c.header, qualified, *inputs);
+    REQUIRE_MESSAGE(run.built, run.build_log);
+    CHECK(run.probe_allocations >= 2);  // the counting allocator sees allocations
+    CHECK(run.step_allocations == 0);
+    REQUIRE(run.outputs.cols() == inputs->cols());
+    REQUIRE(run.outputs.rows() == model.outputs());
+    const Matrix exact = simulate<long double>(model, *inputs);
+    const double printed = inputs == &step ? report.step_deviation : report.chirp_deviation;
+    if (c.spec.scalar == ScalarType::kDouble) {
+      // Same operations in the same order as simulate<double>: equal to round-off (an FMA
+      // contraction by the compiler may change the last bits).
+      CHECK(relative_deviation(run.outputs, simulate<double>(model, *inputs)) <= 1e-13);
+      CHECK(relative_deviation(run.outputs, exact) <= 1e-12);
+    } else {
+      CHECK(relative_deviation(run.outputs, simulate<float>(model, *inputs)) <= 1e-5);
+      // Within the bound printed in the header; 1 % slack for contracted FMAs on targets
+      // that have them (none on baseline x86-64, where the two are identical).
+      CHECK(relative_deviation(run.outputs, exact) <= 1.01 * printed + 1e-7);
+    }
+  }
+}
+
+}  // namespace
+
+TEST_CASE("generated modal float header builds with the contract flags and matches the bound") {
+  check_against_reference(
+      "{sample_time: 1.0e-4, method: zoh}",
+      "{name: ChainF, namespace: rig::chain, scalar: float, realization: modal}",
+      "rig::chain::ChainF");
+}
+
+TEST_CASE("generated dense double header matches the double recursion to round-off") {
+  check_against_reference("{sample_time: 5.0e-4, method: tustin}",
+                          "{name: ChainD, scalar: double, realization: dense}", "ChainD");
+}
+
+TEST_CASE("generated schur header with a D term (foh) matches the reference") {
+  check_against_reference("{sample_time: 2.0e-4, method: foh}",
+                          "{name: ChainS, namespace: a::b::c, scalar: double, realization: schur}",
+                          "a::b::c::ChainS");
+}
+
+TEST_CASE("generated header carries the contract and the provenance") {
+  test::TempDir dir;
+  const Compiled c =
+      compile_spec(dir, "{sample_time: 1.0e-4, method: prewarp, prewarp_hz: 3.1}",
+                   "{name: Chain, namespace: rig, scalar: float, realization: modal}");
+  const std::string& h = c.output.files.begin()->second;
+  for (const char* needle :
+       {"static constexpr int kStates = 4;", "static constexpr int kInputs = 1;",
+        "static constexpr int kOutputs = 2;", "static constexpr double kSamplePeriod = 0.0001;",
+        "using Scalar = float;", "kInputNames[kInputs] = {\"force\"};",
+        "kOutputNames[kOutputs] = {\"x1\", \"x2\"};", "void reset() noexcept",
+        "void output(const Scalar* u, Scalar* y) const noexcept",
+        "void update(const Scalar* u) noexcept", "void step(const Scalar* u, Scalar* y) noexcept",
+        "namespace rig {", "generated by rtmor " RTMOR_VERSION, "Source: two_mass_chain (sha256 ",
+        "discretize.method: prewarp", "discretize.prewarp_hz: 3.1", "emit.scalar: float",
+        "precision analysis for scalar float", "verdict: safe"}) {
+    CHECK_MESSAGE(h.find(needle) != std::string::npos, needle);
+  }
+  CHECK(h.find(c.output.realization.model.provenance.sha256) != std::string::npos);
+  // No absolute path, no heap, no exceptions, no virtual, no I/O.
+  for (const char* banned :
+       {RTMOR_SOURCE_DIR, "new ", "malloc", "throw", "virtual", "printf", "#include"}) {
+    CHECK_MESSAGE(h.find(banned) == std::string::npos, banned);
+  }
+  // The modal update multiplies no zeros: 2 products per state, 4 per 2x2 block.
+  std::size_t products = 0;
+  for (std::size_t at = h.find("next["); at != std::string::npos; at = h.find("next[", at + 1)) {
+    const std::size_t end = h.find('\n', at);
+    const std::string line = h.substr(at, end - at);
+    if (line.find("= ") != std::string::npos && line.find("kA[") != std::string::npos)
+      products += static_cast<std::size_t>(std::count(line.begin(), line.end(), '*'));
+  }
+  CHECK(products == 8);
+}
