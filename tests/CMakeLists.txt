@@ -15,5 +15,6 @@ add_subdirectory(unit)
 add_subdirectory(cli)
 add_subdirectory(discretize)
 add_subdirectory(emit)
+add_subdirectory(realize)
 
 doctest_discover_tests(rtmor_tests WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})

@@ -1,0 +1,1 @@
+target_sources(rtmor_tests PRIVATE test_realization.cpp)

@@ -1,0 +1,169 @@
+// Realizations are similarity transforms (same transfer function), the modal form is exactly
+// block diagonal and ordered by frequency, an ill-conditioned basis falls back to the Schur
+// form, and the precision analysis matches closed forms.
+#include <doctest/doctest.h>
+
+#include <Eigen/LU>
+#include <cmath>
+#include <complex>
+#include <numbers>
+
+#include "analysis/modes.hpp"
+#include "analysis/poles.hpp"
+#include "discretize/discretize.hpp"
+#include "realize/precision.hpp"
+#include "realize/realization.hpp"
+#include "realize/simulate.hpp"
+#include "support/mass_chain.hpp"
+#include "support/two_mass.hpp"
+
+using namespace rtmor;
+
+namespace {
+
+Eigen::MatrixXcd response(const StateSpace& s, std::complex<double> z) {
+  const Index n = s.states();
+  const Eigen::MatrixXcd M =
+      z * Eigen::MatrixXcd::Identity(n, n) - s.A.cast<std::complex<double>>();
+  return s.C.cast<std::complex<double>>() *
+             M.partialPivLu().solve(s.B.cast<std::complex<double>>()) +
+         s.D.cast<std::complex<double>>();
+}
+
+void check_same_transfer_function(const StateSpace& a, const StateSpace& b) {
+  for (const auto z :
+       {std::complex<double>(0.2, 0.9), std::complex<double>(1.5, -0.3), std::polar(1.0, 0.01)}) {
+    const Eigen::MatrixXcd ra = response(a, z), rb = response(b, z);
+    CHECK((ra - rb).norm() <= 1e-9 * ra.norm());
+  }
+}
+
+}  // namespace
+
+TEST_CASE("modal realization of the mass chain is block diagonal, ordered, and equivalent") {
+  test::MassChain chain;
+  chain.masses = 6;
+  const StateSpace d = discretize_zoh(chain.model(), 1e-4);
+  const Realization r = realize(d, RealizationForm::kModal);
+  REQUIRE(r.form == RealizationForm::kModal);
+  REQUIRE(r.block_sizes.size() == 6);
+  Index start = 0;
+  double previous = 0.0;
+  for (const Index size : r.block_sizes) {
+    CHECK(size == 2);
+    const double sigma = r.model.A(start, start), omega = r.model.A(start, start + 1);
+    CHECK(r.model.A(start + 1, start) == -omega);
+    CHECK(r.model.A(start + 1, start + 1) == sigma);
+    // Frequency of the continuous equivalent, ascending, equal to the closed form.
+    const double f = std::abs(std::log(std::complex<double>(sigma, omega))) / d.sample_time;
+    CHECK(f > previous);
+    previous = f;
+    // |λ| = ω_j exactly for stiffness-proportional damping (λ = -ζω ± jω√(1-ζ²)).
+    const int j = static_cast<int>(start / 2) + 1;
+    CHECK(f == doctest::Approx(chain.omega(j)).epsilon(1e-9));
+    // Nothing outside the block.
+    Matrix outside = r.model.A.middleRows(start, size);
+    outside.middleCols(start, size).setZero();
+    CHECK(outside.isZero(0.0));
+    start += size;
+  }
+  check_same_transfer_function(d, r.model);
+  CHECK(r.basis_condition >= 1.0);
+  CHECK(r.basis_condition < 1e4);
+}
+
+TEST_CASE("a rigid-body Jordan block makes the modal basis singular and falls back to schur") {
+  // x'' = F/m (free mass) plus the two-mass chain: the free mass is a Jordan block at z = 1.
+  const test::TwoMass chain;
+  StateSpace c = chain.model();
+  StateSpace free = c;
+  free.A = Matrix::Zero(6, 6);
+  free.A.topLeftCorner(4, 4) = c.A;
+  free.A(4, 5) = 1.0;
+  free.B = Matrix::Zero(6, 1);
+  free.B.topRows(4) = c.B;
+  free.B(5, 0) = 1.0;
+  free.C = Matrix::Zero(3, 6);
+  free.C.topLeftCorner(2, 4) = c.C;
+  free.C(2, 4) = 1.0;
+  free.D = Matrix::Zero(3, 1);
+  free.state_names.clear();
+  free.output_names = {"x1", "x2", "x_free"};
+  fill_default_names(free);
+  const StateSpace d = discretize_zoh(free, 1e-3);
+  const Realization r = realize(d, RealizationForm::kModal);
+  CHECK(r.form == RealizationForm::kSchur);
+  CHECK(r.requested == RealizationForm::kModal);
+  CHECK(r.basis_condition > kDefaultMaxBasisCondition);
+  CHECK(r.notes.find("real Schur form") != std::string::npos);
+  // Quasi-upper-triangular and equivalent.
+  for (Index j = 0; j < 6; ++j) {
+    for (Index i = j + 2; i < 6; ++i)
+      CHECK(r.model.A(i, j) == 0.0);
+  }
+  check_same_transfer_function(d, r.model);
+}
+
+TEST_CASE("pole shift of a rounded 2x2 modal block equals |fl(z) - z|") {
+  // One block [[σ, ω], [-ω, σ]]: its poles are σ ± jω, and float rounding moves them to
+  // fl(σ) ± j fl(ω) exactly, since the rounded matrix has the same structure.
+  StateSpace s;
+  const double sigma = 0.99987654321, omega = 0.0123456789;
+  s.A = Matrix(2, 2);
+  s.A << sigma, omega, -omega, sigma;
+  s.B = Matrix::Ones(2, 1);
+  s.C = Matrix::Ones(1, 2);
+  s.D = Matrix::Zero(1, 1);
+  s.sample_time = 1e-4;
+  fill_default_names(s);
+  const PrecisionReport f = analyze_precision(s, ScalarType::kFloat);
+  const double expected = std::abs(
+      std::complex<double>(static_cast<float>(sigma) - sigma, static_cast<float>(omega) - omega));
+  CHECK(f.max_pole_shift == doctest::Approx(expected).epsilon(1e-6));
+  CHECK(!f.stability_lost);
+  // Damping of λ = ln z / T against the closed form.
+  const auto zeta = [&](double re, double im) {
+    const std::complex<double> l = std::log(std::complex<double>(re, im)) / s.sample_time;
+    return -l.real() / std::abs(l);
+  };
+  const double z0 = zeta(sigma, omega);
+  const double z1 = zeta(static_cast<float>(sigma), static_cast<float>(omega));
+  CHECK(f.max_damping_error == doctest::Approx(std::abs(z1 - z0) / z0).epsilon(1e-4));
+  const PrecisionReport d = analyze_precision(s, ScalarType::kDouble);
+  CHECK(d.max_pole_shift == 0.0);
+  CHECK(d.step_deviation < 1e-13);
+  CHECK(d.chirp_deviation < 1e-13);
+  CHECK(d.safe);
+}
+
+TEST_CASE("precision analysis flags a pole pushed onto the unit circle by rounding") {
+  // |z| = 1 - 2e-8 is stable in double (margin 1e-8); in float it rounds to 1 (the float spacing
+  // below 1 is 6e-8), a marginal pole.
+  StateSpace s;
+  s.A = Matrix::Constant(1, 1, 1.0 - 2e-8);
+  s.B = Matrix::Ones(1, 1);
+  s.C = Matrix::Ones(1, 1);
+  s.D = Matrix::Zero(1, 1);
+  s.sample_time = 1e-4;
+  fill_default_names(s);
+  CHECK(classify_pole(s.A(0, 0), true, kDefaultStabilityMargin) == PoleClass::kStable);
+  const PrecisionReport f = analyze_precision(s, ScalarType::kFloat);
+  CHECK(f.stability_lost);
+  CHECK(!f.safe);
+  CHECK(f.text("").find("UNSAFE") != std::string::npos);
+  CHECK(analyze_precision(s, ScalarType::kDouble).safe);
+}
+
+TEST_CASE("simulate in double equals the plain matrix recursion") {
+  const test::TwoMass chain;
+  const StateSpace d = discretize_zoh(chain.model(), 1e-3);
+  const Matrix u = chirp_input(1, 300, 1e-3, 1.0, 100.0);
+  const Matrix y = simulate<double>(d, u);
+  Vector x = Vector::Zero(4);
+  double worst = 0.0;
+  for (Index k = 0; k < u.cols(); ++k) {
+    worst = std::max(worst, (y.col(k) - (d.C * x + d.D * u.col(k))).cwiseAbs().maxCoeff());
+    x = d.A * x + d.B * u.col(k);
+  }
+  CHECK(worst <= 1e-15);
+}
