@@ -16,5 +16,6 @@ add_subdirectory(cli)
 add_subdirectory(discretize)
 add_subdirectory(emit)
 add_subdirectory(realize)
+add_subdirectory(bench)
 
 doctest_discover_tests(rtmor_tests WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})

@@ -1,0 +1,18 @@
+# Benchmarks: built with the project, not run by ctest (results in docs/performance.md).
+# rtmor_bench_models generates the benchmark's model headers at build time; rtmor_bench_step
+# times them.
+add_executable(rtmor_bench_models bench_models.cpp)
+target_link_libraries(rtmor_bench_models PRIVATE rtmor_compiler rtmor_warnings)
+
+set(bench_generated ${CMAKE_CURRENT_BINARY_DIR}/generated)
+add_custom_command(OUTPUT ${bench_generated}/bench_models.hpp
+  COMMAND rtmor_bench_models ${bench_generated}
+  DEPENDS rtmor_bench_models
+  COMMENT "generating the benchmark's model headers"
+  VERBATIM)
+add_custom_target(rtmor_bench_headers DEPENDS ${bench_generated}/bench_models.hpp)
+
+add_executable(rtmor_bench_step bench_step.cpp)
+add_dependencies(rtmor_bench_step rtmor_bench_headers)
+target_include_directories(rtmor_bench_step PRIVATE ${bench_generated})
+target_link_libraries(rtmor_bench_step PRIVATE Eigen3::Eigen rtmor_warnings)
