@@ -1,1 +1,9 @@
-target_sources(rtmor PRIVATE main.cpp command_info.cpp command_convert.cpp load_options.cpp)
+# One file per subcommand (and the option groups they share).
+target_sources(rtmor PRIVATE
+  main.cpp
+  load_options.cpp
+  command_info.cpp
+  command_convert.cpp
+  command_discretize.cpp
+  command_compile.cpp
+)

@@ -14,5 +14,7 @@ struct Command {
 
 Command add_info_command(CLI::App& parent);
 Command add_convert_command(CLI::App& parent);
+Command add_discretize_command(CLI::App& parent);
+Command add_compile_command(CLI::App& parent);
 
 }  // namespace rtmor::cli
