@@ -33,6 +33,13 @@ if(RTMOR_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+option(RTMOR_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only; see tests/fuzz/run.sh)" OFF)
+if(RTMOR_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(fmt REQUIRED)
 find_package(yaml-cpp REQUIRED)
@@ -42,9 +49,32 @@ find_package(SuiteSparseParts REQUIRED)
 
 add_subdirectory(runtime)
 add_subdirectory(compiler)
+add_subdirectory(models/washer_multibody/generator)
+add_subdirectory(examples/rig_demo)
 
 if(RTMOR_BUILD_TESTS)
   find_package(doctest REQUIRED)
   enable_testing()
   add_subdirectory(tests)
+endif()
+
+# Installation and the CMake package a rig build finds with find_package(rtmor).
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(TARGETS rtmor RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+set_target_properties(rtmor_runtime PROPERTIES EXPORT_NAME runtime)
+install(TARGETS rtmor_runtime EXPORT rtmorTargets)
+install(DIRECTORY runtime/rtmor DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT rtmorTargets NAMESPACE rtmor:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/rtmor)
+configure_package_config_file(cmake/rtmorConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/rtmorConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/rtmor
+  PATH_VARS CMAKE_INSTALL_BINDIR)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/rtmorConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/rtmorConfig.cmake
+  ${CMAKE_CURRENT_BINARY_DIR}/rtmorConfigVersion.cmake cmake/rtmorAddModel.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/rtmor)
+if(RTMOR_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

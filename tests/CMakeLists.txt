@@ -17,5 +17,8 @@ add_subdirectory(discretize)
 add_subdirectory(emit)
 add_subdirectory(realize)
 add_subdirectory(bench)
+add_subdirectory(models)
+add_subdirectory(runtime)
+add_subdirectory(verify)
 
 doctest_discover_tests(rtmor_tests WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})

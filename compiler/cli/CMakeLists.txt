@@ -1,1 +1,2 @@
-target_sources(rtmor PRIVATE main.cpp command_info.cpp command_discretize.cpp command_compile.cpp)
+target_sources(rtmor PRIVATE main.cpp command_info.cpp command_convert.cpp load_options.cpp
+                             command_discretize.cpp command_compile.cpp)

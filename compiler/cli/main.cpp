@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
       rtmor::cli::add_info_command(app),
       rtmor::cli::add_discretize_command(app),
       rtmor::cli::add_compile_command(app),
+      rtmor::cli::add_convert_command(app),
   };
 
   try {
