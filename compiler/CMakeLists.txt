@@ -6,6 +6,14 @@ target_link_libraries(rtmor_compiler
   PRIVATE rtmor_warnings yaml-cpp nlohmann_json::nlohmann_json)
 target_compile_definitions(rtmor_compiler PUBLIC RTMOR_VERSION="${PROJECT_VERSION}")
 
+# LAPACK through LAPACKE (Debian liblapacke-dev; the LAPACK/BLAS behind it is OpenBLAS when
+# libopenblas-dev is installed): real Schur form, reordering and Sylvester solves of analysis/.
+find_path(LAPACKE_INCLUDE_DIR lapacke.h REQUIRED)
+find_library(LAPACKE_LIBRARY lapacke REQUIRED)
+find_library(LAPACK_LIBRARY lapack REQUIRED)
+target_include_directories(rtmor_compiler SYSTEM PRIVATE ${LAPACKE_INCLUDE_DIR})
+target_link_libraries(rtmor_compiler PRIVATE ${LAPACKE_LIBRARY} ${LAPACK_LIBRARY})
+
 # Each stage lists its own sources.
 foreach(stage support io model analysis reduce discretize realize emit verify)
   add_subdirectory(${stage})

@@ -13,5 +13,7 @@ struct Command {
 };
 
 Command add_info_command(CLI::App& parent);
+Command add_hsv_command(CLI::App& parent);
+Command add_reduce_command(CLI::App& parent);
 
 }  // namespace rtmor::cli

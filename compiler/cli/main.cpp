@@ -17,6 +17,8 @@ int main(int argc, char** argv) {
 
   const std::vector<rtmor::cli::Command> commands = {
       rtmor::cli::add_info_command(app),
+      rtmor::cli::add_hsv_command(app),
+      rtmor::cli::add_reduce_command(app),
   };
 
   try {

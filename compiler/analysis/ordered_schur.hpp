@@ -1,0 +1,49 @@
+// Real Schur form of A with the stable eigenvalues first.
+//
+// Purpose
+//   Computes an orthogonal Z and a quasi-upper-triangular T (1x1 and 2x2 diagonal blocks, each
+//   2x2 block holding a complex-conjugate pair in LAPACK's standard form) with
+//
+//       A = Z T Z^T,   T = [ T11  T12 ]   Λ(T11) stable,  Λ(T22) marginal or unstable,
+//                          [  0   T22 ]
+//
+//   where "stable" is the test of analysis/poles.hpp with the given margin (continuous: Re λ <
+//   -a·max(1,|λ|); discrete: |λ| < 1 - a·max(1,|λ|)).
+//
+// Method
+//   LAPACK DGEES (Hessenberg reduction and multishift QR with aggressive early deflation) for
+//   the unordered form, then DTRSEN (Bai-Demmel swapping of adjacent diagonal blocks) to move
+//   the selected eigenvalues to the top, both through LAPACKE.
+//
+// References
+//   E. Anderson et al., LAPACK Users' Guide, 3rd ed., SIAM 1999, sections 2.4.4 and 4.8.
+//   Z. Bai, J. Demmel, "On swapping diagonal blocks in real Schur form", Linear Algebra Appl.
+//   186 (1993) 73-95.
+//
+// Numerical aspects
+//   Backward stable: T is the exact Schur form of A + E with ‖E‖ ≈ ε‖A‖. A swap that would be
+//   too inaccurate is refused by DTRSEN (INFO = 1); this is reported as a NumericalError, since
+//   the eigenvalues on either side are then too close to be separated reliably. The selection
+//   is made on the eigenvalues DGEES returns; an eigenvalue within round-off of the margin may
+//   fall on either side.
+#pragma once
+
+#include <Eigen/Core>
+
+#include "model/state_space.hpp"
+
+namespace rtmor {
+
+struct OrderedSchur {
+  Matrix T;                      // quasi-upper-triangular, stable block first
+  Matrix Z;                      // orthogonal, A = Z T Z^T
+  Index stable = 0;              // order of T11
+  Eigen::VectorXcd eigenvalues;  // of T, in the order of its diagonal
+};
+
+OrderedSchur ordered_real_schur(const Matrix& A, bool discrete, double margin);
+
+// Eigenvalues of a quasi-upper-triangular matrix, read off its diagonal blocks.
+Eigen::VectorXcd quasi_triangular_eigenvalues(const Matrix& T);
+
+}  // namespace rtmor

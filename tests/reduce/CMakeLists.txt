@@ -1,0 +1,6 @@
+target_sources(rtmor_tests PRIVATE
+  test_gramian_factors.cpp
+  test_balanced_truncation.cpp
+  test_hinf_norm.cpp
+  test_cli_reduce.cpp
+)
