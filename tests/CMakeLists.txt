@@ -19,6 +19,7 @@ add_subdirectory(verify)
 add_subdirectory(discretize)
 add_subdirectory(emit)
 add_subdirectory(realize)
+add_subdirectory(reduce)
 add_subdirectory(bench)
 
 doctest_discover_tests(rtmor_tests WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})

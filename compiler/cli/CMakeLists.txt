@@ -4,6 +4,8 @@ target_sources(rtmor PRIVATE
   load_options.cpp
   command_info.cpp
   command_convert.cpp
+  command_hsv.cpp
+  command_reduce.cpp
   command_discretize.cpp
   command_compile.cpp
 )

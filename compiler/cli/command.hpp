@@ -16,5 +16,7 @@ Command add_info_command(CLI::App& parent);
 Command add_convert_command(CLI::App& parent);
 Command add_discretize_command(CLI::App& parent);
 Command add_compile_command(CLI::App& parent);
+Command add_hsv_command(CLI::App& parent);
+Command add_reduce_command(CLI::App& parent);
 
 }  // namespace rtmor::cli

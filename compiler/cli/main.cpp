@@ -20,6 +20,8 @@ int main(int argc, char** argv) {
       rtmor::cli::add_convert_command(app),
       rtmor::cli::add_discretize_command(app),
       rtmor::cli::add_compile_command(app),
+      rtmor::cli::add_hsv_command(app),
+      rtmor::cli::add_reduce_command(app),
   };
 
   try {

@@ -16,3 +16,6 @@ add_executable(rtmor_bench_step bench_step.cpp)
 add_dependencies(rtmor_bench_step rtmor_bench_headers)
 target_include_directories(rtmor_bench_step PRIVATE ${bench_generated})
 target_link_libraries(rtmor_bench_step PRIVATE Eigen3::Eigen rtmor_warnings)
+# Benchmarks: built with the project, run by hand (tests/bench/bt_vs_octave.sh), not by ctest.
+add_executable(bench_hsv bench_hsv.cpp)
+target_link_libraries(bench_hsv PRIVATE rtmor_compiler rtmor_warnings fmt::fmt)
