@@ -65,9 +65,25 @@ CompileOutput compile_model(const CompileSpec& spec) {
   provenance.options = spec.options;
 
   if (spec.reduce) {
-    throw InputError(spec.reduce_at,
-                     "reduce: balanced truncation is not part of this build of rtmor yet; remove "
-                     "the reduce section to compile the full model");
+    if (model.is_discrete()) {
+      // The rig's period is chosen by the spec's discretize section; reducing an already
+      // discrete model would tie the reduction to another period.
+      throw InputError(spec.reduce_at,
+                       "reduce: the model is already discrete; give the "
+                       "continuous model and a discretize section");
+    }
+    const ReductionResult reduction = reduce_balanced(model, *spec.reduce);
+    provenance.hsv = reduction.hsv;
+    provenance.error_bound = reduction.error_bound;
+    provenance.reduction_notes = reduction.notes;
+    result.summary += fmt::format(
+        "reduced      {} -> {} states ({} marginal/unstable kept), {}, bound 2*sum(tail) = "
+        "{:.3e}\n",
+        model.states(), reduction.order, reduction.kept_unstable, to_string(spec.reduce->method),
+        reduction.error_bound);
+    if (!reduction.notes.empty())
+      result.summary += "             " + reduction.notes + "\n";
+    model = reduction.reduced;
   }
 
   if (spec.discretize) {

@@ -134,3 +134,21 @@ TEST_CASE("coefficient literals round-trip and read the same everywhere") {
   CHECK(rtmor::float_literal(0.1) == "0.100000001f");
   CHECK_THROWS(rtmor::float_literal(1e39));
 }
+
+TEST_CASE("compile with a reduce section emits the reduced order with its HSVs and bound") {
+  rtmor::test::TempDir root;
+  const auto dir = copy_example(root, "m");
+  std::ofstream(dir / "reduced.yaml")
+      << "model: .\ninputs: [force]\noutputs: [x2]\nreduce: {method: bfsr, order: 2}\n"
+         "discretize: {sample_time: 1.0e-4, method: zoh}\n"
+         "emit: {name: ChainReduced, namespace: rig, scalar: double, realization: dense, dir: "
+         "out}\n";
+  const auto result = run_rtmor("compile " + quoted(dir / "reduced.yaml"));
+  REQUIRE_MESSAGE(result.exit_code == 0, result.err);
+  const std::string header = slurp(dir / "out" / "ChainReduced.hpp");
+  CHECK(header.find("static constexpr int kStates = 2;") != std::string::npos);
+  // All four HSVs of the (stable, minimal) chain, and the bound of the truncation.
+  CHECK(header.find("// Hankel singular values of the stable part (4):") != std::string::npos);
+  CHECK(header.find("A-priori error bound (2 x sum of discarded HSVs):") != std::string::npos);
+  CHECK(result.out.find("reduced      4 -> 2 states") != std::string::npos);
+}
