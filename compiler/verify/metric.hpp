@@ -12,7 +12,8 @@
 //   hinf_relative       ‖G − Gr‖∞ / ‖G‖∞
 //   time_peak_relative  max_k |y_k − y_full,k| / max_k |y_full,k|, per channel and signal
 //   magnitude_relative  worst relative magnitude error in the band, per input-output pair
-// and the further ones this stage computes: time_rms_relative, phase_deg, dc_gain_relative.
+// and the further ones this stage computes: time_rms_relative, phase_deg, dc_gain_relative,
+// time_max_abs, time_rms (in the units of the output).
 #pragma once
 
 #include <map>
