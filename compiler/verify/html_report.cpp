@@ -257,11 +257,13 @@ constexpr const char* kScript = R"js(
     return rowsOf(D.freq, [p.full[what], p.reduced[what], p.discrete[what]]);
   }
   var p0 = D.pairs[0];
+  // xRangePad must stay 0 on a logarithmic x axis: dygraphs 2.2 pads it linearly and the
+  // padded range goes negative, which blanks the plot.
   var mag = graph('bode-mag', bodeRows(p0, 'mag'), labels,
-      {logscale: true, axes: {x: {logscale: true}, y: {axisLabelWidth: 70}}, ylabel: '|G|', underlayCallback: vline(nyq, '#c62828')});
+      {logscale: true, axes: {x: {logscale: true}, y: {axisLabelWidth: 70}}, ylabel: '|G|', xRangePad: 0, underlayCallback: vline(nyq, '#c62828')});
   var phase = graph('bode-phase', bodeRows(p0, 'phase'), labels,
       {axes: {x: {logscale: true}, y: {axisLabelWidth: 70}}, ylabel: 'phase [deg]', xlabel: 'frequency [Hz]',
-       underlayCallback: vline(nyq, '#c62828')});
+       xRangePad: 0, underlayCallback: vline(nyq, '#c62828')});
   pairSelect.addEventListener('change', function () {
     var p = D.pairs[pairSelect.value];
     mag.updateOptions({file: bodeRows(p, 'mag')});
