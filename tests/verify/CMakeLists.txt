@@ -3,4 +3,5 @@ target_sources(rtmor_tests PRIVATE
   test_time_response.cpp
   test_metrics.cpp
   test_html_report.cpp
+  test_comparison.cpp
 )

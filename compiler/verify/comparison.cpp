@@ -1,0 +1,228 @@
+#include "verify/comparison.hpp"
+
+#include <fmt/core.h>
+
+#include <Eigen/SVD>
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "analysis/dc_gain.hpp"
+#include "analysis/frequency_response.hpp"
+#include "analysis/hinf_norm.hpp"
+#include "analysis/poles.hpp"
+#include "support/errors.hpp"
+#include "verify/error_measures.hpp"
+#include "verify/time_response.hpp"
+
+namespace rtmor {
+namespace {
+
+// Difference system G − Gr: x = (x_full, x_reduced).
+StateSpace difference(const StateSpace& g, const StateSpace& gr) {
+  const Index n = g.states(), r = gr.states();
+  StateSpace e;
+  e.A = Matrix::Zero(n + r, n + r);
+  e.A.topLeftCorner(n, n) = g.A;
+  e.A.bottomRightCorner(r, r) = gr.A;
+  e.B.resize(n + r, g.inputs());
+  e.B << g.B, gr.B;
+  e.C.resize(g.outputs(), n + r);
+  e.C << g.C, -gr.C;
+  e.D = g.D - gr.D;
+  return e;
+}
+
+bool is_stable(const StateSpace& model) {
+  return count_poles(poles(model.A), model.is_discrete(), kDefaultStabilityMargin).stable ==
+         model.states();
+}
+
+double largest_singular_value(const Eigen::MatrixXcd& g) {
+  return Eigen::JacobiSVD<Eigen::MatrixXcd>(g).singularValues()(0);
+}
+
+std::vector<SampledSignal> make_signals(const StateSpace& full, const VerifyOptions& options,
+                                        double dt) {
+  std::vector<SignalRequest> requests = options.signals;
+  if (requests.empty())
+    requests = {{SignalKind::kStep, {}}, {SignalKind::kChirp, {}}, {SignalKind::kNoise, {}}};
+  std::vector<SampledSignal> signals;
+  const Index m = full.inputs();
+  for (const auto& request : requests) {
+    if (request.kind == SignalKind::kRecorded) {
+      if (std::abs(request.recorded.dt - dt) > 1e-6 * dt)
+        throw InputError({request.recorded.name},
+                         fmt::format("the recorded input is sampled every {} s, but the "
+                                     "comparison runs at the step {} s (the model period)",
+                                     request.recorded.dt, dt));
+      signals.push_back(request.recorded);
+      continue;
+    }
+    for (Index j = 0; j < m; ++j) {
+      SampledSignal s;
+      const double T = options.duration;
+      switch (request.kind) {
+        case SignalKind::kStep:
+          s = step_signal(m, j, T, dt);
+          s.name = "step";
+          break;
+        case SignalKind::kImpulse:
+          s = impulse_signal(m, j, T, dt);
+          s.name = "impulse";
+          break;
+        case SignalKind::kChirp:
+          s = chirp_signal(m, j, T, dt, options.band_min_hz, options.band_max_hz);
+          s.name = "chirp";
+          break;
+        case SignalKind::kNoise:
+          s = noise_signal(m, j, T, dt, options.band_max_hz,
+                           options.noise_seed + static_cast<std::uint64_t>(j));
+          s.name = "noise";
+          break;
+        case SignalKind::kRecorded:
+          break;
+      }
+      s.name += "(" + full.input_names[static_cast<std::size_t>(j)] + ")";
+      signals.push_back(std::move(s));
+    }
+  }
+  return signals;
+}
+
+void add_time_metrics(std::vector<Metric>& metrics, const TimeRun& run, const Matrix& other,
+                      const std::vector<std::string>& outputs, const std::string& model) {
+  const double floor = 1e-6 * run.full.cwiseAbs().maxCoeff();
+  for (Index i = 0; i < run.full.cols(); ++i) {
+    const auto e = time_errors(run.full.col(i), other.col(i), floor);
+    const std::string& channel = outputs[static_cast<std::size_t>(i)];
+    const std::string& signal = run.input.name;
+    metrics.push_back({channel, signal, "time_max_abs", model, e.max_abs, {}, true});
+    metrics.push_back({channel, signal, "time_rms", model, e.rms, {}, true});
+    metrics.push_back({channel, signal, "time_peak_relative", model, e.peak_relative, {}, true});
+    metrics.push_back({channel, signal, "time_rms_relative", model, e.rms_relative, {}, true});
+  }
+}
+
+void add_frequency_metrics(std::vector<Metric>& metrics, const ComparisonResult& r,
+                           const std::vector<Eigen::MatrixXcd>& other, const std::string& model) {
+  const Index count = static_cast<Index>(other.size());
+  if (count == 0)
+    return;
+  const std::string band =
+      fmt::format("band {:g}-{:g} Hz", r.frequency_hz(0), r.frequency_hz(count - 1));
+  for (Index j = 0; j < static_cast<Index>(r.input_names.size()); ++j) {
+    for (Index i = 0; i < static_cast<Index>(r.output_names.size()); ++i) {
+      Eigen::VectorXcd g(count), h(count);
+      for (Index k = 0; k < count; ++k) {
+        g(k) = r.full_response[static_cast<std::size_t>(k)](i, j);
+        h(k) = other[static_cast<std::size_t>(k)](i, j);
+      }
+      const auto e = frequency_errors(g, h);
+      const std::string channel = r.output_names[static_cast<std::size_t>(i)] + "/" +
+                                  r.input_names[static_cast<std::size_t>(j)];
+      metrics.push_back(
+          {channel, band, "magnitude_relative", model, e.magnitude_relative, {}, true});
+      metrics.push_back({channel, band, "phase_deg", model, e.phase_deg, {}, true});
+    }
+  }
+}
+
+void add_dc_metrics(std::vector<Metric>& metrics, const ComparisonResult& r, const Matrix& g0,
+                    const StateSpace& other, const std::string& model) {
+  const auto h0 = dc_gain(other);
+  const double floor = kMagnitudeFloor * g0.cwiseAbs().maxCoeff();
+  for (Index j = 0; j < g0.cols(); ++j) {
+    for (Index i = 0; i < g0.rows(); ++i) {
+      const double error = h0 ? std::abs((*h0)(i, j) - g0(i, j)) : INFINITY;
+      const double denominator = std::max(std::abs(g0(i, j)), floor);
+      const double value = denominator > 0 ? error / denominator : (error > 0 ? INFINITY : 0.0);
+      metrics.push_back({r.output_names[static_cast<std::size_t>(i)] + "/" +
+                             r.input_names[static_cast<std::size_t>(j)],
+                         "dc",
+                         "dc_gain_relative",
+                         model,
+                         value,
+                         {},
+                         true});
+    }
+  }
+}
+
+}  // namespace
+
+ComparisonResult compare_models(const StateSpace& full, const StateSpace& reduced,
+                                const std::optional<StateSpace>& discrete,
+                                const ReductionSummary& reduction, const VerifyOptions& options) {
+  ComparisonResult r;
+  r.input_names = full.input_names;
+  r.output_names = full.output_names;
+  r.reduction = reduction;
+  r.full_order = full.states();
+  r.reduced_order = reduced.states();
+  const double dt = discrete ? discrete->sample_time : 1.0 / (20.0 * options.band_max_hz);
+  r.nyquist_hz = discrete ? 0.5 / discrete->sample_time : 0.0;
+
+  // Frequency responses on a log grid of the band.
+  const Index points = std::max<Index>(options.frequency_points, 2);
+  const double lo = std::log10(options.band_min_hz), hi = std::log10(options.band_max_hz);
+  r.frequency_hz.resize(points);
+  const FrequencyResponse g(full), gr(reduced);
+  std::optional<FrequencyResponse> gd;
+  if (discrete)
+    gd.emplace(*discrete);
+  double band_peak = 0, band_error_peak = 0;
+  for (Index k = 0; k < points; ++k) {
+    const double f =
+        std::pow(10.0, lo + (hi - lo) * static_cast<double>(k) / static_cast<double>(points - 1));
+    r.frequency_hz(k) = f;
+    const double w = 2 * std::numbers::pi * f;
+    r.full_response.push_back(g.at_frequency(w));
+    r.reduced_response.push_back(gr.at_frequency(w));
+    if (gd && f < r.nyquist_hz)
+      r.discrete_response.push_back(gd->at_frequency(w));
+    band_peak = std::max(band_peak, largest_singular_value(r.full_response.back()));
+    band_error_peak = std::max(band_error_peak, largest_singular_value(r.full_response.back() -
+                                                                       r.reduced_response.back()));
+  }
+
+  if (is_stable(full)) {
+    const double norm = hinf_norm(full).value;
+    const double error = hinf_norm(difference(full, reduced)).value;
+    r.metrics.push_back({"all", "all", "hinf_relative", "reduced", error / norm, {}, true});
+  } else {
+    r.metrics.push_back({"all",
+                         "band",
+                         "hinf_relative",
+                         "reduced",
+                         band_peak > 0 ? band_error_peak / band_peak : 0.0,
+                         {},
+                         true});
+  }
+  add_frequency_metrics(r.metrics, r, r.reduced_response, "reduced");
+  add_frequency_metrics(r.metrics, r, r.discrete_response, "discrete");
+  if (const auto g0 = dc_gain(full)) {
+    add_dc_metrics(r.metrics, r, *g0, reduced, "reduced");
+    if (discrete)
+      add_dc_metrics(r.metrics, r, *g0, *discrete, "discrete");
+  }
+
+  for (auto& signal : make_signals(full, options, dt)) {
+    TimeRun run;
+    run.full = simulate_continuous(full, signal);
+    run.reduced = simulate_continuous(reduced, signal);
+    if (discrete)
+      run.discrete = simulate_discrete(*discrete, signal);
+    run.input = std::move(signal);
+    add_time_metrics(r.metrics, run, run.reduced, r.output_names, "reduced");
+    if (discrete)
+      add_time_metrics(r.metrics, run, run.discrete, r.output_names, "discrete");
+    r.runs.push_back(std::move(run));
+  }
+
+  apply_tolerances(r.metrics, options.tolerances);
+  r.pass = all_pass(r.metrics);
+  return r;
+}
+
+}  // namespace rtmor
