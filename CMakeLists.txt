@@ -42,6 +42,7 @@ find_package(SuiteSparseParts REQUIRED)
 
 add_subdirectory(runtime)
 add_subdirectory(compiler)
+add_subdirectory(tools)
 
 if(RTMOR_BUILD_TESTS)
   find_package(doctest REQUIRED)

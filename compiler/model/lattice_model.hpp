@@ -1,0 +1,54 @@
+// Generated large sparse test structures: a rectangular lattice of lumped masses joined by
+// springs, as a damped structural (second-order) model or as a heat-type (first-order) model.
+//
+// Lattice: nx x ny nodes, node (i, j) has index i + nx·j. Springs of stiffness k join horizontal
+// and vertical neighbours, and every node has a spring k0 > 0 to ground, so the stiffness
+// matrix K = k·L + k0·I (L: graph Laplacian of the grid) is symmetric positive definite with
+// eigenvalues in [k0, k0 + 8k]. Node masses grow linearly along x, m_i = m·(1 + g·i/(nx−1)),
+// giving the diagonal mass matrix M (so E ≠ I whenever m ≠ 1 or g ≠ 0).
+//
+//   structural (n = 2·nx·ny):  E = [I 0; 0 M],  A = [0 I; −K −D],  x = (q, q'),
+//                              D = α M + β K (Rayleigh damping: modal damping ratio
+//                              ζ(ω) = α/(2ω) + βω/2 at natural frequency ω)
+//   heat (n = nx·ny):          E = M,  A = −K   (a symmetric negative definite pencil)
+//
+// Inputs: force (structural) or heat flux (heat) at `inputs` nodes spread evenly over the node
+// indices; outputs: displacement (temperature) at `outputs` nodes, spread with a half offset.
+// With the defaults the natural frequencies lie in [10, 283] rad/s and ζ in [4.5 %, 14 %]
+// (smallest at ω = sqrt(α/β)); smaller α, β give the lightly damped case ADI finds hard.
+// The pencils are asymptotically stable for α, β >= 0 not both zero (structural) and always
+// (heat).
+#pragma once
+
+#include "model/state_space.hpp"
+
+namespace rtmor {
+
+enum class LatticeKind { kStructural, kHeat };
+
+struct LatticeParameters {
+  LatticeKind kind = LatticeKind::kStructural;
+  Index nx = 10, ny = 10;           // nodes per row and per column
+  double mass = 1.0;                // m: node mass (kg) or heat capacity
+  double mass_gradient = 0.5;       // g: mass grows by this fraction from x = 0 to x = nx − 1
+  double stiffness = 1.0e4;         // k: neighbour springs (N/m) or conductances
+  double ground_stiffness = 1.0e2;  // k0: spring to ground at every node
+  double alpha = 2.0;               // Rayleigh damping, mass part (1/s)
+  double beta = 1.0e-3;             // Rayleigh damping, stiffness part (s)
+  Index inputs = 1, outputs = 1;
+};
+
+// The lattice's second-order matrices (all nx·ny square or tall) and its input/output nodes.
+struct LatticeMatrices {
+  SparseMatrix K, M, D;
+  Matrix input_map;   // nx·ny x inputs:  F = input_map · u
+  Matrix output_map;  // outputs x nx·ny: y = output_map · q
+};
+
+LatticeMatrices lattice_matrices(const LatticeParameters& parameters);
+
+// The descriptor model of the lattice (see the header comment); throws InputError on
+// parameters that make no model (non-positive sizes, masses or k0, negative damping).
+SparseStateSpace lattice_model(const LatticeParameters& parameters);
+
+}  // namespace rtmor

@@ -1,0 +1,317 @@
+#include "reduce/low_rank_adi.hpp"
+
+#include <fmt/core.h>
+#include <Eigen/Eigenvalues>
+#include <Eigen/QR>
+#include <Eigen/SVD>
+
+#include <chrono>
+#include <cmath>
+#include <deque>
+#include <limits>
+
+#include "support/errors.hpp"
+
+namespace rtmor {
+
+namespace {
+
+// Z may have more columns than this before it is compressed during the iteration: about
+// 1 GiB of doubles per factor, and never fewer than 128 columns.
+Index column_budget(Index n) {
+  const Index one_gib_of_doubles = Index{1} << 27;
+  return std::max<Index>(128, one_gib_of_doubles / std::max<Index>(n, 1));
+}
+
+double squared_norm2(const Matrix& w) {
+  if (w.cols() == 0)
+    return 0.0;
+  const Matrix gram = w.transpose() * w;  // m x m: ||W^T W||_2 = λ_max(W^T W)
+  Eigen::SelfAdjointEigenSolver<Matrix> eig(gram, Eigen::EigenvaluesOnly);
+  return eig.eigenvalues().maxCoeff();
+}
+
+Matrix concatenate(const std::vector<Matrix>& blocks, Index rows) {
+  Index cols = 0;
+  for (const Matrix& b : blocks)
+    cols += b.cols();
+  Matrix z(rows, cols);
+  Index at = 0;
+  for (const Matrix& b : blocks) {
+    z.middleCols(at, b.cols()) = b;
+    at += b.cols();
+  }
+  return z;
+}
+
+// The state of one of the (one or two) equations being solved.
+struct Equation {
+  ShiftedSolver* solver = nullptr;
+  Matrix W;                    // residual factor
+  std::vector<Matrix> blocks;  // Z = [blocks...]
+  Index columns = 0;
+  Index budget = 0;
+  double rhs_norm = 0.0;  // ||B^T B||
+  bool done = false;
+  Index fresh_from = 0;  // first block since the shifts were last computed
+  LowRankFactor result;
+
+  double relative_residual() const { return squared_norm2(W) / rhs_norm; }
+
+  void append(Matrix block) {
+    columns += block.cols();
+    blocks.push_back(std::move(block));
+  }
+
+  void compress(double tolerance) {
+    Matrix z = compress_columns(concatenate(blocks, W.rows()), tolerance);
+    blocks.clear();
+    columns = z.cols();
+    blocks.push_back(std::move(z));
+    fresh_from = 1;  // the compressed block mixes old and new columns: do not project on it
+  }
+
+  Matrix fresh_columns(Index limit) const {
+    std::vector<Matrix> recent(blocks.begin() + static_cast<std::ptrdiff_t>(fresh_from),
+                               blocks.end());
+    Matrix cols = concatenate(recent, W.rows());
+    if (cols.cols() > limit)
+      cols = Matrix(cols.rightCols(limit));
+    return cols;
+  }
+};
+
+// [W, A W]: the first projection space. span(W) alone can miss the dynamics entirely (for a
+// structural model with C^T = [c; 0], (C^T)^T A C^T = 0 projects A onto a zero eigenvalue).
+Matrix with_image(const ShiftedSolver& solver, const Matrix& w) {
+  Matrix both(w.rows(), 2 * w.cols());
+  both.leftCols(w.cols()) = w;
+  both.rightCols(w.cols()) = solver.multiply_A(w);
+  return both;
+}
+
+// One ADI step with shift p for the equations in `active` that share `solver`.
+void adi_step(ShiftedSolver& solver, Complex p, const std::vector<Equation*>& active) {
+  Index total = 0;
+  for (const Equation* eq : active)
+    total += eq->W.cols();
+  Matrix rhs(solver.size(), total);
+  Index at = 0;
+  for (const Equation* eq : active) {
+    rhs.middleCols(at, eq->W.cols()) = eq->W;
+    at += eq->W.cols();
+  }
+  if (p.imag() == 0.0) {
+    const double shift = p.real();
+    const Matrix v = solver.solve(shift, rhs);
+    const Matrix ev = solver.multiply_E(v);
+    at = 0;
+    for (Equation* eq : active) {
+      const Index k = eq->W.cols();
+      eq->W -= 2.0 * shift * ev.middleCols(at, k);
+      eq->append(std::sqrt(-2.0 * shift) * v.middleCols(at, k));
+      at += k;
+    }
+    return;
+  }
+  const ComplexMatrix v = solver.solve(p, rhs);
+  const double gamma = 2.0 * std::sqrt(-p.real());
+  const double delta = p.real() / p.imag();
+  const Matrix real_part = v.real() + delta * v.imag();
+  const Matrix imag_part = v.imag();
+  const Matrix e_real = solver.multiply_E(real_part);
+  at = 0;
+  for (Equation* eq : active) {
+    const Index k = eq->W.cols();
+    eq->W += gamma * gamma * e_real.middleCols(at, k);
+    Matrix block(eq->W.rows(), 2 * k);
+    block.leftCols(k) = gamma * real_part.middleCols(at, k);
+    block.rightCols(k) = gamma * std::sqrt(delta * delta + 1.0) * imag_part.middleCols(at, k);
+    eq->append(std::move(block));
+    at += k;
+  }
+}
+
+void run_adi(std::vector<Equation>& equations, bool shared_solver, const SparseMatrix& A,
+             const SparseMatrix& E, const LowRankAdiOptions& options,
+             std::vector<Complex>& used_shifts) {
+  const auto start = std::chrono::steady_clock::now();
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  constexpr Index kProjectionColumns = 60;
+
+  std::deque<Complex> queue;
+  std::vector<Complex> penzl_cycle;
+  const auto refill = [&](bool initial) {
+    if (options.shifts == AdiShiftStrategy::kPenzl) {
+      if (penzl_cycle.empty())
+        penzl_cycle = penzl_shifts(*equations.front().solver, A, E, options.penzl);
+      queue.assign(penzl_cycle.begin(), penzl_cycle.end());
+      return;
+    }
+    // Projection shifts, from each active equation's newest columns (or its right-hand side
+    // for the first set); for a shared symmetric pencil the columns are projected together.
+    std::vector<Complex> fresh;
+    const auto add = [&](const ShiftedSolver& solver, const Matrix& columns) {
+      for (const Complex s : projection_shifts(solver, columns))
+        fresh.push_back(s);
+    };
+    if (shared_solver) {
+      std::vector<Matrix> parts;
+      for (const Equation& eq : equations)
+        if (!eq.done)
+          parts.push_back(initial ? with_image(*eq.solver, eq.W)
+                                  : eq.fresh_columns(kProjectionColumns));
+      Matrix stacked = concatenate(parts, A.rows());
+      if (stacked.cols() > kProjectionColumns)
+        stacked = Matrix(stacked.rightCols(kProjectionColumns));
+      add(*equations.front().solver, stacked);
+    } else {
+      for (const Equation& eq : equations)
+        if (!eq.done)
+          add(*eq.solver,
+              initial ? with_image(*eq.solver, eq.W) : eq.fresh_columns(kProjectionColumns));
+    }
+    for (Equation& eq : equations)
+      eq.fresh_from = static_cast<Index>(eq.blocks.size());
+    if (static_cast<Index>(fresh.size()) > options.projection_shift_count)
+      fresh = select_shifts(fresh, options.projection_shift_count);
+    queue.assign(fresh.begin(), fresh.end());
+  };
+
+  for (Equation& eq : equations) {
+    eq.rhs_norm = squared_norm2(eq.W);
+    eq.budget = column_budget(eq.W.rows());
+    if (eq.rhs_norm == 0.0) {  // B = 0: X = 0 solves the equation
+      eq.done = true;
+      eq.result.relative_residual = 0.0;
+    }
+  }
+
+  Index iteration = 0;
+  bool initial = true;
+  while (true) {
+    std::vector<Equation*> active;
+    for (Equation& eq : equations)
+      if (!eq.done)
+        active.push_back(&eq);
+    if (active.empty())
+      break;
+    if (queue.empty()) {
+      refill(initial);
+      initial = false;
+    }
+    const Complex p = queue.front();
+    queue.pop_front();
+    const Index steps = p.imag() == 0.0 ? 1 : 2;
+    if (iteration + steps > options.max_iterations) {
+      std::string reached;
+      for (const Equation* eq : active)
+        reached += fmt::format("{}{:.3g}", reached.empty() ? "" : ", ", eq->relative_residual());
+      throw NumericalError(fmt::format(
+          "low-rank ADI did not converge: relative residual {} after {} iterations, tolerance "
+          "{:.3g} (is the model asymptotically stable? a lightly damped model may need more "
+          "iterations or the dense path)",
+          reached, iteration, options.residual_tolerance));
+    }
+    if (shared_solver) {
+      adi_step(*active.front()->solver, p, active);
+    } else {
+      for (Equation* eq : active)
+        adi_step(*eq->solver, p, {eq});
+    }
+    iteration += steps;
+    used_shifts.push_back(p);
+
+    for (Equation* eq : active) {
+      const double residual = eq->relative_residual();
+      eq->result.residual_history.push_back(residual);
+      if (residual <= options.residual_tolerance) {
+        eq->done = true;
+        eq->result.iterations = iteration;
+        eq->result.relative_residual = residual;
+      }
+      if (eq->columns > eq->budget) {
+        eq->compress(options.compression_tolerance);
+        eq->budget = std::max(eq->budget, 2 * eq->columns);
+      }
+    }
+    if (options.progress) {
+      AdiProgress progress;
+      progress.iteration = iteration;
+      progress.shift = p;
+      progress.controllability_residual =
+          equations.size() > 0 && !equations[0].result.residual_history.empty()
+              ? equations[0].result.residual_history.back()
+              : nan;
+      progress.observability_residual =
+          equations.size() > 1 && !equations[1].result.residual_history.empty()
+              ? equations[1].result.residual_history.back()
+              : nan;
+      progress.elapsed_seconds =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      options.progress(progress);
+    }
+  }
+  for (Equation& eq : equations) {
+    eq.result.Z = eq.blocks.empty() ? Matrix(eq.W.rows(), 0)
+                                    : compress_columns(concatenate(eq.blocks, eq.W.rows()),
+                                                       options.compression_tolerance);
+    eq.blocks.clear();
+    eq.result.residual_factor = eq.W;
+  }
+}
+
+}  // namespace
+
+Matrix compress_columns(const Matrix& Z, double tolerance) {
+  if (Z.cols() == 0)
+    return Z;
+  Eigen::HouseholderQR<Matrix> qr(Z);
+  const Index k = std::min(Z.rows(), Z.cols());
+  const Matrix r = qr.matrixQR().topRows(k).triangularView<Eigen::Upper>();
+  Eigen::BDCSVD<Matrix> svd(r, Eigen::ComputeThinU);
+  const Vector& sigma = svd.singularValues();
+  Index rank = 0;
+  while (rank < sigma.size() && sigma(rank) > tolerance * sigma(0))
+    ++rank;
+  Matrix small = Matrix::Zero(Z.rows(), rank);
+  small.topRows(k) = svd.matrixU().leftCols(rank) * sigma.head(rank).asDiagonal();
+  return qr.householderQ() * small;
+}
+
+LowRankGramians low_rank_gramians(const SparseStateSpace& model, const LowRankAdiOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  ShiftedSolver forward(model.A, model.E, false);
+  std::unique_ptr<ShiftedSolver> backward;
+  if (!forward.symmetric())
+    backward = std::make_unique<ShiftedSolver>(model.A, model.E, true);
+
+  std::vector<Equation> equations(2);
+  equations[0].solver = &forward;
+  equations[0].W = model.B;
+  equations[1].solver = backward ? backward.get() : &forward;
+  equations[1].W = model.C.transpose();
+
+  LowRankGramians result;
+  run_adi(equations, !backward, model.A, model.E, options, result.shifts);
+  result.controllability = std::move(equations[0].result);
+  result.observability = std::move(equations[1].result);
+  result.factorizations = forward.statistics();
+  if (backward)
+    result.factorizations += "; transposed pencil: " + backward->statistics();
+  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return result;
+}
+
+LowRankFactor low_rank_lyapunov(const SparseMatrix& A, const SparseMatrix& E, const Matrix& B,
+                                bool transposed, const LowRankAdiOptions& options) {
+  ShiftedSolver solver(A, E, transposed);
+  std::vector<Equation> equations(1);
+  equations[0].solver = &solver;
+  equations[0].W = B;
+  std::vector<Complex> shifts;
+  run_adi(equations, true, A, E, options, shifts);
+  return std::move(equations[0].result);
+}
+
+}  // namespace rtmor

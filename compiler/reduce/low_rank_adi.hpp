@@ -1,0 +1,103 @@
+// Low-rank ADI for the two Lyapunov equations of a sparse, asymptotically stable descriptor
+// model E x' = A x + B u, y = C x:
+//
+//   controllability:  A X E^T + E X A^T + B B^T = 0,    X ≈ Zc Zc^T
+//   observability:    A^T Y E + E^T Y A + C^T C = 0,    Y ≈ Zo Zo^T
+//
+// Method (G-LR-ADI in real arithmetic; Benner, Kürschner, Saak 2013, Algorithm 4)
+//   W_0 = B, Z_0 = []. For each shift p_j in the open left half-plane:
+//     V_j = (A + p_j E)^{-1} W_{j-1}
+//     p_j real:    W_j = W_{j-1} − 2 p_j E V_j,   Z_j = [Z_{j-1}, sqrt(−2 p_j) V_j]
+//     p_j complex (used with its conjugate p_{j+1} = conj(p_j), one complex solve for both):
+//       γ = 2 sqrt(−Re p_j),  δ = Re p_j / Im p_j,
+//       W_{j+1} = W_{j-1} + γ² E (Re V_j + δ Im V_j)
+//       Z_{j+1} = [Z_{j-1}, γ (Re V_j + δ Im V_j), γ sqrt(δ² + 1) Im V_j]
+//   The residual of X_j = Z_j Z_j^T is exactly the low-rank product W_j W_j^T, so the
+//   relative residual ||W_j^T W_j||_2 / ||B^T B||_2 (an m x m eigenvalue problem) decides the
+//   stopping, without ever forming an n x n matrix. The dual equation runs the same iteration
+//   with (A^T, E^T, C^T). Both share the shifts (the two pencils have the same spectrum) and,
+//   for a symmetric pencil, every factorization: the two right-hand sides are solved together.
+//
+// Shifts (reduce/adi_shifts.hpp): `projection` (default) recomputes shifts from the newest
+//   columns of Z each time the current set is used up, starting from span(B, A B) (resp.
+//   span(C^T, A^T C^T)), and keeps at most projection_shift_count of them (Penzl selection);
+//   this adapts to lightly damped structural spectra close to the imaginary axis. `penzl`
+//   computes one cyclic set from Arnoldi Ritz values up front; it works well on real spectra.
+//
+// Column compression: Z is kept as a list of blocks; whenever it grows past a memory budget,
+//   and once at the end, Z = Q R (Householder), R = U Σ V^T, Z ← Q U_r Σ_r, dropping the
+//   singular values below compression_tolerance · σ_1. This changes X by at most
+//   (compression_tolerance · σ_1)² in the 2-norm, far below the ADI residual.
+//
+// References
+//   P. Benner, P. Kürschner, J. Saak, "Efficient handling of complex shift parameters in the
+//   low-rank ADI method", Numer. Algorithms 62(2), 2013.
+//   P. Benner, P. Kürschner, J. Saak, "An improved numerical method for balanced truncation
+//   for symmetric second-order systems", Math. Comput. Model. Dyn. Syst. 19(6), 2013.
+//   J. Saak, M. Köhler, P. Benner, M-M.E.S.S. – the Matrix Equations Sparse Solvers library.
+//
+// Numerical aspects
+//   Requires Λ(A, E) in the open left half-plane: with an unstable or marginal eigenvalue the
+//   residual stalls, and the iteration stops at max_iterations with NumericalError (exit 3),
+//   naming the residual reached. A complex pair counts as two iterations (two shifts).
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "reduce/adi_shifts.hpp"
+#include "reduce/shifted_solver.hpp"
+
+namespace rtmor {
+
+enum class AdiShiftStrategy { kProjection, kPenzl };
+
+// What the progress callback sees after every ADI step.
+struct AdiProgress {
+  Index iteration = 0;                  // shifts used so far (a complex pair counts two)
+  Complex shift{0.0, 0.0};              // the shift of this step
+  double controllability_residual = 0;  // relative residual, NaN when not solved
+  double observability_residual = 0;    // relative residual, NaN when not solved
+  double elapsed_seconds = 0;
+};
+
+struct LowRankAdiOptions {
+  double residual_tolerance = 1e-10;  // stop at ||W^T W|| <= tolerance · ||B^T B||
+  Index max_iterations = 400;         // NumericalError beyond this many shifts
+  AdiShiftStrategy shifts = AdiShiftStrategy::kProjection;
+  PenzlShiftParameters penzl;
+  // Projection shifts per refill at most (Penzl's greedy selection among the Ritz values).
+  Index projection_shift_count = 8;
+  double compression_tolerance = 1e-13;              // relative to the largest singular value of Z
+  std::function<void(const AdiProgress&)> progress;  // called after every step when set
+};
+
+struct LowRankFactor {
+  Matrix Z;                              // n x k, X ≈ Z Z^T, columns compressed
+  Index iterations = 0;                  // shifts used until this equation converged
+  double relative_residual = 0.0;        // ||W^T W|| / ||B^T B|| at the end
+  std::vector<double> residual_history;  // after every step
+  Matrix residual_factor;                // W: the residual is exactly W W^T
+};
+
+struct LowRankGramians {
+  LowRankFactor controllability;  // Zc
+  LowRankFactor observability;    // Zo
+  std::vector<Complex> shifts;    // every shift used, in order (pairs listed once)
+  std::string factorizations;     // ShiftedSolver statistics
+  double seconds = 0.0;
+};
+
+// Both Gramian factors of `model` (E empty = identity); throws NumericalError on no convergence.
+LowRankGramians low_rank_gramians(const SparseStateSpace& model, const LowRankAdiOptions& options);
+
+// One equation: A X E^T + E X A^T + B B^T = 0, or with `transposed` A^T X E + E^T X A + B B^T = 0.
+LowRankFactor low_rank_lyapunov(const SparseMatrix& A, const SparseMatrix& E, const Matrix& B,
+                                bool transposed, const LowRankAdiOptions& options);
+
+// Z ← Q U_r Σ_r from Z = Q R, R = U Σ V^T, keeping σ_i > tolerance · σ_1 (Z Z^T is preserved up
+// to (tolerance · σ_1)²). Memory: one extra n x rank matrix.
+Matrix compress_columns(const Matrix& Z, double tolerance);
+
+}  // namespace rtmor

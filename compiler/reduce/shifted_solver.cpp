@@ -1,0 +1,171 @@
+#include "reduce/shifted_solver.hpp"
+
+#include <fmt/core.h>
+#include <Eigen/CholmodSupport>
+#include <Eigen/UmfPackSupport>
+
+#include <algorithm>
+#include <optional>
+
+#include "support/errors.hpp"
+
+namespace rtmor {
+
+namespace {
+
+using ComplexSparse = Eigen::SparseMatrix<Complex, Eigen::ColMajor, int>;
+
+bool same_pattern(const SparseMatrix& a, const SparseMatrix& b) {
+  return a.rows() == b.rows() && a.cols() == b.cols() && a.nonZeros() == b.nonZeros() &&
+         std::equal(a.outerIndexPtr(), a.outerIndexPtr() + a.outerSize() + 1, b.outerIndexPtr()) &&
+         std::equal(a.innerIndexPtr(), a.innerIndexPtr() + a.nonZeros(), b.innerIndexPtr());
+}
+
+bool exactly_symmetric(const SparseMatrix& a) {
+  const SparseMatrix at = a.transpose();
+  if (!same_pattern(a, at))
+    return false;
+  return std::equal(a.valuePtr(), a.valuePtr() + a.nonZeros(), at.valuePtr());
+}
+
+// A matrix of the common pattern holding alpha·a_values + beta·e_values.
+template <typename Scalar, typename Target>
+void fill_values(Target& target, const SparseMatrix& a, const SparseMatrix& e, Scalar alpha,
+                 Scalar beta) {
+  Scalar* out = target.valuePtr();
+  const double* av = a.valuePtr();
+  const double* ev = e.valuePtr();
+  for (Index k = 0; k < a.nonZeros(); ++k)
+    out[k] = alpha * av[k] + beta * ev[k];
+}
+
+}  // namespace
+
+struct ShiftedSolver::Backends {
+  using Cholesky = Eigen::CholmodDecomposition<SparseMatrix, Eigen::Lower>;
+  Cholesky cholesky;
+  bool cholesky_analyzed = false;
+  bool cholesky_failed_once = false;  // the pencil is not definite: stop trying Cholesky
+  Eigen::UmfPackLU<SparseMatrix> lu_real;
+  bool lu_real_analyzed = false;
+  Eigen::UmfPackLU<ComplexSparse> lu_complex;
+  bool lu_complex_analyzed = false;
+
+  SparseMatrix real_matrix;      // -(A + pE) or (A + pE), on the union pattern
+  ComplexSparse complex_matrix;  // (A + pE), on the union pattern
+
+  // Which factorization is current: kind and shift.
+  enum class Current { kNone, kCholesky, kLuReal, kLuComplex } current = Current::kNone;
+  Complex current_shift{0.0, 0.0};
+};
+
+ShiftedSolver::ShiftedSolver(const SparseMatrix& A, const SparseMatrix& E, bool transposed)
+    : backends_(std::make_unique<Backends>()) {
+  const Index n = A.rows();
+  identity_E_ = E.rows() == 0;
+  SparseMatrix e_in = identity_E_ ? SparseMatrix(n, n) : E;
+  if (identity_E_)
+    e_in.setIdentity();
+  SparseMatrix a_in = A;
+  if (transposed) {
+    a_in = SparseMatrix(A.transpose());
+    e_in = SparseMatrix(e_in.transpose());
+  }
+  // Sums of sparse matrices keep every entry of the union pattern (explicit zeros included),
+  // in sorted order, so the two results share one pattern.
+  A_ = a_in + 0.0 * e_in;
+  E_ = 0.0 * a_in + e_in;
+  A_.makeCompressed();
+  E_.makeCompressed();
+  if (!same_pattern(A_, E_))
+    throw NumericalError("internal: A and E could not be brought onto one sparsity pattern");
+  symmetric_ = exactly_symmetric(A_) && exactly_symmetric(E_);
+  backends_->real_matrix = A_;
+  backends_->complex_matrix = A_.cast<Complex>();
+  backends_->cholesky.setMode(Eigen::CholmodSupernodalLLt);
+  backends_->cholesky.cholmod().print = 0;  // a failed Cholesky is handled, not printed
+}
+
+ShiftedSolver::~ShiftedSolver() = default;
+
+Matrix ShiftedSolver::solve(double p, const Matrix& rhs) {
+  Backends& b = *backends_;
+  const Complex shift(p, 0.0);
+  const bool reuse = b.current_shift == shift && (b.current == Backends::Current::kCholesky ||
+                                                  b.current == Backends::Current::kLuReal);
+  if (!reuse) {
+    b.current = Backends::Current::kNone;
+    if (symmetric_ && p < 0.0 && !b.cholesky_failed_once) {
+      fill_values(b.real_matrix, A_, E_, -1.0, -p);
+      if (!b.cholesky_analyzed) {
+        b.cholesky.analyzePattern(b.real_matrix);
+        b.cholesky_analyzed = true;
+      }
+      b.cholesky.factorize(b.real_matrix);
+      if (b.cholesky.info() == Eigen::Success) {
+        b.current = Backends::Current::kCholesky;
+        ++cholmod_count_;
+      } else {
+        b.cholesky_failed_once = true;
+      }
+    }
+    if (b.current == Backends::Current::kNone) {
+      fill_values(b.real_matrix, A_, E_, 1.0, p);
+      if (!b.lu_real_analyzed) {
+        b.lu_real.analyzePattern(b.real_matrix);
+        b.lu_real_analyzed = true;
+      }
+      b.lu_real.factorize(b.real_matrix);
+      if (b.lu_real.info() != Eigen::Success)
+        throw NumericalError(
+            fmt::format("A + p·E is singular (or UMFPACK failed) at the shift p = {:.6g}", p));
+      b.current = Backends::Current::kLuReal;
+      ++lu_real_count_;
+    }
+    b.current_shift = shift;
+  }
+  if (b.current == Backends::Current::kCholesky)
+    return -Matrix(b.cholesky.solve(rhs));
+  return b.lu_real.solve(rhs);
+}
+
+ComplexMatrix ShiftedSolver::solve(Complex p, const Matrix& rhs) {
+  if (p.imag() == 0.0)
+    return solve(p.real(), rhs).cast<Complex>();
+  Backends& b = *backends_;
+  if (!(b.current == Backends::Current::kLuComplex && b.current_shift == p)) {
+    b.current = Backends::Current::kNone;
+    fill_values(b.complex_matrix, A_, E_, Complex(1.0, 0.0), p);
+    if (!b.lu_complex_analyzed) {
+      b.lu_complex.analyzePattern(b.complex_matrix);
+      b.lu_complex_analyzed = true;
+    }
+    b.lu_complex.factorize(b.complex_matrix);
+    if (b.lu_complex.info() != Eigen::Success)
+      throw NumericalError(
+          fmt::format("A + p·E is singular (or UMFPACK failed) at the shift p = {:.6g}{:+.6g}i",
+                      p.real(), p.imag()));
+    b.current = Backends::Current::kLuComplex;
+    b.current_shift = p;
+    ++lu_complex_count_;
+  }
+  const ComplexMatrix complex_rhs = rhs.cast<Complex>();
+  return b.lu_complex.solve(complex_rhs);
+}
+
+Matrix ShiftedSolver::multiply_A(const Matrix& x) const {
+  return A_ * x;
+}
+
+Matrix ShiftedSolver::multiply_E(const Matrix& x) const {
+  if (identity_E_)
+    return x;
+  return E_ * x;
+}
+
+std::string ShiftedSolver::statistics() const {
+  return fmt::format("{} CHOLMOD, {} real UMFPACK, {} complex UMFPACK factorizations",
+                     cholmod_count_, lu_real_count_, lu_complex_count_);
+}
+
+}  // namespace rtmor

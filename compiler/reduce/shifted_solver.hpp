@@ -1,0 +1,76 @@
+// Solves with the shifted pencil (A + p E) of a sparse descriptor model, for a sequence of real
+// and complex shifts p, as low-rank ADI and the shift heuristics need it.
+//
+// Purpose
+//   For the sparse pencil (A, E) (E = I when empty), return V = (A + p E)^{-1} W for a dense
+//   thin W (n x k), or with the transposed pencil (A^T + p E^T) when constructed `transposed`.
+//
+// Method
+//   - CHOLMOD supernodal Cholesky of M = -(A + p E) when the pencil is symmetric (A = A^T and
+//     E = E^T) and p is real and negative: for the heat-type models (A symmetric negative
+//     definite, E symmetric positive definite) M is SPD for every p < 0. A failed Cholesky
+//     (M not positive definite after all) falls back to LU.
+//   - UMFPACK LU otherwise, in real arithmetic for real p and complex arithmetic (umfpack_zi_*
+//     through Eigen's UmfPackSupport) for complex p.
+//   A and E are first brought onto the union of their sparsity patterns, so every shifted
+//   matrix has the same pattern; each backend runs its symbolic analysis (fill-reducing
+//   ordering, elimination tree) once, on the first shift it sees, and only the numeric
+//   factorization is repeated for later shifts. The last factorization is kept, so repeated
+//   solves with the same shift (e.g. both Lyapunov equations of a symmetric model) factor once.
+//
+// References
+//   Y. Chen, T. A. Davis, W. W. Hager, S. Rajamanickam, "Algorithm 887: CHOLMOD", ACM TOMS 35(3),
+//   2008. T. A. Davis, "Algorithm 832: UMFPACK V4.3", ACM TOMS 30(2), 2004.
+//
+// Numerical aspects
+//   A shift at (or within round-off of) minus an eigenvalue makes A + p E singular; the
+//   factorization then reports failure and solve() throws NumericalError naming the shift.
+#pragma once
+
+#include <complex>
+#include <memory>
+#include <string>
+
+#include "model/state_space.hpp"
+
+namespace rtmor {
+
+using Complex = std::complex<double>;
+using ComplexMatrix = Eigen::MatrixXcd;
+
+class ShiftedSolver {
+ public:
+  // `E` empty (0 x 0) stands for the identity. With `transposed`, every operation uses the
+  // transposed pencil (A^T, E^T), as the dual (observability) Lyapunov equation needs.
+  ShiftedSolver(const SparseMatrix& A, const SparseMatrix& E, bool transposed);
+  ~ShiftedSolver();
+  ShiftedSolver(const ShiftedSolver&) = delete;
+  ShiftedSolver& operator=(const ShiftedSolver&) = delete;
+
+  Index size() const { return A_.rows(); }
+  // True when A = A^T and E = E^T exactly (then the transposed pencil is the pencil itself).
+  bool symmetric() const { return symmetric_; }
+
+  // (A + p E)^{-1} rhs for a real shift p.
+  Matrix solve(double p, const Matrix& rhs);
+  // (A + p E)^{-1} rhs for a complex shift p and a real rhs.
+  ComplexMatrix solve(Complex p, const Matrix& rhs);
+
+  // Products with the (possibly transposed) pencil matrices.
+  Matrix multiply_A(const Matrix& x) const;
+  Matrix multiply_E(const Matrix& x) const;
+
+  // Counts of numeric factorizations by backend, e.g. "cholmod 12, umfpack real 0, complex 3".
+  std::string statistics() const;
+  Index factorizations() const { return cholmod_count_ + lu_real_count_ + lu_complex_count_; }
+
+ private:
+  struct Backends;
+  SparseMatrix A_, E_;  // on the union pattern (E_ = I's pattern merged when E is the identity)
+  bool identity_E_ = false;
+  bool symmetric_ = false;
+  std::unique_ptr<Backends> backends_;
+  Index cholmod_count_ = 0, lu_real_count_ = 0, lu_complex_count_ = 0;
+};
+
+}  // namespace rtmor

@@ -1,0 +1,1 @@
+target_sources(rtmor_tests PRIVATE test_low_rank_adi.cpp test_sparse_vs_dense.cpp)

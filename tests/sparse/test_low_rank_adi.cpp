@@ -1,0 +1,134 @@
+// Low-rank ADI (reduce/low_rank_adi.hpp) against the Lyapunov equations themselves: the true
+// residual, formed densely on small generated lattices, must be below the tolerance and equal
+// the residual factor product W W^T that the iteration uses for stopping.
+#include <doctest/doctest.h>
+
+#include <Eigen/Eigenvalues>
+#include <cmath>
+
+#include "model/lattice_model.hpp"
+#include "reduce/low_rank_adi.hpp"
+#include "support/errors.hpp"
+
+namespace {
+
+using namespace rtmor;
+
+double norm2(const Matrix& symmetric) {
+  Eigen::SelfAdjointEigenSolver<Matrix> eig(symmetric, Eigen::EigenvaluesOnly);
+  return eig.eigenvalues().cwiseAbs().maxCoeff();
+}
+
+// ||A X E^T + E X A^T + B B^T||_2 / ||B B^T||_2 with X = Z Z^T (or the transposed equation).
+double true_residual(const SparseStateSpace& model, const Matrix& Z, const Matrix& B,
+                     bool transposed) {
+  Matrix a = Matrix(model.A), e = Matrix(model.E);
+  if (transposed) {
+    a.transposeInPlace();
+    e.transposeInPlace();
+  }
+  const Matrix x = Z * Z.transpose();
+  const Matrix r = a * x * e.transpose() + e * x * a.transpose() + B * B.transpose();
+  return norm2(r) / norm2(B * B.transpose());
+}
+
+void check_factor(const SparseStateSpace& model, const LowRankFactor& f, const Matrix& B,
+                  bool transposed, double tolerance) {
+  const double residual = true_residual(model, f.Z, B, transposed);
+  const Matrix w = f.residual_factor;
+  const double factor_residual = norm2(w * w.transpose()) / norm2(B * B.transpose());
+  CHECK(f.relative_residual <= tolerance);
+  CHECK(factor_residual == doctest::Approx(f.relative_residual).epsilon(1e-6));
+  // R = W W^T holds up to round-off in forming R (about eps·||A||·||X||·||E|| relative to
+  // ||B B^T||); 10x the tolerance leaves room for that and for the column compression.
+  CHECK(residual <= 10.0 * tolerance);
+  CHECK(std::abs(residual - factor_residual) <= 5.0 * tolerance);
+}
+
+}  // namespace
+
+TEST_CASE("LR-ADI on a heat lattice (E != I, CHOLMOD): true residual below tolerance") {
+  LatticeParameters p;
+  p.kind = LatticeKind::kHeat;
+  p.nx = 18;
+  p.ny = 12;
+  p.inputs = 2;
+  p.outputs = 3;
+  const SparseStateSpace model = lattice_model(p);
+  REQUIRE_FALSE(model.has_identity_E());
+  for (const AdiShiftStrategy strategy :
+       {AdiShiftStrategy::kProjection, AdiShiftStrategy::kPenzl}) {
+    CAPTURE(static_cast<int>(strategy));
+    LowRankAdiOptions options;
+    options.residual_tolerance = 1e-10;
+    options.shifts = strategy;
+    const LowRankGramians g = low_rank_gramians(model, options);
+    check_factor(model, g.controllability, model.B, false, options.residual_tolerance);
+    check_factor(model, g.observability, model.C.transpose(), true, options.residual_tolerance);
+    CHECK_FALSE(g.factorizations.starts_with("0 CHOLMOD"));  // the SPD path was taken
+    for (const Complex s : g.shifts)
+      CHECK(s.real() < 0.0);
+  }
+}
+
+TEST_CASE("LR-ADI on a damped mass-spring lattice (complex shift pairs, UMFPACK)") {
+  LatticeParameters p;
+  p.nx = 12;
+  p.ny = 8;  // n = 192
+  const SparseStateSpace model = lattice_model(p);
+  LowRankAdiOptions options;
+  options.residual_tolerance = 1e-9;
+  const LowRankGramians g = low_rank_gramians(model, options);
+  check_factor(model, g.controllability, model.B, false, options.residual_tolerance);
+  check_factor(model, g.observability, model.C.transpose(), true, options.residual_tolerance);
+  bool complex_shift = false;
+  for (const Complex s : g.shifts)
+    complex_shift = complex_shift || s.imag() != 0.0;
+  CHECK(complex_shift);
+  CHECK(g.factorizations.find("transposed pencil") != std::string::npos);
+}
+
+TEST_CASE("LR-ADI stops with NumericalError at the iteration limit, naming the residual") {
+  LatticeParameters p;
+  p.nx = 20;
+  p.ny = 10;
+  p.alpha = 0.01;  // ζ down to 0.2 %: ADI converges very slowly
+  p.beta = 1e-6;
+  const SparseStateSpace model = lattice_model(p);
+  LowRankAdiOptions options;
+  options.max_iterations = 30;
+  try {
+    (void)low_rank_gramians(model, options);
+    FAIL("expected NumericalError");
+  } catch (const NumericalError& e) {
+    const std::string message = e.what();
+    CHECK(message.find("did not converge") != std::string::npos);
+    CHECK(message.find("after 30 iterations") != std::string::npos);
+  }
+}
+
+TEST_CASE("Column compression keeps Z Z^T and drops dependent columns") {
+  const Index n = 200;
+  const Matrix basis = Matrix::Random(n, 5);
+  const Matrix mix = Matrix::Random(5, 30);
+  const Matrix z = basis * mix;  // rank 5 in 30 columns
+  const Matrix compressed = compress_columns(z, 1e-12);
+  CHECK(compressed.cols() == 5);
+  const Matrix x = z * z.transpose();
+  const Matrix xc = compressed * compressed.transpose();
+  CHECK((x - xc).norm() <= 1e-12 * x.norm());
+}
+
+TEST_CASE("Penzl shift selection contracts every candidate and beats a single shift") {
+  std::vector<Complex> candidates;
+  for (int k = 0; k < 30; ++k)  // a spectrum on [-1e4, -1] with some complex pairs
+    candidates.emplace_back(-std::pow(10.0, 4.0 * k / 29.0), k % 3 == 0 ? 5.0 * k : 0.0);
+  const std::vector<Complex> chosen = select_shifts(candidates, 8);
+  CHECK(chosen.size() >= 4);
+  for (const Complex s : chosen)
+    CHECK(s.real() < 0.0);
+  // Every shift reduces the contraction bound: the 8 chosen ones beat the best single one.
+  const double best_single = adi_contraction({chosen.front()}, candidates);
+  CHECK(adi_contraction(chosen, candidates) < best_single);
+  CHECK(adi_contraction(chosen, candidates) < 1.0);
+}

@@ -1,0 +1,51 @@
+// rtmor-generate: writes a generated lattice model (model/lattice_model.hpp) as a MatrixMarket
+// model folder (io/model_folder.hpp), for tests and benchmarks of the sparse path.
+//
+//   rtmor-generate OUT_FOLDER [--kind structural|heat] [--nx 100] [--ny 100] [--mass 1]
+//       [--mass-gradient 0.5] [--stiffness 1e4] [--ground-stiffness 1e2] [--alpha 0.5]
+//       [--beta 1e-4] [--inputs 1] [--outputs 1]
+//
+// States: 2·nx·ny (structural) or nx·ny (heat); e.g. --nx 1000 --ny 500 gives n = 10^6.
+#include <fmt/core.h>
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+
+#include "io/model_folder.hpp"
+#include "model/lattice_model.hpp"
+#include "support/errors.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"Writes a damped mass-spring (or heat) lattice model as MatrixMarket files"};
+  rtmor::LatticeParameters p;
+  std::string folder;
+  std::string kind = "structural";
+  app.add_option("folder", folder, "output model folder (written atomically)")->required();
+  app.add_option("--kind", kind, "structural (E = diag(I, M), A = [0 I; -K -D]) or heat")
+      ->check(CLI::IsMember({"structural", "heat"}));
+  app.add_option("--nx", p.nx, "nodes per row")->capture_default_str();
+  app.add_option("--ny", p.ny, "nodes per column")->capture_default_str();
+  app.add_option("--mass", p.mass, "node mass m")->capture_default_str();
+  app.add_option("--mass-gradient", p.mass_gradient, "mass grows by this fraction along x")
+      ->capture_default_str();
+  app.add_option("--stiffness", p.stiffness, "neighbour spring k")->capture_default_str();
+  app.add_option("--ground-stiffness", p.ground_stiffness, "spring to ground k0")
+      ->capture_default_str();
+  app.add_option("--alpha", p.alpha, "Rayleigh damping D = alpha M + beta K")
+      ->capture_default_str();
+  app.add_option("--beta", p.beta, "Rayleigh damping D = alpha M + beta K")->capture_default_str();
+  app.add_option("--inputs", p.inputs, "force inputs")->capture_default_str();
+  app.add_option("--outputs", p.outputs, "displacement outputs")->capture_default_str();
+  CLI11_PARSE(app, argc, argv);
+  p.kind = kind == "heat" ? rtmor::LatticeKind::kHeat : rtmor::LatticeKind::kStructural;
+  try {
+    const rtmor::SparseStateSpace model = rtmor::lattice_model(p);
+    rtmor::write_model_folder(model, folder);
+    fmt::print("{}: n = {}, nnz(A) = {}, nnz(E) = {}, m = {}, p = {}\n", folder, model.states(),
+               model.A.nonZeros(), model.E.nonZeros(), model.inputs(), model.outputs());
+  } catch (const rtmor::InputError& e) {
+    std::cerr << rtmor::to_string(e.where()) << ": error: " << e.message() << "\n";
+    return 2;
+  }
+  return 0;
+}
