@@ -51,6 +51,7 @@ add_subdirectory(runtime)
 add_subdirectory(compiler)
 add_subdirectory(models/washer_multibody/generator)
 add_subdirectory(examples/rig_demo)
+add_subdirectory(tools)
 
 if(RTMOR_BUILD_TESTS)
   find_package(doctest REQUIRED)

@@ -1,1 +1,1 @@
-target_sources(rtmor_compiler PRIVATE state_space.cpp identifiers.cpp unit_scaling.cpp)
+target_sources(rtmor_compiler PRIVATE state_space.cpp identifiers.cpp unit_scaling.cpp lattice_model.cpp)

@@ -19,3 +19,6 @@ target_link_libraries(rtmor_bench_step PRIVATE Eigen3::Eigen rtmor_warnings)
 # Benchmarks: built with the project, run by hand (tests/bench/bt_vs_octave.sh), not by ctest.
 add_executable(bench_hsv bench_hsv.cpp)
 target_link_libraries(bench_hsv PRIVATE rtmor_compiler rtmor_warnings fmt::fmt)
+# Benchmarks: built with the project, run by hand (tests/bench/run-sparse-bench), not by ctest.
+add_executable(rtmor-bench-sparse-hsv bench_sparse_hsv.cpp)
+target_link_libraries(rtmor-bench-sparse-hsv PRIVATE rtmor_compiler rtmor_warnings CLI11::CLI11)
