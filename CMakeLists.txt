@@ -15,6 +15,7 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
 
 option(RTMOR_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(RTMOR_BUILD_TESTS "Build the test suite" ON)
+option(RTMOR_BUILD_BENCHMARKS "Build the benchmarks (tests/bench; run by hand)" ON)
 
 # Warnings for the project's own targets (not for the dependencies' headers, which are SYSTEM).
 add_library(rtmor_warnings INTERFACE)

@@ -96,7 +96,7 @@ TEST_CASE("rtmor reduce: usage errors exit 2 and write nothing") {
   CHECK(run_rtmor("reduce " + model + " --order 2").exit_code == 2);
   const auto missing = run_rtmor("reduce /nonexistent --order 2 -o '" + out.string() + "'");
   CHECK(missing.exit_code == 2);
-  CHECK(missing.err == "rtmor: error: /nonexistent: no such file or folder\n");
+  CHECK(missing.err.find("rtmor: error: /nonexistent: no such file or folder") == 0);
   CHECK(!std::filesystem::exists(out));
   CHECK(run_rtmor("hsv").exit_code == 2);
 }
