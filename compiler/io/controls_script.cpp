@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <cmath>
 #include <map>
@@ -107,11 +108,24 @@ SourceContent read_controls_script(std::string_view text, const std::string& fil
                                    content.output_names.size(), names));
     }
   }
+  // Per matrix, the preferred candidate name wins; a name assigned twice keeps its last value.
+  std::array<int, 4> rank = {-1, -1, -1, -1};
   for (const auto& a : assignments) {
     const int index = model_matrix_index(options, a.name);
     if (index < 0 || a.kind != MatlabAssignment::Kind::kMatrix)
       continue;
     const auto i = static_cast<std::size_t>(index);
+    const int r = model_matrix_rank(options, a.name);
+    if (rank[i] >= 0 && r > rank[i]) {
+      warn(diagnostics, a.where,
+           fmt::format("'{}' ignored: {} comes from the preferred name at line {}", a.name,
+                       model_matrix_name(index), content.matrix_locations[i].line));
+      continue;
+    }
+    if (rank[i] >= 0 && r < rank[i]) {
+      content.matrices[i].reset();
+    }
+    rank[i] = r;
     if (content.matrices[i]) {
       warn(diagnostics, a.where,
            fmt::format("{} is assigned again; the last value is used (first at line {})",

@@ -29,6 +29,18 @@ int model_matrix_index(const ReaderOptions& options, const std::string& name) {
   return -1;
 }
 
+int model_matrix_rank(const ReaderOptions& options, const std::string& name) {
+  const std::vector<std::string>* lists[] = {&options.a_names, &options.b_names, &options.c_names,
+                                             &options.d_names};
+  for (const auto* list : lists) {
+    for (std::size_t r = 0; r < list->size(); ++r) {
+      if (equal_ignoring_case((*list)[r], name))
+        return static_cast<int>(r);
+    }
+  }
+  return -1;
+}
+
 const char* model_matrix_name(int index) {
   static const char* const names[] = {"A", "B", "C", "D"};
   return (index >= 0 && index < 4) ? names[index] : "?";

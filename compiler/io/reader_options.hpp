@@ -49,4 +49,7 @@ struct ReaderOptions {
 // Index (0..3 for A..D) of the model matrix `name` stands for, or -1.
 int model_matrix_index(const ReaderOptions& options, const std::string& name);
 
+// Position of `name` in its candidate list (0 = preferred), or -1.
+int model_matrix_rank(const ReaderOptions& options, const std::string& name);
+
 }  // namespace rtmor

@@ -1,0 +1,11 @@
+target_sources(rtmor_tests PRIVATE
+  test_number_grammar.cpp
+  test_text_lines.cpp
+  test_numeric_table.cpp
+  test_matlab_script.cpp
+  test_controls_script.cpp
+  test_adm_dataset.cpp
+  test_matrixx_fsave.cpp
+  test_adamsmat.cpp
+  test_bundle.cpp
+)

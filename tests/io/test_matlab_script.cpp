@@ -1,0 +1,134 @@
+// The MATLAB assignment-script subset (adams-formats.md §4) and its writer.
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <string>
+
+#include "io/expect_input_error.hpp"
+#include "io/matlab_script.hpp"
+
+using namespace rtmor;
+
+namespace {
+
+SourceContent script(const std::string& text) {
+  return read_matlab_script(text, "s.m", ReaderOptions{}, nullptr);
+}
+
+Matrix matrix_of(const std::string& text) {
+  const auto assignments =
+      parse_matlab_assignments(text, "s.m", MatlabMode::kStrict, nullptr, nullptr);
+  REQUIRE(assignments.size() == 1);
+  return assignments[0].matrix;
+}
+
+}  // namespace
+
+TEST_CASE("MATLAB script: rows, columns, continuation, comments, block comments, signs") {
+  const std::string text =
+      "% header comment\r\n"
+      "A = [ 0, 1 ...  everything after the dots is a comment, even ] and 'quotes\r\n"
+      "      2 ;  % a comment with ] inside\r\n"
+      "\r\n"
+      "  -2 -3 +4   % sign after a blank starts an element\r\n"
+      "%{\r\n"
+      "  9 9 9\r\n"
+      "  %{\r\n"
+      "  nested\r\n"
+      "  %}\r\n"
+      "%}\r\n"
+      "  .5e1,1D2,-Inf\r\n"
+      "];\r\n"
+      "B = [1; 2; 3], C = [1 0 0]\n"
+      "D = 0.25\n"
+      "input_names = {'strut force [N]'};\n"
+      "output_names = {\"it's\"; 'tub''s z'};\n"
+      "sample_time = 1e-3;";
+  const SourceContent s = script(text);
+  Matrix a(3, 3);
+  a << 0, 1, 2, -2, -3, 4, 5, 100, -INFINITY;
+  REQUIRE(s.matrices[0]);
+  CHECK(*s.matrices[0] == a);
+  CHECK(s.matrices[0]->rows() == 3);
+  Matrix b(3, 1);
+  b << 1, 2, 3;
+  CHECK(*s.matrices[1] == b);
+  CHECK(s.matrices[2]->cols() == 3);
+  CHECK((*s.matrices[3])(0, 0) == 0.25);
+  CHECK(s.input_names == std::vector<std::string>{"strut force [N]"});
+  CHECK(s.output_names == std::vector<std::string>{"it's", "tub's z"});
+  CHECK(*s.sample_time == 1e-3);
+}
+
+TEST_CASE("MATLAB script: empty matrices, zeros, eye, a 50 kB row") {
+  CHECK(matrix_of("B = [];").size() == 0);
+  CHECK(matrix_of("B = zeros(4, 0);").rows() == 4);
+  CHECK(matrix_of("I = eye(3);") == Matrix::Identity(3, 3));
+  CHECK(matrix_of("X = [ ; ; 1 2 ; ; ]").cols() == 2);  // empty rows are ignored
+  std::string row = "A = [";
+  for (int j = 0; j < 2000; ++j)
+    row += " -1.234567890123456789e-05";  // 26 characters each: a 52 kB row
+  row += "];";
+  const Matrix wide = matrix_of(row);
+  CHECK(wide.cols() == 2000);
+  CHECK(wide(0, 1999) == -1.234567890123456789e-05);
+}
+
+TEST_CASE("MATLAB script: binary minus, expressions and bad tokens are refused with a position") {
+  test::expect_input_error([] { matrix_of("A = [1 - 2]"); }, "s.m", {1, 8, "binary operator"});
+  test::expect_input_error([] { matrix_of("A = [1 -  2]"); }, "s.m", {1, 8, "binary"});
+  test::expect_input_error([] { matrix_of("A = [1-2]"); }, "s.m", {1, 7, "A(1,1)"});
+  test::expect_input_error([] { matrix_of("A = [1 2\n3 pi]"); }, "s.m",
+                           {2, 3, "A(2,2): unsupported expression 'pi'"});
+  test::expect_input_error([] { matrix_of("A = [1 2\n3]"); }, "s.m",
+                           {2, 0, "row 2 has 1 elements but row 1 has 2"});
+  test::expect_input_error([] { matrix_of("A = [1 12abc]"); }, "s.m",
+                           {1, 10, "straight after the number"});
+  test::expect_input_error([] { matrix_of("A = [1 1.5.2]"); }, "s.m",
+                           {1, 8, "A(1,2): expected a number, found '1.5.2'"});
+  test::expect_input_error([] { matrix_of("A = [1 2]'"); }, "s.m",
+                           {1, 10, "unsupported expression"});
+  test::expect_input_error([] { matrix_of("A = [1 2"); }, "s.m", {1, 5, "no closing ']'"});
+  test::expect_input_error([] { matrix_of("s = 'open"); }, "s.m", {1, 5, "no closing '"});
+  test::expect_input_error([] { script("x = 1;\nplot(x)"); }, "s.m",
+                           {2, 1, "expected an assignment"});
+  test::expect_input_error([] { script("A = inv(B)"); }, "s.m", {1, 1, "unsupported value"});
+  test::expect_input_error([] { script("%{\nA = [1]\n"); }, "s.m", {1, 1, "no closing '%}'"});
+  test::expect_input_error([] { script("A = [1];\nA = [2];"); }, "s.m",
+                           {2, 1, "A is assigned a second time (first at line 1)"});
+}
+
+TEST_CASE("MATLAB script writer: 17 digits, read back exactly, names with quotes") {
+  StateSpace model;
+  model.A = Matrix(2, 2);
+  model.A << 0.1, -1.0 / 3.0, 1e-310, -6.02214076e23;
+  model.B = Matrix(2, 1);
+  model.B << std::nextafter(1.0, 2.0), -0.0;
+  model.C = Matrix(1, 2);
+  model.C << 2.0 / 3.0, 1e300;
+  model.D = Matrix::Zero(1, 1);
+  model.input_names = {"strut's force"};
+  model.output_names = {"tub.disp_z"};
+  model.state_names = {"x1", "x2"};
+  model.sample_time = 1e-4;
+  const SourceContent back = script(format_matlab_script(model));
+  CHECK(*back.matrices[0] == model.A);
+  CHECK(*back.matrices[1] == model.B);
+  CHECK(std::signbit((*back.matrices[1])(1, 0)));
+  CHECK(*back.matrices[2] == model.C);
+  CHECK(*back.matrices[3] == model.D);
+  CHECK(back.input_names == model.input_names);
+  CHECK(back.output_names == model.output_names);
+  CHECK(back.state_names == model.state_names);
+  CHECK(*back.sample_time == model.sample_time);
+
+  StateSpace empty;
+  empty.A = Matrix::Identity(2, 2);
+  empty.B = Matrix(2, 0);
+  empty.C = Matrix(0, 2);
+  empty.D = Matrix(0, 0);
+  const SourceContent e = script(format_matlab_script(empty));
+  CHECK(e.matrices[1]->rows() == 2);
+  CHECK(e.matrices[1]->cols() == 0);
+  CHECK(e.matrices[2]->cols() == 2);
+}
