@@ -52,7 +52,7 @@ struct Statement {
 
 // Splits the argument text (after `KEYWORD/id`, continuation lines joined with ',') into
 // `KEY = v1, v2, ...` groups: an item without `=` continues the previous key's list.
-void parse_arguments(std::string_view text, long line, Statement& statement) {
+void parse_arguments(std::string_view text, Statement& statement) {
   std::size_t start = 0;
   while (start <= text.size()) {
     std::size_t comma = text.find(',', start);
@@ -78,7 +78,6 @@ void parse_arguments(std::string_view text, long line, Statement& statement) {
     }
     start = comma + 1;
   }
-  (void)line;
 }
 
 const Argument* find_argument(const Statement& s, std::string_view key) {
@@ -98,7 +97,7 @@ std::vector<Statement> scan_statements(std::string_view text, const std::string&
   reader.next_line();  // the title
   const auto finish = [&] {
     if (!statements.empty())
-      parse_arguments(arguments, statements.back().line, statements.back());
+      parse_arguments(arguments, statements.back());
     arguments.clear();
   };
   while (reader.next_line()) {

@@ -177,9 +177,8 @@ void warn_large_values(const StateSpace& model, const std::string& source,
   }
 }
 
-StateSpace merge(const Sources& sources, const std::string& source_path,
-                 const ReaderOptions& options, const UnitOptions& units, Diagnostics* diagnostics) {
-  (void)options;
+StateSpace merge(const Sources& sources, const std::string& source_path, const UnitOptions& units,
+                 Diagnostics* diagnostics) {
   // Matrices from one source only; a table set counts as one source.
   std::vector<const LoadedFile*> matrix_files;
   bool tables = false;
@@ -462,7 +461,7 @@ StateSpace read_adams_model(const fs::path& path, const ReaderOptions& options,
   }
   for (const auto& file : datasets)
     sources.files.push_back(read_file(file, options, pinputs, poutputs, "", diagnostics));
-  return merge(sources, path.string(), options, units, diagnostics);
+  return merge(sources, path.string(), units, diagnostics);
 }
 
 }  // namespace rtmor

@@ -120,14 +120,11 @@ FieldValue read_fortran_field(std::string_view field, const FortranFormat& forma
     mantissa.push_back(text[i++]);
   std::size_t digits = 0;
   bool point = false;
-  long fraction_digits = 0;
   while (i < text.size() && (is_digit(text[i]) || (text[i] == '.' && !point))) {
     if (text[i] == '.') {
       point = true;
     } else {
       ++digits;
-      if (point)
-        ++fraction_digits;
     }
     mantissa.push_back(text[i++]);
   }
@@ -170,7 +167,6 @@ FieldValue read_fortran_field(std::string_view field, const FortranFormat& forma
   const auto value = convert_decimal(number);
   if (!value)
     return {FieldStatus::kOverflow, 0.0, false};
-  (void)fraction_digits;
   return {FieldStatus::kValue, *value, scaled};
 }
 
