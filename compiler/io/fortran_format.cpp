@@ -74,6 +74,8 @@ FortranFormat parse_fortran_format(std::string_view text, const SourceLocation& 
   const long width = read_count(body, i);
   if (width < 1)
     return unsupported("the field width is missing");
+  if (width > 1000)
+    return unsupported("a field wider than 1000 characters");
   format.width = static_cast<int>(width);
   if (format.kind != 'I') {
     if (i >= body.size() || body[i] != '.')
@@ -191,10 +193,12 @@ void read_formatted_values(LineReader& reader, const FortranFormat& format, Inde
                   fmt::format("text beyond the {} fields of {} characters the format {} declares",
                               per_record, width, format.text));
     }
-    padded.assign(record.substr(0, std::min(record.size(), used)));
-    padded.resize(used, ' ');
     for (std::size_t f = 0; f < per_record && k < count; ++f, ++k) {
-      const std::string_view field = std::string_view(padded).substr(f * width, width);
+      // A short record is padded with blanks, as Fortran does; only this field is copied.
+      const std::size_t start = f * width;
+      padded.assign(start < record.size() ? record.substr(start, width) : std::string_view());
+      padded.resize(width, ' ');
+      const std::string_view field = padded;
       const long column = static_cast<long>(f * width + 1);
       const FieldValue value = read_fortran_field(field, format);
       switch (value.status) {

@@ -112,12 +112,13 @@ FreeNumber parse_free_number(std::string_view token) {
   }
   if (mantissa_digits == 0)
     return {};
-  std::string normalized(token);
+  std::size_t d_exponent = std::string_view::npos;  // where a Fortran `D` must become `e`
   if (i < body.size()) {
     const char letter = lower_ascii(body[i]);
     if (letter != 'e' && letter != 'd')
       return {};
-    normalized[token.size() - body.size() + i] = 'e';
+    if (letter == 'd')
+      d_exponent = token.size() - body.size() + i;
     ++i;
     if (i < body.size() && (body[i] == '+' || body[i] == '-'))
       ++i;
@@ -129,7 +130,15 @@ FreeNumber parse_free_number(std::string_view token) {
     if (exponent_digits == 0 || i != body.size())
       return {};
   }
-  const auto value = convert_decimal(normalized);
+  // Copy only for a D exponent: the common E form converts in place, without an allocation.
+  std::optional<double> value;
+  if (d_exponent == std::string_view::npos) {
+    value = convert_decimal(token);
+  } else {
+    std::string normalized(token);
+    normalized[d_exponent] = 'e';
+    value = convert_decimal(normalized);
+  }
   if (!value)
     return {NumberStatus::kOverflow, 0.0};
   return {NumberStatus::kFinite, *value};

@@ -23,7 +23,7 @@ for reader in "${readers[@]}"; do
   rc=0
   ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=1 \
     UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-    "build-fuzz/tests/fuzz/fuzz_$reader" -max_total_time="$seconds" -timeout=10 \
+    "build-fuzz/bin/fuzz_$reader" -max_total_time="$seconds" -timeout=10 \
     -rss_limit_mb=2048 -artifact_prefix="build-fuzz/findings/$reader/" -print_final_stats=1 \
     "$@" "$work" "tests/fuzz/corpus/$reader" >"build-fuzz/fuzz_$reader.log" 2>&1 || rc=$?
   grep -E "^(#[0-9]+ +DONE|stat::number_of_executed_units|stat::peak_rss|SUMMARY)" \

@@ -67,7 +67,7 @@ TEST_CASE("Fortran formats: descriptors, repeat, scale factor, blanks; others un
   CHECK((g.kind == 'G' && g.repeat == 4 && g.width == 15 && g.scale == 2));
   CHECK(parse_fortran_format("(D24.16)", at).repeat == 1);
   for (const char* bad : {"(3A8)", "(3E25)", "3E25.17", "(3E25.17,2F8.3)", "()", "(P3E25.17)",
-                          "(0E10.3)", "(3X,E10.3)"}) {
+                          "(0E10.3)", "(3X,E10.3)", "(3E2000.3)"}) {
     test::expect_input_error([&] { parse_fortran_format(bad, at); }, "f.mat",
                              {2, 9,
                               "unsupported "
