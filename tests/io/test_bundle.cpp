@@ -169,6 +169,14 @@ TEST_CASE("rtmor convert: matlab and mtx round trips are exact; bad input writes
   CHECK(bad.exit_code == 2);
   CHECK(bad.err.find((dir / "bad.mat").string() + ":4:11: A(2,2): field") != std::string::npos);
   CHECK_FALSE(fs::exists(dir / "never"));
+  // Warnings reach stderr with their position, and do not change the exit code.
+  write(dir / "warn.mat", "MATRIXx\nA 1 1 0(1E10.3)\n\nB 1 1 0\n1\nC 1 1 0\n1\n");
+  const auto warned = test::run_rtmor("info '" + (dir / "warn.mat").string() + "'");
+  CHECK(warned.exit_code == 0);
+  CHECK(warned.err.find("rtmor: warning: " + (dir / "warn.mat").string() +
+                        ":3:1: A(1,1): blank field (columns 1-10) read as 0") != std::string::npos);
+  CHECK(warned.err.find("D is absent; taken as zero (1x1)") != std::string::npos);
+  CHECK(warned.out.find("units        time s, length m (default") != std::string::npos);
   const auto info = test::run_rtmor("info " + base + " --time-unit fortnight");
   CHECK(info.exit_code == 2);
   CHECK(info.err.find("unknown time unit 'fortnight'") != std::string::npos);
