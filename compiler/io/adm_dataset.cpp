@@ -203,19 +203,13 @@ const Statement* choose(const std::vector<const Statement*>& candidates, long wa
 
 bool is_adm_dataset(std::string_view text) {
   LineReader reader(text, "");
-  reader.next_line();  // title
-  int seen = 0;
-  while (reader.next_line() && seen < 20) {
+  reader.next_line();  // the title
+  // The first line after the title that is neither blank nor a comment decides.
+  while (reader.next_line()) {
     const std::string_view line = trim(reader.line());
     if (line.empty() || line.front() == '!')
       continue;
-    ++seen;
-    if (line.front() == ',')
-      continue;
-    const std::size_t length = keyword_length(line);
-    if (length == 0)
-      return false;
-    return true;
+    return keyword_length(line) > 0;
   }
   return false;
 }

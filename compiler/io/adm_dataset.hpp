@@ -26,8 +26,8 @@
 
 namespace rtmor {
 
-// True when, after the title line, the first statement-like lines are `!` comments and
-// `KEYWORD/` statements (§9.1 rule 5).
+// True when the first line after the title that is neither blank nor a `!` comment is a
+// `KEYWORD/` statement (§9.1 rule 5).
 bool is_adm_dataset(std::string_view text);
 
 // `pinput_elements` / `poutput_elements`: element names from a Controls script (may be empty).
