@@ -22,3 +22,6 @@ target_link_libraries(bench_hsv PRIVATE rtmor_compiler rtmor_warnings fmt::fmt)
 # Benchmarks: built with the project, run by hand (tests/bench/run-sparse-bench), not by ctest.
 add_executable(rtmor-bench-sparse-hsv bench_sparse_hsv.cpp)
 target_link_libraries(rtmor-bench-sparse-hsv PRIVATE rtmor_compiler rtmor_warnings CLI11::CLI11)
+# Benchmarks: built with the project, never run by ctest (see docs/performance.md).
+add_executable(bench_readers bench_readers.cpp)
+target_link_libraries(bench_readers PRIVATE rtmor_compiler rtmor_warnings)
