@@ -19,7 +19,8 @@ std::vector<Mode> modes_of(const Eigen::VectorXcd& poles, double sample_time) {
     Mode mode;
     mode.pole = lambda;
     mode.freq_hz = magnitude / (2.0 * std::numbers::pi);
-    mode.damping = magnitude > 0.0 ? -lambda.real() / magnitude : 0.0;
+    // "+ 0.0" turns the -0 of an undamped mode into 0 for printing.
+    mode.damping = magnitude > 0.0 ? -lambda.real() / magnitude + 0.0 : 0.0;
     modes.push_back(mode);
   }
   std::sort(modes.begin(), modes.end(), [](const Mode& a, const Mode& b) {
