@@ -14,5 +14,6 @@ add_dependencies(rtmor_tests rtmor)
 add_subdirectory(unit)
 add_subdirectory(cli)
 add_subdirectory(runtime)
+add_subdirectory(bench/runtime)
 
 doctest_discover_tests(rtmor_tests WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
