@@ -101,15 +101,7 @@ int run(const RigConfig& config, const rt::FaultPlan& faults, const std::string&
   rt::FaultInjectingForceSensor force(rig, faults);
 
   Sine sine{config.excitation_amplitude_n, 2.0 * M_PI * config.excitation_frequency_hz};
-  rt::HilLoopConfig loop;
-  loop.period = rt::from_seconds(Model::kSamplePeriod);
-  loop.releases = static_cast<std::uint64_t>(std::llround(config.duration_s * config.rate_hz));
-  loop.controller = config.controller;
-  loop.feedforward = config.feedforward;
-  loop.pid = config.pid;
-  loop.shaker = config.simulated.shaker;
-  loop.limits = config.limits;
-  loop.overrun = config.overrun;
+  rt::HilLoopConfig loop = examples::make_loop_config(config, Model::kSamplePeriod);
   loop.excitation = &sine_excitation;
   loop.excitation_context = &sine;
   loop.faults = faults;

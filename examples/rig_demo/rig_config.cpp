@@ -281,6 +281,19 @@ RigConfig parse_rig_config(const std::string& text, const std::string& file) {
   return c;
 }
 
+rt::HilLoopConfig make_loop_config(const RigConfig& config, double period_s) {
+  rt::HilLoopConfig loop;
+  loop.period = rt::from_seconds(period_s);
+  loop.releases = static_cast<std::uint64_t>(std::llround(config.duration_s / period_s));
+  loop.controller = config.controller;
+  loop.feedforward = config.feedforward;
+  loop.pid = config.pid;
+  loop.shaker = config.simulated.shaker;
+  loop.limits = config.limits;
+  loop.overrun = config.overrun;
+  return loop;
+}
+
 RigConfig load_rig_config(const std::string& path) {
   return parse_rig_config(read_file_bytes(path), path);
 }

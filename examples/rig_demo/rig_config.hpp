@@ -46,6 +46,10 @@ struct RigConfig {
   std::size_t log_capacity = 65536;
 };
 
+// The loop configuration for `config` at the model's sample period (the excitation and the
+// faults are left for the caller to set).
+rt::HilLoopConfig make_loop_config(const RigConfig& config, double period_s);
+
 // Reads the rig YAML at `path` over the defaults above; throws rtmor::InputError.
 RigConfig load_rig_config(const std::string& path);
 

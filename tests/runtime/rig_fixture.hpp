@@ -35,13 +35,8 @@ struct RigFixture {
     return p;
   }
   rt::HilLoopConfig make_config() {
-    rt::HilLoopConfig c;
-    c.period = rt::from_seconds(Model::kSamplePeriod);
+    rt::HilLoopConfig c = examples::make_loop_config(defaults, Model::kSamplePeriod);
     c.releases = RateHz;  // one second
-    c.pid = defaults.pid;
-    c.shaker = defaults.simulated.shaker;
-    c.limits = defaults.limits;
-    c.overrun = defaults.overrun;
     c.excitation = &sine_force;
     c.excitation_context = &sine;
     return c;
