@@ -13,6 +13,7 @@ add_dependencies(rtmor_tests rtmor)
 
 add_subdirectory(unit)
 add_subdirectory(cli)
+add_subdirectory(models)
 add_subdirectory(runtime)
 add_subdirectory(bench/runtime)
 

@@ -25,7 +25,7 @@
 #include "rtmor/rt/simulated_rig.hpp"
 #include "support/errors.hpp"
 #include "support/file_io.hpp"
-#include "washer_model.hpp"
+#include "demo_washer_model.hpp"
 
 namespace {
 

@@ -12,9 +12,9 @@ target_sources(rtmor_tests PRIVATE
   test_allocation_free.cpp
   test_rig_config.cpp
   test_rig_demo.cpp
+  test_washer_closed_form.cpp
 )
 target_link_libraries(rtmor_tests PRIVATE rtmor::runtime rtmor_rig_config)
-target_include_directories(rtmor_tests PRIVATE ${PROJECT_SOURCE_DIR}/examples/rig_demo)
 target_compile_definitions(rtmor_tests PRIVATE RTMOR_RIG_DEMO_EXE="$<TARGET_FILE:rtmor-rig-demo>")
 add_dependencies(rtmor_tests rtmor-rig-demo)
 

@@ -4,10 +4,10 @@
 
 #include <cmath>
 
-#include "rig_config.hpp"
+#include "rig_demo/rig_config.hpp"
 #include "rtmor/rt/hil_loop.hpp"
 #include "rtmor/rt/simulated_rig.hpp"
-#include "washer_1dof_closed_form.hpp"
+#include "rig_demo/washer_1dof_closed_form.hpp"
 
 namespace rtmor::test {
 

@@ -2,7 +2,7 @@
 // naming the key and its line.
 #include <doctest/doctest.h>
 
-#include "rig_config.hpp"
+#include "rig_demo/rig_config.hpp"
 #include "support/errors.hpp"
 
 using rtmor::InputError;

@@ -34,7 +34,7 @@
 #include "rtmor/rt/safety.hpp"
 #include "rtmor/rt/simulated_rig.hpp"
 #include "rtmor/rt/spsc_ring.hpp"
-#include "washer_1dof_closed_form.hpp"
+#include "rig_demo/washer_1dof_closed_form.hpp"
 
 using namespace rtmor;
 
