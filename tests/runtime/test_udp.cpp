@@ -96,3 +96,51 @@ TEST_CASE("udp backend: a silent target times out after the receive timeout, rea
   CHECK(force == doctest::Approx(0.5));            // the previous value is held
   CHECK(io.statistics().stale == 5);
 }
+
+#include "rig_fixture.hpp"
+
+TEST_CASE("udp backend in the HIL loop: isolated losses pass, a silent target trips the watchdog") {
+  for (const bool silent : {false, true}) {
+    CAPTURE(silent);
+    rtmor::test::FakeUdpTarget target(0.0);  // the target reads zero force
+    if (silent)
+      target.set_silent(true);
+    else
+      target.drop_every(4);
+    UdpSettings settings;
+    settings.target_port = target.port();
+    settings.receive_timeout = 500'000;  // 0.5 ms of the 1 ms period
+    UdpRigIo io(settings);
+    rtmor::test::RigFixture<1000> f;
+    f.config.releases = 300;
+    f.config.controller = ControllerMode::none;
+    f.config.overrun.max_consecutive = 0;  // not a latency test
+    f.config.overrun.max_in_window = 0;
+    // With losses only, a loaded machine may also delay the fake target's thread by several
+    // periods; a longer watchdog keeps that from tripping (the silent case keeps 5).
+    if (!silent)
+      f.config.limits.watchdog_cycles = 50;
+    // The fake target echoes the current (A) as the displacement: not a physical value, so
+    // the displacement limit is opened.
+    f.config.limits.max_displacement_m = 1.0;
+    HilLoop<decltype(f.model)> loop(f.model, io, &io, io, f.config, nullptr);
+    const HilRunResult result = loop.run();
+    if (silent) {
+      CHECK(result.stopped_safely);
+      REQUIRE(loop.safety().trip_count() >= 1);
+      CHECK(loop.safety().trip_at(0).cause == TripCause::watchdog);
+      CHECK(loop.safety().trip_at(0).cycle == f.config.limits.watchdog_cycles - 1);
+    } else {
+      // A reply that arrives after the read's timeout shows up at the next cycle as fresh, so
+      // a single loss never makes the watchdog's 5 stale reads in a row.
+      CHECK(result.ran_to_end);
+      CHECK_MESSAGE(
+          loop.safety().trip_count() == 0,
+          (loop.safety().trip_count() > 0 ? to_string(loop.safety().trip_at(0).cause) : ""));
+      CHECK(io.statistics().lost > 0);
+      // Every dropped reply but possibly the last is seen as a sequence gap.
+      CHECK(io.statistics().lost <= target.replies_dropped());
+      CHECK(io.statistics().lost + 1 >= target.replies_dropped());
+    }
+  }
+}
