@@ -68,7 +68,7 @@ TEST_CASE("allocation hook: counts an allocation made while counting") {
 
 TEST_CASE("hil loop: no cycle allocates (counting operator new)") {
   rtmor::test::RigFixture<2000> f;
-  f.config.releases = 1000;
+  f.config.releases = 20000;  // ends at the safe stop (~cycle 400); margin for skipped periods
   f.config.overrun.max_consecutive = 0;  // a trip would end the run early; not tested here
   f.config.overrun.max_in_window = 0;
   f.config.faults.overrun_cycle = 100;  // exercise the overrun path too
