@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "demo_washer_model.hpp"
 #include "rig_config.hpp"
 #include "rtmor/rt/binary_log.hpp"
 #include "rtmor/rt/csv_log.hpp"
@@ -25,7 +26,6 @@
 #include "rtmor/rt/simulated_rig.hpp"
 #include "support/errors.hpp"
 #include "support/file_io.hpp"
-#include "demo_washer_model.hpp"
 
 namespace {
 
@@ -129,6 +129,11 @@ int run(const RigConfig& config, const rt::FaultPlan& faults, const std::string&
     std::fprintf(stderr, "rtmor-rig-demo: real-time setup:\n%s", report.describe().c_str());
     if (config.realtime_mode == rt::RealtimeMode::strict) {
       std::fprintf(stderr, "rtmor-rig-demo: strict real-time mode: refusing to start\n");
+      if (writer) {  // no run, so no log: remove the header-only file
+        writer->stop();
+        sink.reset();
+        std::remove(config.log_path.c_str());
+      }
       return 1;
     }
     std::fprintf(stderr, "rtmor-rig-demo: best-effort mode: running without the steps above\n");

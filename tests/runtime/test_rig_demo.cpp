@@ -104,3 +104,25 @@ TEST_CASE("rig demo: bad input exits 2 and writes nothing") {
   CHECK(r.err.find("unknown key 'max_forse_n' in limits") != std::string::npos);
   CHECK_FALSE(std::filesystem::exists(summary));
 }
+
+TEST_CASE("rig demo: strict real-time mode refuses to start when a setup step fails") {
+  TempDir dir;
+  {
+    // CPU 1023 does not exist on the test machines: the affinity step fails with EINVAL.
+    std::ofstream rig(dir / "rig.yaml");
+    rig << "duration_s: 0.1\nrealtime:\n  lock_memory: false\n  fifo_priority: 0\n  cpu: 1023\n";
+  }
+  const auto log = dir / "log.csv", summary = dir / "s.json";
+  const std::string common = "--rig '" + (dir / "rig.yaml").string() + "' --log '" + log.string() +
+                             "' --summary '" + summary.string() + "'";
+  auto r = demo("--realtime strict " + common);
+  CHECK(r.exit_code == 1);
+  CHECK(r.err.find("CPU affinity: FAILED") != std::string::npos);
+  CHECK(r.err.find("refusing to start") != std::string::npos);
+  CHECK_FALSE(std::filesystem::exists(log));
+  CHECK_FALSE(std::filesystem::exists(summary));
+  r = demo("--realtime best-effort " + common);
+  CHECK(r.exit_code == 0);
+  CHECK(r.err.find("best-effort mode: running without the steps above") != std::string::npos);
+  CHECK(std::filesystem::exists(summary));
+}
