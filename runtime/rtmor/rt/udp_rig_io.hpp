@@ -42,7 +42,8 @@ struct UdpStatistics {
   std::uint64_t sent = 0, received = 0, lost = 0, out_of_order = 0, malformed = 0, stale = 0;
 };
 
-// Opens a UDP socket bound to 127.0.0.1-or-any:port; throws std::runtime_error.
+// Opens a UDP socket bound to every local address at `local_port` (0: any free port) and
+// reports the bound address; throws std::runtime_error.
 inline int open_udp_socket(std::uint16_t local_port, sockaddr_in& bound) {
   const int fd = ::socket(AF_INET, SOCK_DGRAM, 0);
   if (fd < 0)
