@@ -24,6 +24,7 @@ add_subdirectory(reduce)
 add_subdirectory(sparse)
 if(RTMOR_BUILD_BENCHMARKS)
   add_subdirectory(bench)
+  add_subdirectory(bench/runtime)
 endif()
 
 doctest_discover_tests(rtmor_tests WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})

@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "demo_washer_model.hpp"
 #include "rig_config.hpp"
 #include "rtmor/rt/binary_log.hpp"
 #include "rtmor/rt/csv_log.hpp"
@@ -25,7 +26,6 @@
 #include "rtmor/rt/simulated_rig.hpp"
 #include "support/errors.hpp"
 #include "support/file_io.hpp"
-#include "washer_model.hpp"
 
 namespace {
 
@@ -101,15 +101,7 @@ int run(const RigConfig& config, const rt::FaultPlan& faults, const std::string&
   rt::FaultInjectingForceSensor force(rig, faults);
 
   Sine sine{config.excitation_amplitude_n, 2.0 * M_PI * config.excitation_frequency_hz};
-  rt::HilLoopConfig loop;
-  loop.period = rt::from_seconds(Model::kSamplePeriod);
-  loop.releases = static_cast<std::uint64_t>(std::llround(config.duration_s * config.rate_hz));
-  loop.controller = config.controller;
-  loop.feedforward = config.feedforward;
-  loop.pid = config.pid;
-  loop.shaker = config.simulated.shaker;
-  loop.limits = config.limits;
-  loop.overrun = config.overrun;
+  rt::HilLoopConfig loop = examples::make_loop_config(config, Model::kSamplePeriod);
   loop.excitation = &sine_excitation;
   loop.excitation_context = &sine;
   loop.faults = faults;
@@ -137,6 +129,11 @@ int run(const RigConfig& config, const rt::FaultPlan& faults, const std::string&
     std::fprintf(stderr, "rtmor-rig-demo: real-time setup:\n%s", report.describe().c_str());
     if (config.realtime_mode == rt::RealtimeMode::strict) {
       std::fprintf(stderr, "rtmor-rig-demo: strict real-time mode: refusing to start\n");
+      if (writer) {  // no run, so no log: remove the header-only file
+        writer->stop();
+        sink.reset();
+        std::remove(config.log_path.c_str());
+      }
       return 1;
     }
     std::fprintf(stderr, "rtmor-rig-demo: best-effort mode: running without the steps above\n");

@@ -61,6 +61,10 @@ class Washer1DofClosedForm {
   }
 
   const double* state() const noexcept { return x_; }
+  void set_state(double displacement, double velocity) noexcept {
+    x_[0] = displacement;
+    x_[1] = velocity;
+  }
 
  private:
   double a_[2][2] = {};

@@ -4,10 +4,10 @@
 
 #include <cmath>
 
-#include "rig_config.hpp"
+#include "rig_demo/rig_config.hpp"
 #include "rtmor/rt/hil_loop.hpp"
 #include "rtmor/rt/simulated_rig.hpp"
-#include "washer_1dof_closed_form.hpp"
+#include "rig_demo/washer_1dof_closed_form.hpp"
 
 namespace rtmor::test {
 
@@ -35,13 +35,8 @@ struct RigFixture {
     return p;
   }
   rt::HilLoopConfig make_config() {
-    rt::HilLoopConfig c;
-    c.period = rt::from_seconds(Model::kSamplePeriod);
+    rt::HilLoopConfig c = examples::make_loop_config(defaults, Model::kSamplePeriod);
     c.releases = RateHz;  // one second
-    c.pid = defaults.pid;
-    c.shaker = defaults.simulated.shaker;
-    c.limits = defaults.limits;
-    c.overrun = defaults.overrun;
     c.excitation = &sine_force;
     c.excitation_context = &sine;
     return c;
