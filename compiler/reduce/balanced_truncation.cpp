@@ -112,8 +112,13 @@ Realization singular_perturbation(const Realization& bal, Index r, bool discrete
   if (!(lu.rcond() > std::numeric_limits<double>::epsilon())) {
     throw NumericalError("singular perturbation: the eliminated block A22 is numerically singular");
   }
-  const Matrix X = lu.solve(bal.A.bottomLeftCorner(k, r));  // A22⁻¹ A21
-  const Matrix Y = lu.solve(bal.B.bottomRows(k));           // A22⁻¹ B2
+  // Eigen's triangular solve touches element (0,0) of its right-hand side even when that has no
+  // columns (undefined behaviour that UBSan reports), so empty right-hand sides are not solved.
+  const auto solve = [&lu, k](const Matrix& rhs) {
+    return rhs.cols() == 0 ? Matrix(k, 0) : Matrix(lu.solve(rhs));
+  };
+  const Matrix X = solve(bal.A.bottomLeftCorner(k, r));  // A22⁻¹ A21
+  const Matrix Y = solve(bal.B.bottomRows(k));           // A22⁻¹ B2
   const Matrix C2 = bal.C.rightCols(k);
   return {A11 - A12 * X, bal.B.topRows(r) - A12 * Y, bal.C.leftCols(r) - C2 * X, bal.D - C2 * Y};
 }
