@@ -4,21 +4,14 @@
 #include <fmt/ranges.h>
 
 #include <algorithm>
-#include <cctype>
 #include <cmath>
 
 #include "io/matrix_records.hpp"
 #include "io/number_token.hpp"
+#include "support/ascii.hpp"
 
 namespace rtmor {
 namespace {
-
-std::string upper(std::string_view text) {
-  std::string out(text);
-  std::transform(out.begin(), out.end(), out.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::toupper(c)); });
-  return out;
-}
 
 long long read_whole(const LineReader& reader, const Token& token, const std::string& what) {
   const auto value = parse_integer_token(token.text);
@@ -79,8 +72,8 @@ SourceContent read_adamsmat(std::string_view text, const std::string& file,
                               fmt::join(names, " ")));
     }
     const SourceLocation where = reader.at(header.words[0].column);
-    const std::string storage = upper(header.words[1].text);
-    const std::string order = upper(header.words[2].text);
+    const std::string storage = ascii_upper(header.words[1].text);
+    const std::string order = ascii_upper(header.words[2].text);
     if (storage != "FULL" && storage != "SPARSE") {
       reader.fail(header.words[1].column, fmt::format("{}: expected FULL or SPARSE, found '{}'",
                                                       name, header.words[1].text));

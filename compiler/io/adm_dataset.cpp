@@ -4,34 +4,19 @@
 #include <fmt/ranges.h>
 
 #include <algorithm>
-#include <cctype>
 #include <map>
 
 #include "io/number_token.hpp"
 #include "io/text_lines.hpp"
+#include "support/ascii.hpp"
 
 namespace rtmor {
 namespace {
 
-std::string upper(std::string_view text) {
-  std::string out(text);
-  std::transform(out.begin(), out.end(), out.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::toupper(c)); });
-  return out;
-}
-
-std::string_view trim(std::string_view s) {
-  while (!s.empty() && (s.front() == ' ' || s.front() == '\t'))
-    s.remove_prefix(1);
-  while (!s.empty() && (s.back() == ' ' || s.back() == '\t'))
-    s.remove_suffix(1);
-  return s;
-}
-
 // `KEYWORD/` at the start of a (trimmed) line: letters and underscores, then a slash.
 std::size_t keyword_length(std::string_view line) {
   std::size_t i = 0;
-  while (i < line.size() && (std::isalpha(static_cast<unsigned char>(line[i])) || line[i] == '_'))
+  while (i < line.size() && (is_ascii_letter(line[i]) || line[i] == '_'))
     ++i;
   return (i > 0 && i < line.size() && line[i] == '/') ? i : 0;
 }
@@ -58,20 +43,20 @@ void parse_arguments(std::string_view text, Statement& statement) {
     std::size_t comma = text.find(',', start);
     if (comma == std::string_view::npos)
       comma = text.size();
-    const std::string_view item = trim(text.substr(start, comma - start));
+    const std::string_view item = trim_blanks(text.substr(start, comma - start));
     if (!item.empty()) {
       const std::size_t eq = item.find('=');
       if (eq != std::string_view::npos) {
         Argument a;
-        a.key = upper(trim(item.substr(0, eq)));
-        a.values.emplace_back(trim(item.substr(eq + 1)));
+        a.key = ascii_upper(trim_blanks(item.substr(0, eq)));
+        a.values.emplace_back(trim_blanks(item.substr(eq + 1)));
         a.column = static_cast<long>(start + 1);
         statement.arguments.push_back(std::move(a));
       } else if (!statement.arguments.empty()) {
         statement.arguments.back().values.emplace_back(item);
       } else {
         Argument a;
-        a.key = upper(item);
+        a.key = ascii_upper(item);
         a.column = static_cast<long>(start + 1);
         statement.arguments.push_back(std::move(a));
       }
@@ -101,7 +86,7 @@ std::vector<Statement> scan_statements(std::string_view text, const std::string&
     arguments.clear();
   };
   while (reader.next_line()) {
-    const std::string_view line = trim(reader.line());
+    const std::string_view line = trim_blanks(reader.line());
     if (line.empty())
       continue;
     if (line.front() == '!') {
@@ -125,11 +110,11 @@ std::vector<Statement> scan_statements(std::string_view text, const std::string&
     if (length == 0)
       continue;  // not a statement we recognize (e.g. END)
     Statement s;
-    s.keyword = upper(line.substr(0, length));
+    s.keyword = ascii_upper(line.substr(0, length));
     s.line = reader.line_number();
     std::string_view rest = line.substr(length + 1);
     std::size_t digits = 0;
-    while (digits < rest.size() && std::isdigit(static_cast<unsigned char>(rest[digits])))
+    while (digits < rest.size() && is_ascii_digit(rest[digits]))
       ++digits;
     if (digits > 0) {
       const auto id = parse_integer_token(rest.substr(0, std::min<std::size_t>(digits, 12)));
@@ -206,7 +191,7 @@ bool is_adm_dataset(std::string_view text) {
   reader.next_line();  // the title
   // The first line after the title that is neither blank nor a comment decides.
   while (reader.next_line()) {
-    const std::string_view line = trim(reader.line());
+    const std::string_view line = trim_blanks(reader.line());
     if (line.empty() || line.front() == '!')
       continue;
     return keyword_length(line) > 0;
@@ -240,7 +225,7 @@ SourceContent read_adm_dataset(std::string_view text, const std::string& file,
       AdamsUnits units;
       units.where = {file, s.line, 0};
       for (const auto& a : s.arguments) {
-        const std::string value = a.values.empty() ? std::string() : upper(a.values.front());
+        const std::string value = a.values.empty() ? std::string() : ascii_upper(a.values.front());
         if (a.key == "FORCE")
           units.force = value;
         else if (a.key == "MASS")

@@ -4,7 +4,6 @@
 #include <fmt/ranges.h>
 
 #include <algorithm>
-#include <cctype>
 #include <cmath>
 #include <optional>
 
@@ -17,6 +16,7 @@
 #include "io/matrixx_fsave.hpp"
 #include "io/numeric_table.hpp"
 #include "io/text_lines.hpp"
+#include "support/ascii.hpp"
 #include "support/errors.hpp"
 #include "support/file_io.hpp"
 #include "support/sha256.hpp"
@@ -25,12 +25,6 @@ namespace rtmor {
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string lower(std::string text) {
-  std::transform(text.begin(), text.end(), text.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return text;
-}
 
 bool is_file(const fs::path& path) {
   std::error_code ec;
@@ -55,10 +49,10 @@ std::optional<fs::path> find_table(const fs::path& base, const std::string& patt
   if (m != std::string::npos)
     suffix.replace(m, 3, std::string(1, letter));
   const fs::path folder = base.parent_path().empty() ? fs::path(".") : base.parent_path();
-  const std::string wanted = lower(base.filename().string() + suffix);
+  const std::string wanted = ascii_lower(base.filename().string() + suffix);
   std::error_code ec;
   for (const auto& entry : fs::directory_iterator(folder, ec)) {
-    if (entry.is_regular_file(ec) && lower(entry.path().filename().string()) == wanted)
+    if (entry.is_regular_file(ec) && ascii_lower(entry.path().filename().string()) == wanted)
       return base.parent_path().empty() ? entry.path().filename() : entry.path();
   }
   return std::nullopt;
@@ -67,7 +61,7 @@ std::optional<fs::path> find_table(const fs::path& base, const std::string& patt
 // The base and letter when `file`'s name matches a table pattern.
 std::optional<std::pair<fs::path, char>> table_base_of(const fs::path& file,
                                                        const ReaderOptions& options) {
-  const std::string name = lower(file.filename().string());
+  const std::string name = ascii_lower(file.filename().string());
   for (const auto& pattern : options.table_patterns) {
     if (pattern.rfind("{base}", 0) != 0)
       continue;
@@ -76,7 +70,7 @@ std::optional<std::pair<fs::path, char>> table_base_of(const fs::path& file,
       const std::size_t m = suffix.find("{m}");
       if (m != std::string::npos)
         suffix.replace(m, 3, std::string(1, letter));
-      suffix = lower(suffix);
+      suffix = ascii_lower(suffix);
       if (name.size() > suffix.size() &&
           name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0) {
         const std::string stem =
@@ -416,7 +410,7 @@ StateSpace read_adams_model(const fs::path& path, const ReaderOptions& options,
     for (char letter : {'a', 'b', 'c', 'd'}) {
       for (const auto& pattern : options.table_patterns) {
         if (const auto file = find_table(base, pattern, letter)) {
-          const std::string name(1, static_cast<char>(std::toupper(letter)));
+          const std::string name(1, ascii_upper(letter));
           sources.files.push_back(read_file(*file, options, {}, {}, name, diagnostics));
           break;
         }

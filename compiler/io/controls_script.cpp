@@ -4,21 +4,14 @@
 
 #include <algorithm>
 #include <array>
-#include <cctype>
 #include <cmath>
 #include <map>
 
 #include "io/matlab_script.hpp"
+#include "support/ascii.hpp"
 
 namespace rtmor {
 namespace {
-
-std::string lower(std::string_view text) {
-  std::string out(text);
-  std::transform(out.begin(), out.end(), out.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return out;
-}
 
 std::vector<std::string> split_names(const std::string& joined) {
   std::vector<std::string> names;
@@ -53,7 +46,7 @@ SourceContent read_controls_script(std::string_view text, const std::string& fil
   content.format = "controls-script";
   content.file = file;
   const auto wanted = [&options](const std::string& name) {
-    const std::string key = lower(name);
+    const std::string key = ascii_lower(name);
     return model_matrix_index(options, name) >= 0 || key == "adams_inputs" ||
            key == "adams_outputs" || key == "adams_uy_ids";
   };
@@ -62,7 +55,7 @@ SourceContent read_controls_script(std::string_view text, const std::string& fil
   // The last literal value of each key wins (§2.1).
   std::map<std::string, const MatlabAssignment*> last;
   for (const auto& a : assignments)
-    last[lower(a.name)] = &a;
+    last[ascii_lower(a.name)] = &a;
 
   const auto string_value = [&](const char* key) -> const MatlabAssignment* {
     const auto it = last.find(key);

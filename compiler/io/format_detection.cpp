@@ -1,17 +1,17 @@
 #include "io/format_detection.hpp"
 
 #include <algorithm>
-#include <cctype>
 
 #include "io/adm_dataset.hpp"
 #include "io/controls_script.hpp"
+#include "support/ascii.hpp"
 #include "support/errors.hpp"
 
 namespace rtmor {
 namespace {
 
 bool is_identifier_char(char c) {
-  return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
+  return is_ascii_letter(c) || is_ascii_digit(c) || c == '_';
 }
 
 // Rule 4: an identifier, optional blanks, '=', optional blanks, '['.
@@ -67,10 +67,7 @@ FileFormat detect_format(std::string_view text, const std::string& file,
   if (text.substr(0, 8) == "ADAMSMAT")
     return FileFormat::kAdamsmat;
   if (options.lenient) {
-    std::string head(text.substr(0, 7));
-    std::transform(head.begin(), head.end(), head.begin(),
-                   [](unsigned char c) { return static_cast<char>(std::toupper(c)); });
-    if (head == "MATRIXX")
+    if (ascii_upper(text.substr(0, 7)) == "MATRIXX")
       return FileFormat::kMatrixxFsave;
   }
   if (text.substr(0, 14) == "%%MatrixMarket")

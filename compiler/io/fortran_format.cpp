@@ -5,24 +5,17 @@
 #include <cmath>
 
 #include "io/number_token.hpp"
+#include "support/ascii.hpp"
 
 namespace rtmor {
 namespace {
 
-bool is_digit(char c) {
-  return c >= '0' && c <= '9';
-}
-
-char upper_ascii(char c) {
-  return (c >= 'a' && c <= 'z') ? static_cast<char>(c - 'a' + 'A') : c;
-}
-
 // Reads an unsigned decimal integer at text[i...], advancing i; -1 when there is none.
 long read_count(std::string_view text, std::size_t& i) {
-  if (i >= text.size() || !is_digit(text[i]))
+  if (i >= text.size() || !is_ascii_digit(text[i]))
     return -1;
   long value = 0;
-  while (i < text.size() && is_digit(text[i])) {
+  while (i < text.size() && is_ascii_digit(text[i])) {
     value = value * 10 + (text[i] - '0');
     if (value > 100000)
       return -1;
@@ -37,7 +30,7 @@ FortranFormat parse_fortran_format(std::string_view text, const SourceLocation& 
   std::string compact;  // blanks are not significant inside a format
   for (char c : text) {
     if (c != ' ' && c != '\t')
-      compact.push_back(upper_ascii(c));
+      compact.push_back(ascii_upper(c));
   }
   const auto unsupported = [&](const std::string& why) -> FortranFormat {
     throw InputError(where, fmt::format("unsupported format '{}': {}; expected one repeated "
@@ -122,7 +115,7 @@ FieldValue read_fortran_field(std::string_view field, const FortranFormat& forma
     mantissa.push_back(text[i++]);
   std::size_t digits = 0;
   bool point = false;
-  while (i < text.size() && (is_digit(text[i]) || (text[i] == '.' && !point))) {
+  while (i < text.size() && (is_ascii_digit(text[i]) || (text[i] == '.' && !point))) {
     if (text[i] == '.') {
       point = true;
     } else {
@@ -135,7 +128,7 @@ FieldValue read_fortran_field(std::string_view field, const FortranFormat& forma
   bool has_exponent = false;
   long exponent = 0;
   if (i < text.size()) {
-    const char letter = upper_ascii(text[i]);
+    const char letter = ascii_upper(text[i]);
     if (letter == 'E' || letter == 'D' || letter == 'Q') {
       ++i;
     } else if (text[i] != '+' && text[i] != '-') {
@@ -145,7 +138,7 @@ FieldValue read_fortran_field(std::string_view field, const FortranFormat& forma
     if (i < text.size() && (text[i] == '+' || text[i] == '-'))
       negative = text[i++] == '-';
     std::size_t exponent_digits = 0;
-    while (i < text.size() && is_digit(text[i])) {
+    while (i < text.size() && is_ascii_digit(text[i])) {
       if (exponent < 100000)
         exponent = exponent * 10 + (text[i] - '0');
       ++i;

@@ -3,34 +3,18 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <cctype>
 
 #include "io/number_token.hpp"
+#include "support/ascii.hpp"
 
 namespace rtmor {
 namespace {
 
-bool is_letter(char c) {
-  return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z');
-}
-bool is_digit(char c) {
-  return c >= '0' && c <= '9';
-}
 bool is_identifier_char(char c) {
-  return is_letter(c) || is_digit(c) || c == '_';
+  return is_ascii_letter(c) || is_ascii_digit(c) || c == '_';
 }
 bool is_newline(char c) {
   return c == '\n' || c == '\r';
-}
-bool is_blank(char c) {
-  return c == ' ' || c == '\t';
-}
-
-std::string lower(std::string_view text) {
-  std::string out(text);
-  std::transform(out.begin(), out.end(), out.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return out;
 }
 
 // A position in the text that knows its line and column; advancing is O(1).
@@ -86,14 +70,6 @@ class Cursor {
   long line_ = 1;
 };
 
-std::string_view trim(std::string_view s) {
-  while (!s.empty() && is_blank(s.front()))
-    s.remove_prefix(1);
-  while (!s.empty() && is_blank(s.back()))
-    s.remove_suffix(1);
-  return s;
-}
-
 void skip_to_line_end(Cursor& c) {
   while (!c.eof() && !is_newline(c.peek()))
     c.advance();
@@ -110,11 +86,11 @@ void skip_line_with_end(Cursor& c) {
 // At a '%': a block comment when `%{` is alone on its line (nesting), else a line comment. The
 // cursor stops before the line end of the last comment line.
 void skip_comment(Cursor& c) {
-  if (c.starts_with("%{") && c.at_line_start() && trim(c.current_line()) == "%{") {
+  if (c.starts_with("%{") && c.at_line_start() && trim_blanks(c.current_line()) == "%{") {
     const SourceLocation start = c.at();
     int depth = 0;
     while (!c.eof()) {
-      const std::string_view line = trim(c.current_line());
+      const std::string_view line = trim_blanks(c.current_line());
       if (line == "%{")
         ++depth;
       if (line == "%}" && --depth == 0) {
@@ -188,7 +164,7 @@ double read_number(Cursor& c, const std::string& what) {
     token.push_back(c.peek());
     c.advance();
   }
-  if (is_letter(c.peek())) {
+  if (is_ascii_letter(c.peek())) {
     const std::string word = read_identifier(c);
     if (!is_non_finite_spelling(word)) {
       throw InputError(start, fmt::format("{}: unsupported expression '{}'; only numbers, Inf and "
@@ -197,7 +173,7 @@ double read_number(Cursor& c, const std::string& what) {
     }
     token += word;
   } else {
-    while (is_digit(c.peek()) || (c.peek() == '.' && !c.starts_with("..."))) {
+    while (is_ascii_digit(c.peek()) || (c.peek() == '.' && !c.starts_with("..."))) {
       token.push_back(c.peek());
       c.advance();
     }
@@ -209,7 +185,7 @@ double read_number(Cursor& c, const std::string& what) {
         token.push_back(c.peek());
         c.advance();
       }
-      while (is_digit(c.peek())) {
+      while (is_ascii_digit(c.peek())) {
         token.push_back(c.peek());
         c.advance();
       }
@@ -290,13 +266,13 @@ Matrix read_matrix(Cursor& c, const std::string& name) {
     }
     if (ch == '+' || ch == '-') {
       const char next = c.peek(1);
-      if (!(is_digit(next) || next == '.' || is_letter(next))) {
+      if (!(is_ascii_digit(next) || next == '.' || is_ascii_letter(next))) {
         throw InputError(c.at(), fmt::format("{}: unsupported expression: a '{}' with a blank "
                                              "after it is MATLAB's binary operator; write the "
                                              "sign next to the number",
                                              element, ch));
       }
-    } else if (!is_digit(ch) && ch != '.' && !is_letter(ch)) {
+    } else if (!is_ascii_digit(ch) && ch != '.' && !is_ascii_letter(ch)) {
       throw InputError(c.at(), fmt::format("{}: unexpected '{}' in a matrix", element, ch));
     }
     if (in_row == 0)
@@ -371,7 +347,7 @@ Matrix read_constructor(Cursor& c, const std::string& function, const std::strin
     skip_blanks(c);
     std::string digits;
     const SourceLocation at = c.at();
-    while (is_digit(c.peek())) {
+    while (is_ascii_digit(c.peek())) {
       digits.push_back(c.peek());
       c.advance();
     }
@@ -473,7 +449,7 @@ std::vector<MatlabAssignment> parse_matlab_assignments(
     const SourceLocation where = c.at();
     std::string name;
     bool assignment = false;
-    if (is_letter(ch)) {
+    if (is_ascii_letter(ch)) {
       name = read_identifier(c);
       skip_blanks(c);
       assignment = c.peek() == '=' && c.peek(1) != '=';
@@ -504,7 +480,7 @@ std::vector<MatlabAssignment> parse_matlab_assignments(
       } else if (v == '\'' || v == '"') {
         a.kind = MatlabAssignment::Kind::kString;
         a.text = read_string(c);
-      } else if (is_letter(v)) {
+      } else if (is_ascii_letter(v)) {
         const auto before = c.mark();
         const std::string word = read_identifier(c);
         if (word == "zeros" || word == "eye") {
@@ -515,7 +491,7 @@ std::vector<MatlabAssignment> parse_matlab_assignments(
         } else {
           supported = false;  // a call or an expression: never evaluated
         }
-      } else if (is_digit(v) || v == '.' || v == '+' || v == '-') {
+      } else if (is_ascii_digit(v) || v == '.' || v == '+' || v == '-') {
         a.matrix = Matrix::Constant(1, 1, read_number(c, name));
       } else {
         supported = false;
@@ -558,7 +534,7 @@ SourceContent read_matlab_script(std::string_view text, const std::string& file,
   const auto assignments = parse_matlab_assignments(text, file, MatlabMode::kStrict, nullptr,
                                                     diagnostics, options.max_matrix_elements);
   for (const auto& a : assignments) {
-    const std::string key = lower(a.name);
+    const std::string key = ascii_lower(a.name);
     const int index = model_matrix_index(options, a.name);
     if (index >= 0 && a.kind == MatlabAssignment::Kind::kMatrix) {
       if (content.matrices[static_cast<std::size_t>(index)]) {

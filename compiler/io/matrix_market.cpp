@@ -3,11 +3,11 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <cctype>
 #include <vector>
 
 #include "io/number_token.hpp"
 #include "io/text_lines.hpp"
+#include "support/ascii.hpp"
 #include "support/errors.hpp"
 
 namespace rtmor {
@@ -15,13 +15,6 @@ namespace {
 
 enum class Field { kReal, kInteger, kPattern };
 enum class Symmetry { kGeneral, kSymmetric, kSkewSymmetric };
-
-std::string lower(std::string_view text) {
-  std::string out(text);
-  std::transform(out.begin(), out.end(), out.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return out;
-}
 
 long long read_size(const LineReader& reader, const Token& token, const char* what) {
   const auto value = parse_integer_token(token.text);
@@ -53,7 +46,7 @@ void read_header(LineReader& reader, bool& coordinate, Field& field, Symmetry& s
   if (!reader.next_line())
     reader.fail(0, "the file is empty; expected a '%%MatrixMarket' header");
   reader.split(tokens);
-  if (tokens.empty() || lower(tokens[0].text) != "%%matrixmarket") {
+  if (tokens.empty() || ascii_lower(tokens[0].text) != "%%matrixmarket") {
     reader.fail(1,
                 "expected the header '%%MatrixMarket matrix <array|coordinate> "
                 "<real|integer|pattern> <general|symmetric|skew-symmetric>'");
@@ -63,16 +56,16 @@ void read_header(LineReader& reader, bool& coordinate, Field& field, Symmetry& s
                                "<storage> <field> <symmetry>')",
                                tokens.size()));
   }
-  if (lower(tokens[1].text) != "matrix") {
+  if (ascii_lower(tokens[1].text) != "matrix") {
     reader.fail(tokens[1].column, fmt::format("expected 'matrix', found '{}'", tokens[1].text));
   }
-  const std::string storage = lower(tokens[2].text);
+  const std::string storage = ascii_lower(tokens[2].text);
   if (storage != "array" && storage != "coordinate") {
     reader.fail(tokens[2].column,
                 fmt::format("expected 'array' or 'coordinate', found '{}'", tokens[2].text));
   }
   coordinate = storage == "coordinate";
-  const std::string field_text = lower(tokens[3].text);
+  const std::string field_text = ascii_lower(tokens[3].text);
   if (field_text == "real" || field_text == "double") {
     field = Field::kReal;
   } else if (field_text == "integer") {
@@ -89,7 +82,7 @@ void read_header(LineReader& reader, bool& coordinate, Field& field, Symmetry& s
     reader.fail(tokens[3].column,
                 fmt::format("expected 'real', 'integer' or 'pattern', found '{}'", tokens[3].text));
   }
-  const std::string symmetry_text = lower(tokens[4].text);
+  const std::string symmetry_text = ascii_lower(tokens[4].text);
   if (symmetry_text == "general") {
     symmetry = Symmetry::kGeneral;
   } else if (symmetry_text == "symmetric") {

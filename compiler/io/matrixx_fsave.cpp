@@ -4,20 +4,13 @@
 #include <fmt/ranges.h>
 
 #include <algorithm>
-#include <cctype>
 
 #include "io/matrix_records.hpp"
 #include "io/number_token.hpp"
+#include "support/ascii.hpp"
 
 namespace rtmor {
 namespace {
-
-std::string upper(std::string_view text) {
-  std::string out(text);
-  std::transform(out.begin(), out.end(), out.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::toupper(c)); });
-  return out;
-}
 
 Index read_dimension(const LineReader& reader, const Token& token, const std::string& name,
                      const char* what) {
@@ -39,7 +32,7 @@ SourceContent read_matrixx_fsave(std::string_view text, const std::string& file,
   content.file = file;
   LineReader reader(text, file);
   if (!reader.next_line() || reader.line().substr(0, 7) != "MATRIXx") {
-    if (options.lenient && upper(reader.line().substr(0, 7)) == "MATRIXX") {
+    if (options.lenient && ascii_upper(reader.line().substr(0, 7)) == "MATRIXX") {
       warn(diagnostics, reader.at(1),
            fmt::format("header '{}' is not spelled 'MATRIXx'; accepted (lenient mode)",
                        reader.line().substr(0, 7)));
@@ -63,9 +56,9 @@ SourceContent read_matrixx_fsave(std::string_view text, const std::string& file,
     }
     const std::string name(header.words[0].text);
     const SourceLocation where = reader.at(header.words[0].column);
-    if (std::find(seen.begin(), seen.end(), upper(name)) != seen.end())
+    if (std::find(seen.begin(), seen.end(), ascii_upper(name)) != seen.end())
       reader.fail(header.words[0].column, fmt::format("matrix '{}' appears twice", name));
-    seen.push_back(upper(name));
+    seen.push_back(ascii_upper(name));
     const Index rows = read_dimension(reader, header.words[1], name, "rows");
     const Index cols = read_dimension(reader, header.words[2], name, "columns");
     const auto imag = parse_integer_token(header.words[3].text);

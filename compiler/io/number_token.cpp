@@ -1,4 +1,5 @@
 #include "io/number_token.hpp"
+#include "support/ascii.hpp"
 
 #include <locale.h>
 #include <stdlib.h>
@@ -51,10 +52,6 @@ char lower_ascii(char c) {
   return (c >= 'A' && c <= 'Z') ? static_cast<char>(c - 'A' + 'a') : c;
 }
 
-bool is_digit(char c) {
-  return c >= '0' && c <= '9';
-}
-
 bool equals_lower(std::string_view text, std::string_view lower) {
   if (text.size() != lower.size())
     return false;
@@ -99,13 +96,13 @@ FreeNumber parse_free_number(std::string_view token) {
   // Check the grammar by hand; std::from_chars alone would accept "inf", "1e" prefixes etc.
   std::size_t i = 0;
   std::size_t mantissa_digits = 0;
-  while (i < body.size() && is_digit(body[i])) {
+  while (i < body.size() && is_ascii_digit(body[i])) {
     ++i;
     ++mantissa_digits;
   }
   if (i < body.size() && body[i] == '.') {
     ++i;
-    while (i < body.size() && is_digit(body[i])) {
+    while (i < body.size() && is_ascii_digit(body[i])) {
       ++i;
       ++mantissa_digits;
     }
@@ -123,7 +120,7 @@ FreeNumber parse_free_number(std::string_view token) {
     if (i < body.size() && (body[i] == '+' || body[i] == '-'))
       ++i;
     std::size_t exponent_digits = 0;
-    while (i < body.size() && is_digit(body[i])) {
+    while (i < body.size() && is_ascii_digit(body[i])) {
       ++i;
       ++exponent_digits;
     }

@@ -1,17 +1,16 @@
 #include "io/reader_options.hpp"
 
 #include <algorithm>
-#include <cctype>
 
 #include "io/source_content.hpp"
+#include "support/ascii.hpp"
 
 namespace rtmor {
 namespace {
 
 bool equal_ignoring_case(const std::string& a, const std::string& b) {
   return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [](char x, char y) {
-           return std::tolower(static_cast<unsigned char>(x)) ==
-                  std::tolower(static_cast<unsigned char>(y));
+           return ascii_lower(x) == ascii_lower(y);
          });
 }
 

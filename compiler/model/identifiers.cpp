@@ -1,8 +1,8 @@
 #include "model/identifiers.hpp"
+#include "support/ascii.hpp"
 
 #include <algorithm>
 #include <array>
-#include <cctype>
 #include <set>
 
 namespace rtmor {
@@ -47,7 +47,7 @@ bool is_keyword(std::string_view word) {
 }
 
 bool is_word_char(char c) {
-  return std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '_';
+  return is_ascii_letter(c) || is_ascii_digit(c) || c == '_';
 }
 
 }  // namespace
@@ -73,7 +73,7 @@ std::string to_identifier(std::string_view name) {
     out.pop_back();
   if (out.empty())
     return "signal";
-  if (std::isdigit(static_cast<unsigned char>(out.front())) != 0)
+  if (is_ascii_digit(out.front()))
     out = "s_" + out;
   if (is_keyword(out))
     out.push_back('_');

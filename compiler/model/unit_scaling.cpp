@@ -3,24 +3,18 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <cctype>
 #include <cmath>
 #include <utility>
 
+#include "support/ascii.hpp"
 #include "support/errors.hpp"
 
 namespace rtmor {
 namespace {
 
-std::string lower(std::string text) {
-  std::transform(text.begin(), text.end(), text.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return text;
-}
-
 std::optional<double> lookup(const std::string& unit,
                              std::initializer_list<std::pair<const char*, double>> table) {
-  const std::string key = lower(unit);
+  const std::string key = ascii_lower(unit);
   for (const auto& [name, factor] : table) {
     if (key == name)
       return factor;
