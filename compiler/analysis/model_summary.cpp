@@ -45,8 +45,18 @@ ModelSummary summarize(const SparseStateSpace& model, const SummaryOptions& opti
   if (model.states() <= options.max_dense_states) {
     const StateSpace dense = to_dense(model);
     const Eigen::VectorXcd p = poles(dense.A);
-    summary.poles = count_poles(p, dense.is_discrete(), options.stability_margin);
-    std::vector<Mode> modes = modes_of(p, dense.sample_time);
+    const bool discrete = dense.is_discrete();
+    summary.round_off_radius = marginal_round_off_radius(dense.A, discrete);
+    summary.poles = count_poles(p, discrete, options.stability_margin, summary.round_off_radius);
+    Eigen::VectorXcd away_from_origin(p.size());
+    Index kept = 0;
+    for (const auto& pole : p) {
+      if (std::abs(discrete ? pole - 1.0 : pole) <= summary.round_off_radius)
+        ++summary.poles_at_origin;
+      else
+        away_from_origin(kept++) = pole;
+    }
+    std::vector<Mode> modes = modes_of(away_from_origin.head(kept), dense.sample_time);
     if (modes.size() > options.mode_count)
       modes.resize(options.mode_count);
     summary.lowest_modes = std::move(modes);

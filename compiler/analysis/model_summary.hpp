@@ -19,8 +19,13 @@ struct ModelSummary {
   Provenance provenance;
   double stability_margin = kDefaultStabilityMargin;
   std::optional<PoleCounts> poles;  // absent when the model is too large for a dense eigensolve
-  std::vector<Mode> lowest_modes;   // at most `mode_count`, lowest natural frequency first
-  std::optional<Matrix> dc_gain;    // absent when the model has a pole at s = 0 (z = 1)
+  // Poles within the round-off radius √(ε‖A‖₁) of s = 0 (z = 1): rigid-body modes and
+  // integrators, counted among the marginal ones (analysis/poles.hpp). They are left out of
+  // `lowest_modes`, where their scattered round-off values would read as modes of 1e-7 Hz.
+  Index poles_at_origin = 0;
+  double round_off_radius = 0.0;
+  std::vector<Mode> lowest_modes;  // at most `mode_count`, lowest natural frequency first
+  std::optional<Matrix> dc_gain;   // absent when the model has a pole at s = 0 (z = 1)
 };
 
 struct SummaryOptions {

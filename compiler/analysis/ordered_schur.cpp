@@ -49,9 +49,11 @@ OrderedSchur ordered_real_schur(const Matrix& A, bool discrete, double margin) {
                          std::to_string(info) + ")");
   }
 
+  const double radius = marginal_round_off_radius(A, discrete);
   std::vector<lapack_logical> select(static_cast<std::size_t>(n));
   for (std::size_t i = 0; i < select.size(); ++i) {
-    select[i] = classify_pole({wr[i], wi[i]}, discrete, margin) == PoleClass::kStable ? 1 : 0;
+    select[i] =
+        classify_pole({wr[i], wi[i]}, discrete, margin, radius) == PoleClass::kStable ? 1 : 0;
   }
   // A conjugate pair must be selected as a whole; both members have the same |λ| and Re λ, so
   // the test above agrees on them.

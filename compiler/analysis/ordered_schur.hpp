@@ -8,7 +8,8 @@
 //                          [  0   T22 ]
 //
 //   where "stable" is the test of analysis/poles.hpp with the given margin (continuous: Re λ <
-//   -a·max(1,|λ|); discrete: |λ| < 1 - a·max(1,|λ|)).
+//   -a·max(1,|λ|); discrete: |λ| < 1 - a·max(1,|λ|)), and eigenvalues within the round-off
+//   radius √(ε‖A‖₁) of s = 0 (z = 1) are never stable: they are rigid-body modes.
 //
 // Method
 //   LAPACK DGEES (Hessenberg reduction and multishift QR with aggressive early deflation) for

@@ -3,7 +3,9 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
+#include "analysis/equilibration.hpp"
 #include "support/errors.hpp"
 
 namespace rtmor {
@@ -18,7 +20,23 @@ Eigen::VectorXcd poles(const Matrix& A) {
   return solver.eigenvalues();
 }
 
-PoleClass classify_pole(std::complex<double> pole, bool discrete, double margin) {
+double marginal_round_off_radius(const Matrix& A, bool discrete) {
+  const Index n = A.rows();
+  if (n == 0)
+    return 0.0;
+  constexpr double kJordanChainHeadroom = 100.0;
+  Matrix balanced = equilibrate(A, Matrix(n, 0), Matrix(0, n)).A;
+  if (discrete)
+    balanced -= Matrix::Identity(n, n);
+  const double norm1 = balanced.cwiseAbs().colwise().sum().maxCoeff();
+  return kJordanChainHeadroom * std::sqrt(std::numeric_limits<double>::epsilon() * norm1);
+}
+
+PoleClass classify_pole(std::complex<double> pole, bool discrete, double margin,
+                        double round_off_radius) {
+  const double from_marginal_point = discrete ? std::abs(pole - 1.0) : std::abs(pole);
+  if (from_marginal_point <= round_off_radius)
+    return PoleClass::kMarginal;
   const double scale = std::max(1.0, std::abs(pole));
   const double distance = discrete ? std::abs(pole) - 1.0 : pole.real();
   if (distance < -margin * scale)
@@ -28,10 +46,11 @@ PoleClass classify_pole(std::complex<double> pole, bool discrete, double margin)
   return PoleClass::kMarginal;
 }
 
-PoleCounts count_poles(const Eigen::VectorXcd& poles, bool discrete, double margin) {
+PoleCounts count_poles(const Eigen::VectorXcd& poles, bool discrete, double margin,
+                       double round_off_radius) {
   PoleCounts counts;
   for (const auto& pole : poles) {
-    switch (classify_pole(pole, discrete, margin)) {
+    switch (classify_pole(pole, discrete, margin, round_off_radius)) {
       case PoleClass::kStable:
         ++counts.stable;
         break;

@@ -8,6 +8,25 @@
 // The relative scale s makes the test independent of the units of time for fast poles and keeps
 // an absolute floor a near the origin, where eigenvalues of a singular A land within round-off
 // of zero (about ε·‖A‖), which must count as marginal, not as stable or unstable.
+//
+// Rigid-body modes need more than that floor. A free body contributes a zero eigenvalue in a
+// Jordan block of size 2 (position and velocity), and a backward-stable eigensolver returns the
+// eigenvalues of A + ΔA with ‖ΔA‖ ≈ ε‖A‖: a defective eigenvalue of index 2 moves by
+// O(√(ε‖A‖)), not O(ε‖A‖) (Golub & Van Loan, Matrix Computations, 4th ed., §7.2.2). For the
+// free-floating washer its 14 rigid-body poles come back scattered on a circle of radius 1.2e-6
+// around 0, half of them with Re λ ≈ -5e-7, far beyond the margin. So every pole within the
+// round-off radius
+//
+//     ρ = 100·√(ε‖Â‖₁),   Â = D⁻¹AD balanced by diagonal scaling (analysis/equilibration.hpp),
+//
+// of the origin (of z = 1 in discrete time, with Â - I) counts as marginal whatever its real
+// part. Balancing makes ρ independent of the state units, as the eigensolvers' error is
+// (‖Â‖₁ = 3.4e3 for the washer against ‖A‖₁ = 7e6). The constant of the √ law depends on how
+// well conditioned the Jordan chains are; it is 1.4 for the washer, and 100 leaves two orders of
+// headroom while ρ = 8.7e-5 stays five orders below its lowest flexible mode (10 rad/s). The
+// rule's cost is small and one-sided: a genuinely stable pole inside ρ (a time constant beyond
+// 1/ρ, hours for a structural model) is kept exactly by the reducer instead of being truncated,
+// while a rigid-body pole misread as stable would poison the Gramians.
 #pragma once
 
 #include <Eigen/Core>
@@ -28,8 +47,16 @@ struct PoleCounts {
 // Eigenvalues of A (unsorted, as the QR algorithm returns them).
 Eigen::VectorXcd poles(const Matrix& A);
 
-PoleClass classify_pole(std::complex<double> pole, bool discrete, double margin);
+// ρ = 100·√(ε‖Â‖₁) above: the radius around s = 0 (continuous) or z = 1 (discrete, where
+// Â - I is used) inside which computed eigenvalues of A are indistinguishable from a defective
+// marginal eigenvalue of index 2.
+double marginal_round_off_radius(const Matrix& A, bool discrete);
 
-PoleCounts count_poles(const Eigen::VectorXcd& poles, bool discrete, double margin);
+// The class of one pole; `round_off_radius` is ρ above (0 disables the rule).
+PoleClass classify_pole(std::complex<double> pole, bool discrete, double margin,
+                        double round_off_radius = 0.0);
+
+PoleCounts count_poles(const Eigen::VectorXcd& poles, bool discrete, double margin,
+                       double round_off_radius = 0.0);
 
 }  // namespace rtmor

@@ -50,7 +50,9 @@ nlohmann::ordered_json summary_json(const ModelSummary& s) {
   if (s.poles) {
     out["poles"] = {{"stable", s.poles->stable},
                     {"marginal", s.poles->marginal},
-                    {"unstable", s.poles->unstable}};
+                    {"unstable", s.poles->unstable},
+                    {"at_origin", s.poles_at_origin},
+                    {"round_off_radius", s.round_off_radius}};
   } else {
     out["poles"] = nullptr;
   }
@@ -88,6 +90,12 @@ void print_text(const ModelSummary& s) {
   if (s.poles) {
     fmt::print("poles        {} stable, {} marginal, {} unstable (margin {:g})\n", s.poles->stable,
                s.poles->marginal, s.poles->unstable, s.stability_margin);
+    if (s.poles_at_origin > 0) {
+      fmt::print(
+          "             {} at the origin (rigid-body modes or integrators: |p| <= {:.3g}, "
+          "100*sqrt(eps*|A|) of the balanced A)\n",
+          s.poles_at_origin, s.round_off_radius);
+    }
     fmt::print("modes        {} lowest:\n", s.lowest_modes.size());
     fmt::print("             {:>4} {:>14} {:>12}\n", "#", "freq [Hz]", "damping");
     for (std::size_t i = 0; i < s.lowest_modes.size(); ++i) {

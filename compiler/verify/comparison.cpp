@@ -34,8 +34,9 @@ StateSpace difference(const StateSpace& g, const StateSpace& gr) {
 }
 
 bool is_stable(const StateSpace& model) {
-  return count_poles(poles(model.A), model.is_discrete(), kDefaultStabilityMargin).stable ==
-         model.states();
+  return count_poles(poles(model.A), model.is_discrete(), kDefaultStabilityMargin,
+                     marginal_round_off_radius(model.A, model.is_discrete()))
+             .stable == model.states();
 }
 
 double largest_singular_value(const Eigen::MatrixXcd& g) {
