@@ -45,6 +45,14 @@ StateSpace discretize_zoh(const StateSpace& model, double sample_time);
 // so the discrete state ξ[k] is x(kT) - Γ₂ u[k], not the continuous state itself.
 StateSpace discretize_foh(const StateSpace& model, double sample_time);
 
+// The three blocks of the triangle-hold exponential above, Φ, Γ₁ and Γ₂, for callers that need
+// the continuous state itself (verify/time_response.hpp starts from x(0) = 0, which the
+// discrete state ξ = x - Γ₂u of discretize_foh does not express).
+struct TriangleHold {
+  Matrix phi, gamma1, gamma2;
+};
+TriangleHold triangle_hold(const Matrix& A, const Matrix& B, double sample_time);
+
 // Bilinear transform s = α (z-1)/(z+1) with α = 2/T (prewarp_rad_s == 0) or
 // α = ω₀ / tan(ω₀T/2) (prewarp at ω₀ = prewarp_rad_s). With M = (I - A/α)⁻¹:
 //   Ad = M (I + A/α), Bd = (2/α) M B, Cd = C M, Dd = D + C M B / α,

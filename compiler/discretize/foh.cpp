@@ -4,16 +4,23 @@
 
 namespace rtmor {
 
-StateSpace discretize_foh(const StateSpace& model, double sample_time) {
-  const Index n = model.states(), m = model.inputs();
+TriangleHold triangle_hold(const Matrix& A, const Matrix& B, double sample_time) {
+  const Index n = A.rows(), m = B.cols();
   Matrix augmented = Matrix::Zero(n + 2 * m, n + 2 * m);
-  augmented.block(0, 0, n, n) = model.A * sample_time;
-  augmented.block(0, n, n, m) = model.B * sample_time;
+  augmented.block(0, 0, n, n) = A * sample_time;
+  augmented.block(0, n, n, m) = B * sample_time;
   augmented.block(n, n + m, m, m) = Matrix::Identity(m, m);  // (I/T)·T
   const Matrix exponential = balanced_exponential(augmented);
-  const Matrix phi = exponential.block(0, 0, n, n);
-  const Matrix gamma1 = exponential.block(0, n, n, m);
-  const Matrix gamma2 = exponential.block(0, n + m, n, m);
+  return {exponential.block(0, 0, n, n), exponential.block(0, n, n, m),
+          exponential.block(0, n + m, n, m)};
+}
+
+StateSpace discretize_foh(const StateSpace& model, double sample_time) {
+  const Index n = model.states();
+  const TriangleHold hold = triangle_hold(model.A, model.B, sample_time);
+  const Matrix& phi = hold.phi;
+  const Matrix& gamma1 = hold.gamma1;
+  const Matrix& gamma2 = hold.gamma2;
   StateSpace out = model;
   out.A = phi;
   out.B = gamma1 + (phi - Matrix::Identity(n, n)) * gamma2;

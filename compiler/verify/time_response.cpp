@@ -4,27 +4,10 @@
 
 #include <cmath>
 #include <stdexcept>
-#include <unsupported/Eigen/MatrixFunctions>
+
+#include "discretize/discretize.hpp"
 
 namespace rtmor {
-
-HoldStep exact_hold_step(const Matrix& A, const Matrix& B, double dt, Hold hold) {
-  const Index n = A.rows(), m = B.cols();
-  const bool foh = hold == Hold::kFirstOrder;
-  const Index size = n + m + (foh ? m : 0);
-  Matrix M = Matrix::Zero(size, size);
-  M.topLeftCorner(n, n) = A * dt;
-  M.block(0, n, n, m) = B * dt;
-  if (foh)
-    M.block(n, n + m, m, m) = Matrix::Identity(m, m);
-  const Matrix E = M.exp();
-  HoldStep step;
-  step.Phi = E.topLeftCorner(n, n);
-  step.Gamma0 = E.block(0, n, n, m);
-  if (foh)
-    step.Gamma1 = E.block(0, n + m, n, m);
-  return step;
-}
 
 namespace {
 
@@ -47,14 +30,13 @@ Matrix run_recursion(const StateSpace& model, const SampledSignal& input, Advanc
 Matrix simulate_continuous(const StateSpace& model, const SampledSignal& input) {
   if (model.is_discrete())
     throw std::invalid_argument("simulate_continuous: the model is discrete");
-  const HoldStep step = exact_hold_step(model.A, model.B, input.dt, input.hold);
-  const bool foh = input.hold == Hold::kFirstOrder;
+  if (input.hold == Hold::kZeroOrder)
+    return simulate_discrete(discretize_zoh(model, input.dt), input);
+  const TriangleHold step = triangle_hold(model.A, model.B, input.dt);
   return run_recursion(model, input, [&](const Vector& x, Index k) {
     const Vector u = input.values.row(k).transpose();
-    Vector next = step.Phi * x + step.Gamma0 * u;
-    if (foh)
-      next += step.Gamma1 * (input.values.row(k + 1).transpose() - u);
-    return next;
+    return Vector(step.phi * x + step.gamma1 * u +
+                  step.gamma2 * (input.values.row(k + 1).transpose() - u));
   });
 }
 

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "discretize/discretize.hpp"
 #include "support/two_mass.hpp"
 #include "verify/comparison.hpp"
 #include "verify/time_response.hpp"
@@ -92,10 +93,11 @@ TEST_CASE("compare: modal truncation of the two-mass chain, metrics against clos
     const auto& run = r.runs[0];
     for (Index k = 0; k < run.full.rows(); ++k) {
       const double t = static_cast<double>(k) * dt;
-      const double e = fast.shape(i) * fast.shape(1) / (fast.omega * fast.omega) *
-                       (1 - std::exp(-fast.zeta * fast.omega * t) *
-                                (std::cos(wd * t) +
-                                 fast.zeta / std::sqrt(1 - fast.zeta * fast.zeta) * std::sin(wd * t)));
+      const double e =
+          fast.shape(i) * fast.shape(1) / (fast.omega * fast.omega) *
+          (1 - std::exp(-fast.zeta * fast.omega * t) *
+                   (std::cos(wd * t) +
+                    fast.zeta / std::sqrt(1 - fast.zeta * fast.zeta) * std::sin(wd * t)));
       worst = std::max(worst, std::abs(e));
       peak = std::max(peak, std::abs(run.full(k, i)));
     }
@@ -108,18 +110,16 @@ TEST_CASE("compare: modal truncation of the two-mass chain, metrics against clos
 
   // H∞: ‖G − Gr‖∞ is the fast mode's peak |φ| |φ₂| / (2ζω²√(1-ζ²)) (rank one, so σ_max is
   // |φ| |φ₂| |h(jω)| and |h| peaks at ω√(1-2ζ²)).
-  const double error_norm =
-      std::abs(fast.shape(1)) / (2 * fast.zeta * fast.omega * fast.omega *
-                                 std::sqrt(1 - fast.zeta * fast.zeta));
+  const double error_norm = std::abs(fast.shape(1)) / (2 * fast.zeta * fast.omega * fast.omega *
+                                                       std::sqrt(1 - fast.zeta * fast.zeta));
   // ‖G‖∞ from a dense grid near the slow resonance (σ_max(G) peaks there): a lower bound that
   // is within 1e-4 relative with 20001 points over ±5 % of ω₀.
   const Mode slow = chain_mode(chain, 0);
   double g_norm = 0;
   for (int k = 0; k <= 20000; ++k) {
     const double w = slow.omega * (0.95 + 0.1 * k / 20000.0);
-    Eigen::MatrixXcd g = full.C * (std::complex<double>(0, w) * Matrix::Identity(4, 4) - full.A)
-                                      .inverse() *
-                         full.B;
+    Eigen::MatrixXcd g =
+        full.C * (std::complex<double>(0, w) * Matrix::Identity(4, 4) - full.A).inverse() * full.B;
     g_norm = std::max(g_norm, Eigen::JacobiSVD<Eigen::MatrixXcd>(g).singularValues()(0));
   }
   CHECK(find(r, "all", "all", "hinf_relative", "reduced").value ==
@@ -159,19 +159,14 @@ TEST_CASE("compare: a zoh-exact discrete model shows the same step error as the 
   const double T = 1e-3;
   // zoh of the reduced model: the sampled step response is then identical to the continuous
   // one, so discrete and reduced step metrics agree to round-off.
-  const auto step = rtmor::exact_hold_step(reduced.A, reduced.B, T, rtmor::Hold::kZeroOrder);
-  rtmor::StateSpace discrete = reduced;
-  discrete.A = step.Phi;
-  discrete.B = step.Gamma0;
-  discrete.sample_time = T;
+  const rtmor::StateSpace discrete = rtmor::discretize_zoh(reduced, T);
   auto options = step_and_chirp();
   options.signals = {{rtmor::SignalKind::kStep, {}}};
   const auto r = rtmor::compare_models(chain.model(), reduced, discrete, {}, options);
   CHECK(r.nyquist_hz == doctest::Approx(500.0));
   for (const char* channel : {"x1", "x2"}) {
     CHECK(find(r, channel, "step", "time_max_abs", "discrete").value ==
-          doctest::Approx(find(r, channel, "step", "time_max_abs", "reduced").value)
-              .epsilon(1e-9));
+          doctest::Approx(find(r, channel, "step", "time_max_abs", "reduced").value).epsilon(1e-9));
   }
   // Discrete frequency responses exist only below Nyquist (the band ends at 30 Hz here).
   CHECK(r.discrete_response.size() == r.full_response.size());
