@@ -58,6 +58,7 @@ CompileOutput compile_model(const CompileSpec& spec) {
   result.summary += fmt::format("model        {} ({} states, {} inputs, {} outputs)\n",
                                 spec.model_name, model.states(), model.inputs(), model.outputs());
   model = select_signals(model, spec.inputs, spec.inputs_at, spec.outputs, spec.outputs_at);
+  result.full = model;
 
   HeaderProvenance provenance;
   provenance.source_name = spec.model_name;
@@ -84,7 +85,9 @@ CompileOutput compile_model(const CompileSpec& spec) {
     if (!reduction.notes.empty())
       result.summary += "             " + reduction.notes + "\n";
     model = reduction.reduced;
+    result.reduction = reduction;
   }
+  result.reduced = model;
 
   if (spec.discretize) {
     if (model.is_discrete())
@@ -99,6 +102,7 @@ CompileOutput compile_model(const CompileSpec& spec) {
                      "(sample_time, method)");
   }
 
+  result.discrete = model;
   result.realization = realize(model, spec.realization, spec.max_condition);
   PrecisionOptions precision_options;
   precision_options.tolerance = spec.precision_tolerance;

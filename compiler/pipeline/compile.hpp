@@ -11,11 +11,17 @@
 #include "pipeline/spec.hpp"
 #include "realize/precision.hpp"
 #include "realize/realization.hpp"
+#include "reduce/balanced_truncation.hpp"
 
 namespace rtmor {
 
 struct CompileOutput {
   std::map<std::string, std::string> files;  // file name (in spec.dir) -> bytes
+  // The models of the stages, for `rtmor compare` (verify/comparison.hpp): the model as read
+  // with the spec's inputs and outputs, after the reduction (the same model without a reduce
+  // section), and after discretization (before the change of coordinates of `realization`).
+  StateSpace full, reduced, discrete;
+  std::optional<ReductionResult> reduction;
   Realization realization;
   PrecisionReport precision;
   std::string summary;  // human-readable lines: sizes, reduction, realization, precision

@@ -114,6 +114,13 @@ constexpr std::pair<const char*, TruncationMethod> kTruncationMethods[] = {
     {"spa", TruncationMethod::kSingularPerturbation},
 };
 
+constexpr std::pair<const char*, SignalKind> kSignalKinds[] = {
+    {"step", SignalKind::kStep},
+    {"impulse", SignalKind::kImpulse},
+    {"chirp", SignalKind::kChirp},
+    {"noise", SignalKind::kNoise},
+};
+
 std::string joined(const std::vector<std::string>& names) {
   std::string out = "[";
   for (std::size_t i = 0; i < names.size(); ++i)
@@ -219,6 +226,91 @@ CompileSpec load_compile_spec(const std::filesystem::path& file) {
          spec.precision_tolerance = in.positive(v, "emit.precision_tolerance");
        }},
   };
+  // verify: (rtmor compare). The tolerance keys are the metric names of verify/metric.hpp.
+  std::vector<SpecReader::Key> tolerance_keys;
+  for (const auto& name : metric_names()) {
+    tolerance_keys.push_back({name, [&, name](const YAML::Node& v) {
+                                spec.verify->tolerances[name] =
+                                    in.positive(v, "verify.tolerances." + name);
+                              }});
+  }
+  SourceLocation band_at;
+  const std::vector<SpecReader::Key> verify_keys = {
+      {"signals",
+       [&](const YAML::Node& v) {
+         if (!v.IsSequence() || v.size() == 0)
+           in.fail(v,
+                   "verify.signals must be a non-empty list of step, impulse, chirp, noise or "
+                   "{csv: file}");
+         for (const auto& item : v) {
+           VerifySignalSpec signal;
+           signal.at = in.at(item);
+           if (item.IsMap()) {
+             in.mapping(item, "a verify.signals entry",
+                        {{"csv", [&](const YAML::Node& path) {
+                            signal.csv = base / in.text(path, "verify.signals.csv");
+                          }}});
+             if (signal.csv.empty())
+               in.fail(item, "a verify.signals mapping needs csv: <file>");
+             signal.kind = SignalKind::kRecorded;
+           } else {
+             const std::string name = item.IsScalar() ? item.Scalar() : std::string();
+             bool known = false;
+             for (const auto& [spelling, kind] : kSignalKinds) {
+               if (name == spelling) {
+                 signal.kind = kind;
+                 known = true;
+               }
+             }
+             if (!known)
+               in.fail(item, fmt::format("verify.signals entries are step, impulse, chirp, noise "
+                                         "or {{csv: file}}, got '{}'",
+                                         name));
+             for (const auto& earlier : spec.verify->signals) {
+               if (earlier.kind == signal.kind)
+                 in.fail(item, fmt::format("verify.signals lists '{}' twice", name));
+             }
+           }
+           spec.verify->signals.push_back(std::move(signal));
+         }
+       }},
+      {"duration",
+       [&](const YAML::Node& v) { spec.verify->duration = in.positive(v, "verify.duration"); }},
+      {"band_hz",
+       [&](const YAML::Node& v) {
+         band_at = in.at(v);
+         if (!v.IsSequence() || v.size() != 2)
+           in.fail(v, "verify.band_hz must be a list [low, high] of two frequencies in Hz");
+         const double lo = in.positive(v[0], "verify.band_hz[0]");
+         const double hi = in.positive(v[1], "verify.band_hz[1]");
+         if (!(lo < hi))
+           in.fail(v, fmt::format("verify.band_hz must be [low, high] with low < high, got "
+                                  "[{}, {}]",
+                                  lo, hi));
+         spec.verify->band_min_hz = lo;
+         spec.verify->band_max_hz = hi;
+       }},
+      {"tolerances",
+       [&](const YAML::Node& v) {
+         in.mapping(v, "verify.tolerances", tolerance_keys);
+         if (spec.verify->tolerances.empty())
+           in.fail(v, "verify.tolerances must set at least one limit");
+       }},
+      {"frequency_points",
+       [&](const YAML::Node& v) {
+         spec.verify->frequency_points = in.count(v, "verify.frequency_points");
+         if (spec.verify->frequency_points < 2)
+           in.fail(v, "verify.frequency_points must be at least 2");
+       }},
+      {"noise_seed",
+       [&](const YAML::Node& v) {
+         const auto value = v.IsScalar() ? parse_integer_token(v.Scalar()) : std::nullopt;
+         if (!value || *value < 0)
+           in.fail(v, "verify.noise_seed must be a whole number >= 0");
+         spec.verify->noise_seed = static_cast<std::uint64_t>(*value);
+       }},
+  };
+
   const std::vector<SpecReader::Key> top_keys = {
       {"model",
        [&](const YAML::Node& v) {
@@ -264,6 +356,16 @@ CompileSpec load_compile_spec(const std::filesystem::path& file) {
            in.fail(v, "discretize.prewarp_hz is required with method prewarp, and only there");
        }},
       {"emit", [&](const YAML::Node& v) { in.mapping(v, "emit", emit_keys); }},
+      {"verify",
+       [&](const YAML::Node& v) {
+         spec.verify.emplace();
+         spec.verify->at = in.at(v);
+         in.mapping(v, "verify", verify_keys);
+         if (spec.verify->tolerances.empty())
+           in.fail(v,
+                   "verify needs tolerances (e.g. {hinf_relative: 1e-2}): without limits "
+                   "compare would pass whatever the model does");
+       }},
   };
   if (root.IsNull())
     throw InputError({where}, "the spec is empty; it needs at least 'model' and 'emit'");
@@ -272,6 +374,16 @@ CompileSpec load_compile_spec(const std::filesystem::path& file) {
     throw InputError({where}, "the spec has no 'model' (the path of the model to compile)");
   if (!has_emit_name)
     throw InputError({where}, "the spec has no 'emit.name' (the class and file name)");
+  if (spec.verify && spec.discretize) {
+    // The comparison runs at the rig period, so a chirp above the Nyquist frequency would be
+    // sampled into a lower one (aliased) and the discrete frequency metrics would not exist.
+    const double nyquist = 0.5 / spec.discretize->sample_time;
+    if (!(spec.verify->band_max_hz < nyquist))
+      throw InputError(band_at.file.empty() ? spec.verify->at : band_at,
+                       fmt::format("verify.band_hz must end below the Nyquist frequency "
+                                   "1/(2*sample_time) = {} Hz, got {} Hz",
+                                   nyquist, spec.verify->band_max_hz));
+  }
 
   auto& o = spec.options;
   o.emplace_back("model", spec.model_name);

@@ -7,6 +7,8 @@
 //   discretize: {sample_time: 2.0e-4, method: zoh}   # zoh|foh|tustin|prewarp (+ prewarp_hz)
 //   emit: {name: WasherModel, namespace: rig::washer, scalar: double, realization: modal,
 //          dir: generated}
+//   verify: {signals: [step, chirp, noise, {csv: rig_log.csv}], duration: 2.0,
+//            band_hz: [0.01, 100], tolerances: {hinf_relative: 1e-2, ...}}   # rtmor compare
 //
 // Every mapping is read against a table of its keys (one entry per key: its name and how to
 // read it), so adding a section or a key is one table entry; any other key is an InputError
@@ -24,8 +26,29 @@
 #include "realize/realization.hpp"
 #include "reduce/balanced_truncation.hpp"
 #include "support/errors.hpp"
+#include "verify/comparison.hpp"
 
 namespace rtmor {
+
+// One entry of verify.signals: a generated signal, or a recorded input read from a CSV file
+// (verify/csv_signal.hpp) when `kind` is kRecorded.
+struct VerifySignalSpec {
+  SignalKind kind = SignalKind::kStep;
+  std::filesystem::path csv;  // kRecorded: resolved against the spec file's folder
+  SourceLocation at;          // where the entry is in the spec
+};
+
+// The verify section: what `rtmor compare` runs and the limits it checks (docs/spec.md). The
+// CSV files are read by compare, which knows the model's input names.
+struct VerifySpec {
+  std::vector<VerifySignalSpec> signals;  // default: step, chirp, noise
+  double duration = 2.0;
+  double band_min_hz = 0.01, band_max_hz = 100.0;
+  Tolerances tolerances;  // metric name -> limit; never empty
+  Index frequency_points = 400;
+  std::uint64_t noise_seed = 1;
+  SourceLocation at;
+};
 
 struct CompileSpec {
   std::filesystem::path file;   // the spec file as the user named it
@@ -45,6 +68,8 @@ struct CompileSpec {
   double max_condition = kDefaultMaxBasisCondition;
   double precision_tolerance = PrecisionOptions{}.tolerance;
   std::filesystem::path dir;  // resolved against the spec file's folder; default: that folder
+
+  std::optional<VerifySpec> verify;  // only `rtmor compare` reads it; not part of `options`
 
   // Every option that shapes the generated code, as "key: value" in a fixed order with defaults
   // filled in (for the provenance comment; paths reduced to names).

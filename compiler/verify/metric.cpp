@@ -6,8 +6,9 @@ namespace rtmor {
 
 const std::vector<std::string>& metric_names() {
   static const std::vector<std::string> names = {
-      "hinf_relative", "time_peak_relative", "magnitude_relative", "time_rms_relative",
-      "phase_deg",     "dc_gain_relative",   "time_max_abs",       "time_rms"};
+      "hinf_relative",     "time_peak_relative", "magnitude_relative",
+      "time_rms_relative", "phase_deg",          "dc_gain_relative",
+      "time_max_abs",      "time_rms",           "emitted_relative"};
   return names;
 }
 

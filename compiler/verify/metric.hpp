@@ -13,7 +13,8 @@
 //   time_peak_relative  max_k |y_k − y_full,k| / max_k |y_full,k|, per channel and signal
 //   magnitude_relative  worst relative magnitude error in the band, per input-output pair
 // and the further ones this stage computes: time_rms_relative, phase_deg, dc_gain_relative,
-// time_max_abs, time_rms (in the units of the output).
+// time_max_abs, time_rms (in the units of the output), and emitted_relative (the compiled
+// generated code against the discrete model, verify/emitted_code.hpp).
 #pragma once
 
 #include <map>
