@@ -8,4 +8,5 @@ target_sources(rtmor PRIVATE
   command_reduce.cpp
   command_discretize.cpp
   command_compile.cpp
+  command_compare.cpp
 )

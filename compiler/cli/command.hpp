@@ -18,5 +18,6 @@ Command add_discretize_command(CLI::App& parent);
 Command add_compile_command(CLI::App& parent);
 Command add_hsv_command(CLI::App& parent);
 Command add_reduce_command(CLI::App& parent);
+Command add_compare_command(CLI::App& parent);
 
 }  // namespace rtmor::cli

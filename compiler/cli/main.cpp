@@ -16,12 +16,10 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
 
   const std::vector<rtmor::cli::Command> commands = {
-      rtmor::cli::add_info_command(app),
-      rtmor::cli::add_convert_command(app),
-      rtmor::cli::add_discretize_command(app),
-      rtmor::cli::add_compile_command(app),
-      rtmor::cli::add_hsv_command(app),
-      rtmor::cli::add_reduce_command(app),
+      rtmor::cli::add_info_command(app),       rtmor::cli::add_convert_command(app),
+      rtmor::cli::add_discretize_command(app), rtmor::cli::add_compile_command(app),
+      rtmor::cli::add_hsv_command(app),        rtmor::cli::add_reduce_command(app),
+      rtmor::cli::add_compare_command(app),
   };
 
   try {

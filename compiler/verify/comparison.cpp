@@ -5,7 +5,9 @@
 #include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
+#include <stdexcept>
 
 #include "analysis/dc_gain.hpp"
 #include "analysis/frequency_response.hpp"
@@ -223,6 +225,46 @@ ComparisonResult compare_models(const StateSpace& full, const StateSpace& reduce
   apply_tolerances(r.metrics, options.tolerances);
   r.pass = all_pass(r.metrics);
   return r;
+}
+
+std::vector<SampledSignal> run_inputs(const ComparisonResult& result) {
+  std::vector<SampledSignal> inputs;
+  for (const auto& run : result.runs)
+    inputs.push_back(run.input);
+  return inputs;
+}
+
+void add_emitted_metrics(ComparisonResult& r, const std::vector<Matrix>& outputs,
+                         const Tolerances& tolerances) {
+  if (outputs.size() != r.runs.size())
+    throw std::invalid_argument("add_emitted_metrics: one output matrix per run expected");
+  for (std::size_t s = 0; s < r.runs.size(); ++s) {
+    TimeRun& run = r.runs[s];
+    if (run.discrete.size() == 0 || outputs[s].rows() != run.discrete.rows() ||
+        outputs[s].cols() != run.discrete.cols())
+      throw std::invalid_argument("add_emitted_metrics: outputs do not match the discrete runs");
+    run.emitted = outputs[s];
+    const double floor = 1e-6 * run.discrete.cwiseAbs().maxCoeff();
+    for (Index i = 0; i < run.discrete.cols(); ++i) {
+      const auto e = time_errors(run.discrete.col(i), run.emitted.col(i), floor);
+      // A NaN in the code's output must fail; maxCoeff would drop it.
+      const bool finite = run.emitted.col(i).allFinite();
+      r.metrics.push_back({r.output_names[static_cast<std::size_t>(i)],
+                           run.input.name,
+                           "emitted_relative",
+                           "emitted",
+                           finite ? e.peak_relative : std::numeric_limits<double>::quiet_NaN(),
+                           {},
+                           true});
+    }
+  }
+  apply_tolerances(r.metrics, tolerances);
+  r.pass = all_pass(r.metrics);
+}
+
+void add_emitted_failure(ComparisonResult& r) {
+  r.metrics.push_back({"all", "all", "emitted_build", "emitted", 1.0, 0.0, false});
+  r.pass = false;
 }
 
 }  // namespace rtmor

@@ -68,6 +68,7 @@ struct ReductionSummary {
 struct TimeRun {
   SampledSignal input;
   Matrix full, reduced, discrete;  // N x p each; `discrete` empty without Gd
+  Matrix emitted;                  // N x p: the compiled generated code; empty when not run
 };
 
 struct ComparisonResult {
@@ -86,5 +87,20 @@ struct ComparisonResult {
 ComparisonResult compare_models(const StateSpace& full, const StateSpace& reduced,
                                 const std::optional<StateSpace>& discrete,
                                 const ReductionSummary& reduction, const VerifyOptions& options);
+
+// The input signals of the runs compare_models makes, in the order of result.runs.
+std::vector<SampledSignal> run_inputs(const ComparisonResult& result);
+
+// Adds model (d), the compiled generated code (verify/emitted_code.hpp), to a result that has
+// a discrete model: `outputs` holds its response per run. Per output channel and run it adds
+//   emitted_relative = max_k |y_emitted − y_discrete| / max_k |y_discrete|
+// (the peak floored at 1e-6 of the run's largest discrete peak, as for the time metrics), the
+// deviation of the code from the model it implements; then the tolerances are applied again.
+void add_emitted_metrics(ComparisonResult& result, const std::vector<Matrix>& outputs,
+                         const Tolerances& tolerances);
+
+// When the generated code did not build or run: one failing metric `emitted_build` (channel
+// and signal `all`, value 1, limit 0), so that the table, the JSON and the exit code say so.
+void add_emitted_failure(ComparisonResult& result);
 
 }  // namespace rtmor
