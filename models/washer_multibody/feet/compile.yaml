@@ -10,3 +10,21 @@ emit:
   scalar: double
   realization: modal
   dir: generated
+# rtmor compare (docs/spec.md), band 0.5-50 Hz: the tub modes (1.2-3.4 Hz) up to twice the
+# spin frequency. Measured with rtmor 0.1.0 on order 35: hinf_relative 5.1e-3, limit 1e-2 (the
+# figure the error budget above is chosen for). Per channel the order-35 model is much worse
+# than that ratio suggests, because the norm is set by the lightly damped rate channels
+# (|G| ~ 0.45 at 1.19 Hz, damping 0.12 %) while the elongations have a static gain of 1.8e-4 m/N,
+# below the absolute H-inf error 2.3e-3: worst time_peak_relative 0.91 (strut_right_rate,
+# step), 0.36 on an elongation (strut_left_elongation, step of the right strut);
+# magnitude_relative 4.7 (strut_right_rate / strut_right_tension; the reduced rate has a
+# nonzero static gain where the full one has none). The limits below are those figures with
+# 1.5x headroom: they catch a model or reduction change that makes things worse, they are not
+# an accuracy claim. Making the elongations accurate needs output scaling before the
+# truncation (open work); a smaller budget alone does not (order 141 still has 10 %).
+# The double header reproduces the discrete model to 4.3e-12 (emitted_relative).
+verify:
+  signals: [step, impulse, chirp, noise]
+  duration: 2.0
+  band_hz: [0.5, 50]
+  tolerances: {hinf_relative: 1.0e-2, time_peak_relative: 1.4, magnitude_relative: 7.0}
