@@ -4,4 +4,6 @@ target_sources(rtmor_tests PRIVATE
   test_metrics.cpp
   test_html_report.cpp
   test_comparison.cpp
+  test_verify_spec.cpp
+  test_compare_cli.cpp
 )

@@ -1,0 +1,231 @@
+// `rtmor compare` end to end: the shipped specs pass, a limit below the measured error fails
+// and names the metric, bad input exits 2 with the place of the problem and writes nothing.
+#include <doctest/doctest.h>
+
+#include <fmt/format.h>
+#include <algorithm>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <set>
+
+#include "support/run_command.hpp"
+#include "support/temp_dir.hpp"
+
+using rtmor::test::run_command;
+using rtmor::test::run_rtmor;
+using rtmor::test::slurp;
+using rtmor::test::TempDir;
+
+namespace {
+
+const std::string kSource = RTMOR_SOURCE_DIR;
+const std::string kWasherSpec = kSource + "/models/washer_1dof/compile.yaml";
+
+std::string shell_word(const std::filesystem::path& path) {
+  return "'" + path.string() + "'";
+}
+
+// A spec of the shipped 1-DOF washer at the rig's 5 kHz with the given verify section.
+std::filesystem::path washer_spec(const TempDir& dir, const std::string& verify) {
+  const auto path = dir / "spec.yaml";
+  std::ofstream(path) << "model: " << kSource << "/models/washer_1dof/washer_1dof\n"
+                      << "inputs: [strut_force]\noutputs: [tub_disp]\n"
+                      << "discretize: {sample_time: 2.0e-4, method: zoh}\n"
+                      << "emit: {name: Washer1Dof, namespace: rig::washer}\n"
+                      << "verify:\n"
+                      << verify;
+  return path;
+}
+
+// The largest value of a metric over every channel, signal and model of a JSON result.
+double worst(const nlohmann::json& result, const std::string& metric) {
+  double value = -1;
+  for (const auto& m : result["metrics"]) {
+    if (m["metric"] == metric)
+      value = std::max(value, m["value"].get<double>());
+  }
+  return value;
+}
+
+// Checks the JSON of a passing shipped spec: pass, every record complete, and the three
+// tolerance names of the issue limited and within their limits.
+void check_passing_json(const nlohmann::json& json) {
+  CHECK(json["pass"] == true);
+  std::set<std::string> limited;
+  for (const auto& m : json["metrics"]) {
+    for (const char* key : {"channel", "signal", "metric", "value", "limit", "pass"})
+      REQUIRE_MESSAGE(m.contains(key), key);
+    CHECK(m["pass"] == true);
+    if (!m["limit"].is_null()) {
+      limited.insert(m["metric"].get<std::string>());
+      CHECK(m["value"].get<double>() <= m["limit"].get<double>());
+    }
+  }
+  for (const char* name : {"hinf_relative", "time_peak_relative", "magnitude_relative"})
+    CHECK_MESSAGE(limited.count(name) == 1, name);
+}
+
+}  // namespace
+
+TEST_CASE("rtmor compare: the shipped 1-DOF washer passes, with JSON, report and emitted code") {
+  const TempDir dir;
+  const auto json_path = dir / "out.json", html_path = dir / "report.html";
+  const auto r = run_rtmor("compare " + shell_word(kWasherSpec) + " --json " +
+                           shell_word(json_path) + " --report " + shell_word(html_path));
+  INFO(r.out << r.err);
+  REQUIRE(r.exit_code == 0);
+  CHECK(r.out.find("compare: PASS") != std::string::npos);
+  CHECK(r.out.find("emitted code (d): Washer1Dof.hpp built") != std::string::npos);
+  const auto json = nlohmann::json::parse(slurp(json_path));
+  check_passing_json(json);
+  // No reduction: the reduced model is the full one, so its errors are round-off or zero.
+  CHECK(worst(json, "hinf_relative") <= 1e-12);
+  // The double header is the zoh recursion of the discrete model to round-off: the mode is
+  // undamped, so rounding accumulates without decaying, about N·ε for N = 10⁴ steps (5.6e-13
+  // measured).
+  CHECK(worst(json, "emitted_relative") >= 0.0);
+  CHECK(worst(json, "emitted_relative") <= 1e-11);
+  const std::string html = slurp(html_path);
+  CHECK(html.rfind("<!DOCTYPE html>", 0) == 0);
+  CHECK(html.find("washer_1dof") != std::string::npos);
+}
+
+TEST_CASE("rtmor compare: the shipped multibody washer on its feet passes") {
+  const TempDir dir;
+  const auto json_path = dir / "out.json";
+  const auto r =
+      run_rtmor("compare '" + kSource + "/models/washer_multibody/feet/compile.yaml' --json " +
+                shell_word(json_path));
+  INFO(r.out << r.err);
+  REQUIRE(r.exit_code == 0);
+  const auto json = nlohmann::json::parse(slurp(json_path));
+  check_passing_json(json);
+  // A real reduction (152 -> 35 states): the errors are there, not round-off.
+  CHECK(worst(json, "hinf_relative") > 1e-4);
+}
+
+TEST_CASE("rtmor compare: a tolerance below the measured error exits 1 and names the metric") {
+  const TempDir dir;
+  const std::string signals = "  signals: [step, chirp]\n  duration: 1.0\n  band_hz: [0.5, 50]\n";
+  // Measure first, with generous limits.
+  auto spec =
+      washer_spec(dir, signals + "  tolerances: {time_peak_relative: 1, hinf_relative: 1}\n");
+  const auto measured = run_rtmor("compare " + shell_word(spec) + " --no-emitted --json " +
+                                  shell_word(dir / "measured.json"));
+  INFO(measured.out << measured.err);
+  REQUIRE(measured.exit_code == 0);
+  const double error =
+      worst(nlohmann::json::parse(slurp(dir / "measured.json")), "time_peak_relative");
+  // zoh at 5 kHz against the exact response of the continuous model to the held step and the
+  // linearly interpolated chirp: small but not round-off.
+  REQUIRE(error > 1e-9);
+
+  spec = washer_spec(dir, signals + fmt::format("  tolerances: {{time_peak_relative: {:.6e}, "
+                                                "hinf_relative: 1}}\n",
+                                                0.5 * error));
+  const auto r = run_rtmor("compare " + shell_word(spec) + " --no-emitted --json " +
+                           shell_word(dir / "tight.json"));
+  INFO(r.out << r.err);
+  CHECK(r.exit_code == 1);
+  CHECK(r.out.find("limits exceeded: time_peak_relative)") != std::string::npos);
+  const auto json = nlohmann::json::parse(slurp(dir / "tight.json"));
+  CHECK(json["pass"] == false);
+  int failing = 0;
+  for (const auto& m : json["metrics"]) {
+    if (m["pass"] == false) {
+      ++failing;
+      CHECK(m["metric"] == "time_peak_relative");
+      CHECK(m["model"] == "discrete");
+      CHECK(m["value"].get<double>() > m["limit"].get<double>());
+    }
+  }
+  CHECK(failing >= 1);
+}
+
+TEST_CASE("rtmor compare: a recorded CSV input, and a bad row fails with its line number") {
+  const TempDir dir;
+  // 0.2 s of a ramp at the rig's period, as a rig log would hold it.
+  std::string csv = "# rig log\ntime,strut_force\n";
+  for (int k = 0; k <= 1000; ++k)
+    csv += fmt::format("{:.4f},{}\n", k * 2.0e-4, 0.5 * k);
+  std::ofstream(dir / "log.csv") << csv;
+  const std::string verify =
+      "  signals: [{csv: log.csv}]\n  tolerances: {time_peak_relative: 1e-2}\n";
+  const auto spec = washer_spec(dir, verify);
+  const auto good = run_rtmor("compare " + shell_word(spec) + " --no-emitted");
+  INFO(good.out << good.err);
+  CHECK(good.exit_code == 0);
+  CHECK(good.out.find("csv(log.csv)") != std::string::npos);
+
+  // Line 7 of the file: the fifth sample, a number with a typo.
+  std::string bad = csv;
+  const std::string row = "0.0008,2\n";
+  REQUIRE(bad.find(row) != std::string::npos);
+  bad.replace(bad.find(row), row.size(), "0.0008,2..0\n");
+  std::ofstream(dir / "log.csv") << bad;
+  const auto r =
+      run_rtmor("compare " + shell_word(spec) + " --json " + shell_word(dir / "out.json") +
+                " --report " + shell_word(dir / "out.html"));
+  CHECK(r.exit_code == 2);
+  CHECK(r.err.find((dir / "log.csv").string() + ":7:8: expected a finite number, found `2..0`") !=
+        std::string::npos);
+  CHECK_FALSE(std::filesystem::exists(dir / "out.json"));
+  CHECK_FALSE(std::filesystem::exists(dir / "out.html"));
+
+  // Sampled at another rate than the rig's: the error points at the spec's entry.
+  std::string slow = "time,strut_force\n";
+  for (int k = 0; k <= 100; ++k)
+    slow += fmt::format("{:.3f},1\n", k * 1.0e-3);
+  std::ofstream(dir / "log.csv") << slow;
+  const auto rate = run_rtmor("compare " + shell_word(spec) + " --no-emitted");
+  CHECK(rate.exit_code == 2);
+  CHECK(rate.err.find(spec.string() + ":7:13: ") != std::string::npos);
+  CHECK(rate.err.find("rig period discretize.sample_time = 0.0002 s") != std::string::npos);
+}
+
+TEST_CASE("rtmor compare: bad specs exit 2 with file and line, and write nothing") {
+  const TempDir dir;
+  auto spec = washer_spec(dir,
+                          "  signals: [step]\n  tolerances: {hinf_relative: 1e-2}\n"
+                          "  seed: 3\n");
+  auto r = run_rtmor("compare " + shell_word(spec) + " --json " + shell_word(dir / "out.json"));
+  CHECK(r.exit_code == 2);
+  CHECK(r.err.find(spec.string() + ":9:3: unknown key 'seed' in verify") != std::string::npos);
+  CHECK_FALSE(std::filesystem::exists(dir / "out.json"));
+
+  // A spec without verify has nothing to check: refused rather than passed.
+  std::ofstream(dir / "plain.yaml") << "model: " << kSource << "/models/washer_1dof/washer_1dof\n"
+                                    << "discretize: {sample_time: 2.0e-4}\nemit: {name: W}\n";
+  r = run_rtmor("compare " + shell_word(dir / "plain.yaml"));
+  CHECK(r.exit_code == 2);
+  CHECK(r.err.find("has no verify section") != std::string::npos);
+
+  r = run_rtmor("compare " + shell_word(dir / "missing.yaml"));
+  CHECK(r.exit_code == 2);
+}
+
+TEST_CASE("rtmor compare: emitted code skipped without a compiler, failing when it breaks") {
+  const TempDir dir;
+  const auto spec = washer_spec(dir,
+                                "  signals: [step]\n  duration: 0.5\n"
+                                "  tolerances: {time_peak_relative: 1e-2}\n");
+  // No $CXX and no c++ on PATH: a notice, and the other models are still judged.
+  auto r = run_command("env -u CXX PATH=/nonexistent '" + std::string(RTMOR_EXE) + "' compare " +
+                       shell_word(spec));
+  INFO(r.out << r.err);
+  CHECK(r.exit_code == 0);
+  CHECK(r.out.find("emitted code (d): skipped, no C++ compiler found") != std::string::npos);
+  CHECK(r.out.find("emitted_relative") == std::string::npos);
+
+  // $CXX names the compiler; one that fails is a failed check, not a skipped one.
+  r = run_command("CXX=false '" + std::string(RTMOR_EXE) + "' compare " + shell_word(spec));
+  CHECK(r.exit_code == 1);
+  CHECK(r.err.find("`false` could not compile Washer1Dof.hpp") != std::string::npos);
+  CHECK(r.out.find("limits exceeded: emitted_build)") != std::string::npos);
+
+  // The compiler CMake found, as $CXX: built and checked.
+  r = run_command("CXX='" + std::string(RTMOR_TEST_CXX) + "' '" + std::string(RTMOR_EXE) +
+                  "' compare " + shell_word(spec));
+  CHECK(r.exit_code == 0);
+  CHECK(r.out.find("emitted_relative") != std::string::npos);
+}
