@@ -144,9 +144,8 @@ Command add_compare_command(CLI::App& parent) {
             // Render everything first, so that a failure leaves no file of this run behind.
             const std::string table = format_metric_table(result.metrics);
             const std::string json = options->json.empty() ? "" : metrics_to_json(result.metrics);
-            const std::string html = options->report.empty()
-                                         ? ""
-                                         : html_report(result, "rtmor compare: " + spec.model_name);
+            const std::string html =
+                options->report.empty() ? "" : html_report(result, spec.model_name);
             fmt::print("{}", table);
             if (!options->json.empty()) {
               write_file_atomically(options->json, json);
