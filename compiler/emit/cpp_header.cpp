@@ -11,21 +11,6 @@
 namespace rtmor {
 namespace {
 
-// A C string literal holding `text` (quotes, backslashes and control characters escaped).
-std::string string_literal(const std::string& text) {
-  std::string out = "\"";
-  for (const char c : text) {
-    const auto byte = static_cast<unsigned char>(c);
-    if (c == '"' || c == '\\')
-      out += std::string("\\") + c;
-    else if (byte < 0x20 || byte == 0x7f)
-      out += fmt::format("\\{:03o}", byte);
-    else
-      out += c;
-  }
-  return out + "\"";
-}
-
 // Comment text: no line breaks (a name could carry one), no "*/" issues since we use //.
 std::string comment_safe(const std::string& text) {
   std::string out;

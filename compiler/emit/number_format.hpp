@@ -1,4 +1,4 @@
-// C++ literals for coefficients, identical on every machine and exact.
+// Literals of the generated code (C and C++), identical on every machine and exact.
 //
 // A double is printed with 17 significant digits ("{:.17g}") and a float with 9 ("{:.9g}" and
 // the suffix f): the shortest counts that round-trip every value of the type (IEEE 754-2008,
@@ -18,5 +18,9 @@ std::string double_literal(double value);
 // The literal of `value` rounded to float, e.g. "0.999800026f". Throws InputError when the
 // rounded value is not finite (|value| beyond the float range).
 std::string float_literal(double value);
+
+// A string literal holding `text`, valid in C and C++: quotes and backslashes escaped, control
+// characters as three-digit octal escapes (a name from a model file may carry any byte).
+std::string string_literal(const std::string& text);
 
 }  // namespace rtmor

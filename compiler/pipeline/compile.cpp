@@ -4,6 +4,7 @@
 
 #include <algorithm>
 
+#include "emit/c_wrapper.hpp"
 #include "emit/cpp_header.hpp"
 #include "io/load_model.hpp"
 
@@ -114,6 +115,11 @@ CompileOutput compile_model(const CompileSpec& spec) {
   emit_options.name_space = spec.name_space;
   emit_options.scalar = spec.scalar;
   result.files[spec.name + ".hpp"] = emit_cpp_header(result.realization, emit_options, provenance);
+  if (spec.c_wrapper) {
+    CWrapperFiles c = emit_c_wrapper(result.realization.model, emit_options);
+    result.files[c.header_name] = std::move(c.header);
+    result.files[c.source_name] = std::move(c.source);
+  }
 
   result.summary +=
       fmt::format("selected     {} inputs, {} outputs\n", model.inputs(), model.outputs());

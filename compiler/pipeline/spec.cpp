@@ -68,6 +68,14 @@ class SpecReader {
       fail(node, fmt::format("'{}' must be a finite number", key));
     return *value;
   }
+  bool boolean(const YAML::Node& node, const std::string& key) const {
+    const std::string value = node.IsScalar() ? node.Scalar() : std::string();
+    if (value == "true")
+      return true;
+    if (value == "false")
+      return false;
+    fail(node, fmt::format("'{}' must be true or false", key));
+  }
   double positive(const YAML::Node& node, const std::string& key) const {
     const double value = number(node, key);
     if (!(value > 0.0))
@@ -219,6 +227,7 @@ CompileSpec load_compile_spec(const std::filesystem::path& file) {
            in.fail(v, "emit.realization must be dense, modal or schur");
        }},
       {"dir", [&](const YAML::Node& v) { spec.dir = base / in.text(v, "emit.dir"); }},
+      {"c_wrapper", [&](const YAML::Node& v) { spec.c_wrapper = in.boolean(v, "emit.c_wrapper"); }},
       {"max_condition",
        [&](const YAML::Node& v) { spec.max_condition = in.positive(v, "emit.max_condition"); }},
       {"precision_tolerance",

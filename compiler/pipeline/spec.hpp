@@ -6,7 +6,7 @@
 //   reduce: {method: bfsr, order: 24}   # optional; or error_budget: 1e-3, or hsv_tol: 1e-4
 //   discretize: {sample_time: 2.0e-4, method: zoh}   # zoh|foh|tustin|prewarp (+ prewarp_hz)
 //   emit: {name: WasherModel, namespace: rig::washer, scalar: double, realization: modal,
-//          dir: generated}
+//          dir: generated, c_wrapper: false}
 //   verify: {signals: [step, chirp, noise, {csv: rig_log.csv}], duration: 2.0,
 //            band_hz: [0.01, 100], tolerances: {hinf_relative: 1e-2, ...}}   # rtmor compare
 //
@@ -65,6 +65,7 @@ struct CompileSpec {
   std::string name_space;
   ScalarType scalar = ScalarType::kDouble;
   RealizationForm realization = RealizationForm::kModal;
+  bool c_wrapper = false;  // also emit <name>_c.h and <name>_c.cpp (emit/c_wrapper.hpp)
   double max_condition = kDefaultMaxBasisCondition;
   double precision_tolerance = PrecisionOptions{}.tolerance;
   std::filesystem::path dir;  // resolved against the spec file's folder; default: that folder

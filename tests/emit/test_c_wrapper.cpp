@@ -1,0 +1,143 @@
+// The C interface of a generated model: the header compiles as strict C99, the source under the
+// generated-code flags, and a C program stepping the model through it prints exactly what a
+// C++ program stepping the class prints.
+#include <doctest/doctest.h>
+
+#include <fmt/format.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "emit/c_wrapper.hpp"
+#include "pipeline/compile.hpp"
+#include "pipeline/spec.hpp"
+#include "support/run_command.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace rtmor;
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("rtmor_c_wrapper_" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+// Writes the spec's generated files into `dir`.
+void compile_into(const fs::path& spec_file, const fs::path& dir) {
+  const CompileSpec spec = load_compile_spec(spec_file);
+  const CompileOutput result = compile_model(spec);
+  for (const auto& [name, text] : result.files)
+    std::ofstream(dir / name, std::ios::binary) << text;
+}
+
+std::string quoted(const fs::path& p) {
+  return "'" + p.string() + "'";
+}
+
+}  // namespace
+
+TEST_CASE("C wrapper: prefix from namespace and class name") {
+  EmitOptions options;
+  options.name = "Washer1Dof";
+  options.name_space = "rig::washer";
+  CHECK(c_prefix(options) == "rig_washer_Washer1Dof");
+  options.name_space.clear();
+  CHECK(c_prefix(options) == "Washer1Dof");
+}
+
+TEST_CASE("C wrapper: a C99 program steps the model bit for bit like the C++ class") {
+  const fs::path dir = fresh_dir("washer");
+  const fs::path spec_file = dir / "spec.yaml";
+  std::ofstream(spec_file) << fmt::format(
+      "model: {}/models/washer_1dof/washer_1dof\n"
+      "discretize: {{sample_time: 2.0e-4, method: zoh}}\n"
+      "emit: {{name: Washer1Dof, namespace: rig::washer, scalar: double, c_wrapper: true}}\n",
+      RTMOR_SOURCE_DIR);
+  compile_into(spec_file, dir);
+  REQUIRE(fs::exists(dir / "Washer1Dof_c.h"));
+  REQUIRE(fs::exists(dir / "Washer1Dof_c.cpp"));
+
+  std::ofstream(dir / "main_c.c") << R"(#include <stdio.h>
+#include <string.h>
+#include "Washer1Dof_c.h"
+int main(void) {
+  rig_washer_Washer1Dof model;
+  double u[RIG_WASHER_WASHER1DOF_INPUTS], y[RIG_WASHER_WASHER1DOF_OUTPUTS];
+  int k, i;
+  if (strcmp(rig_washer_Washer1Dof_input_name(0), "strut_force") != 0) return 3;
+  if (rig_washer_Washer1Dof_output_name(RIG_WASHER_WASHER1DOF_OUTPUTS) != NULL) return 4;
+  rig_washer_Washer1Dof_reset(&model);
+  for (k = 0; k < 2000; ++k) {
+    u[RIG_WASHER_WASHER1DOF_INPUT_STRUT_FORCE] = k < 1000 ? 50.0 : -20.0;
+    rig_washer_Washer1Dof_step(&model, u, y);
+    for (i = 0; i < RIG_WASHER_WASHER1DOF_OUTPUTS; ++i) printf("%.17g\n", y[i]);
+  }
+  return 0;
+}
+)";
+  std::ofstream(dir / "main_cpp.cpp") << R"(#include <cstdio>
+#include "Washer1Dof.hpp"
+int main() {
+  using Model = rig::washer::Washer1Dof;
+  Model model;
+  double u[Model::kInputs], y[Model::kOutputs];
+  model.reset();
+  for (int k = 0; k < 2000; ++k) {
+    u[Model::Input::strut_force] = k < 1000 ? 50.0 : -20.0;
+    model.step(u, y);
+    for (int i = 0; i < Model::kOutputs; ++i) std::printf("%.17g\n", y[i]);
+  }
+  return 0;
+}
+)";
+  const std::string d = quoted(dir);
+  const std::string cxx_flags =
+      "-std=c++17 -O2 -Wall -Wextra -Wpedantic -Wconversion -Wshadow -Wsign-conversion -Werror "
+      "-fno-exceptions -fno-rtti";
+  const auto c_object = test::run_command(fmt::format(
+      "cd {} && '{}' -x c -std=c99 -Wall -Wextra -Wpedantic -Werror -c main_c.c -o main_c.o", d,
+      RTMOR_TEST_CC));
+  INFO(c_object.out, c_object.err);
+  REQUIRE(c_object.exit_code == 0);
+  const auto wrapper = test::run_command(fmt::format(
+      "cd {} && '{}' {} -c Washer1Dof_c.cpp -o Washer1Dof_c.o && '{}' main_c.o Washer1Dof_c.o "
+      "-o via_c && '{}' {} main_cpp.cpp -o via_cpp",
+      d, RTMOR_TEST_CXX, cxx_flags, RTMOR_TEST_CXX, RTMOR_TEST_CXX, cxx_flags));
+  INFO(wrapper.out, wrapper.err);
+  REQUIRE(wrapper.exit_code == 0);
+  const auto via_c = test::run_command("cd " + d + " && ./via_c");
+  const auto via_cpp = test::run_command("cd " + d + " && ./via_cpp");
+  REQUIRE(via_c.exit_code == 0);
+  REQUIRE(via_cpp.exit_code == 0);
+  CHECK(via_c.out.size() > 2000 * 2);
+  CHECK(via_c.out == via_cpp.out);
+}
+
+TEST_CASE("C wrapper: emit.c_wrapper must be a boolean, and is off by default") {
+  const fs::path dir = fresh_dir("spec");
+  const fs::path spec_file = dir / "spec.yaml";
+  std::ofstream(spec_file) << fmt::format(
+      "model: {}/models/washer_1dof/washer_1dof\n"
+      "discretize: {{sample_time: 2.0e-4, method: zoh}}\n"
+      "emit: {{name: W}}\n",
+      RTMOR_SOURCE_DIR);
+  CHECK_FALSE(load_compile_spec(spec_file).c_wrapper);
+  CHECK(compile_model(load_compile_spec(spec_file)).files.size() == 1);
+  std::ofstream(spec_file) << fmt::format(
+      "model: {}/models/washer_1dof/washer_1dof\n"
+      "discretize: {{sample_time: 2.0e-4, method: zoh}}\n"
+      "emit: {{name: W, c_wrapper: yes please}}\n",
+      RTMOR_SOURCE_DIR);
+  try {
+    (void)load_compile_spec(spec_file);
+    FAIL("expected an InputError");
+  } catch (const InputError& e) {
+    const std::string message = e.what();
+    CHECK(message.find("spec.yaml:3") != std::string::npos);
+    CHECK(message.find("true or false") != std::string::npos);
+  }
+}
