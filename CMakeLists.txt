@@ -51,6 +51,11 @@ find_package(SuiteSparseParts REQUIRED)
 add_subdirectory(runtime)
 add_subdirectory(compiler)
 add_subdirectory(models/washer_multibody/generator)
+# The project's own model headers are generated at build time by the compiler it builds, with
+# the same function a rig build gets from find_package(rtmor); the target name (not a path)
+# makes the generation depend on the compiler target.
+include(rtmorAddModel)
+set(RTMOR_EXECUTABLE rtmor)
 add_subdirectory(examples/rig_demo)
 add_subdirectory(tools)
 

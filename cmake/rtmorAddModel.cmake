@@ -10,7 +10,10 @@
 # `rtmor compile --check`, which fails the build when the committed files in <dir> are not
 # byte-for-byte what the compiler produces.
 #
-# The rtmor executable is RTMOR_EXECUTABLE (set by find_package(rtmor)).
+# The rtmor executable is RTMOR_EXECUTABLE: the installed program's path (set by
+# find_package(rtmor)), or, inside rtmor's own build, the name of the `rtmor` target. Either way
+# the generation depends on it, so a rebuilt or reinstalled compiler regenerates (or rechecks)
+# the headers; a target name also orders the build (the compiler is built first).
 function(rtmor_add_model target)
   cmake_parse_arguments(ARG "CHECK" "SPEC;DIRECTORY" "HEADERS;DEPENDS" ${ARGN})
   if(NOT ARG_SPEC OR NOT ARG_DIRECTORY OR NOT ARG_HEADERS)
@@ -31,14 +34,14 @@ function(rtmor_add_model target)
     add_custom_command(OUTPUT "${stamp}"
       COMMAND "${RTMOR_EXECUTABLE}" compile --check "${spec}" -o "${dir}"
       COMMAND "${CMAKE_COMMAND}" -E touch "${stamp}"
-      DEPENDS "${spec}" ${ARG_DEPENDS} ${headers}
+      DEPENDS "${spec}" "${RTMOR_EXECUTABLE}" ${ARG_DEPENDS} ${headers}
       COMMENT "rtmor compile --check ${ARG_SPEC}"
       VERBATIM)
   else()
     set(stamp ${headers})
     add_custom_command(OUTPUT ${headers}
       COMMAND "${RTMOR_EXECUTABLE}" compile "${spec}" -o "${dir}"
-      DEPENDS "${spec}" ${ARG_DEPENDS}
+      DEPENDS "${spec}" "${RTMOR_EXECUTABLE}" ${ARG_DEPENDS}
       COMMENT "rtmor compile ${ARG_SPEC}"
       VERBATIM)
   endif()

@@ -17,6 +17,7 @@ target_sources(rtmor_tests PRIVATE
 target_link_libraries(rtmor_tests PRIVATE rtmor::runtime rtmor_rig_config)
 target_compile_definitions(rtmor_tests PRIVATE RTMOR_RIG_DEMO_EXE="$<TARGET_FILE:rtmor-rig-demo>")
 add_dependencies(rtmor_tests rtmor-rig-demo)
+target_link_libraries(rtmor_tests PRIVATE rtmor_demo_washer_models)
 
 # Every runtime header compiles warning-free as C++17 with the rig's strictest flags, on its
 # own (the rig build has none of the project's settings).

@@ -1,13 +1,14 @@
-// A HIL setup for the loop tests: the closed-form 1-DOF washer in the simulated rig, with the
-// demo's default gains and a sinusoidal excitation force on the washer.
+// A HIL setup for the loop tests: the demo's generated 1-DOF washer (rig_demo/
+// demo_washer_model.hpp) in the simulated rig, with the demo's default gains and a sinusoidal
+// excitation force on the washer.
 #pragma once
 
 #include <cmath>
 
+#include "rig_demo/demo_washer_model.hpp"
 #include "rig_demo/rig_config.hpp"
 #include "rtmor/rt/hil_loop.hpp"
 #include "rtmor/rt/simulated_rig.hpp"
-#include "rig_demo/washer_1dof_closed_form.hpp"
 
 namespace rtmor::test {
 
@@ -22,7 +23,7 @@ inline double sine_force(double t, const void* context) noexcept {
 
 template <int RateHz>
 struct RigFixture {
-  using Model = examples::Washer1DofClosedForm<RateHz>;
+  using Model = examples::WasherModel<RateHz>;
   examples::RigConfig defaults;
   SineForce sine{40.0, 2 * M_PI * 1.5};
   Model model;

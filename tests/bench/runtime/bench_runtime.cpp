@@ -2,7 +2,7 @@
 // at several rates in the same run, and the per-cycle overhead of the deadline monitor, the
 // log push and the safety checks.
 //
-// Latency: for each rate and round, first the runtime's HilLoop runs the closed-form 1-DOF
+// Latency: for each rate and round, first the runtime's HilLoop runs the generated 1-DOF
 // washer in the simulated rig for --seconds (every cycle's wake latency taken from its log
 // records, exact), then `cyclictest -m -q -p PRIO -i PERIOD_US -l LOOPS -h 10000`
 // (rt-tests 2.x always sleeps with clock_nanosleep(TIMER_ABSTIME); its -n option is gone) runs for
@@ -27,6 +27,7 @@
 #include <thread>
 #include <vector>
 
+#include "rig_demo/demo_washer_model.hpp"
 #include "rtmor/rt/deadline_monitor.hpp"
 #include "rtmor/rt/hil_loop.hpp"
 #include "rtmor/rt/log_writer.hpp"
@@ -34,7 +35,6 @@
 #include "rtmor/rt/safety.hpp"
 #include "rtmor/rt/simulated_rig.hpp"
 #include "rtmor/rt/spsc_ring.hpp"
-#include "rig_demo/washer_1dof_closed_form.hpp"
 
 using namespace rtmor;
 
@@ -91,7 +91,7 @@ double sine(double t, const void*) noexcept {
 
 template <int RateHz>
 Percentiles runtime_latency(double seconds, int priority, bool& fifo_ok) {
-  using Model = examples::Washer1DofClosedForm<RateHz>;
+  using Model = examples::WasherModel<RateHz>;
   Model model;
   rt::SimulatedRigParameters rp;
   rp.period_s = Model::kSamplePeriod;

@@ -9,15 +9,15 @@
 //   y = X2 = [1 0] x  (D = 0).
 // (Ad = e^{A T}; Bd = integral_0^T e^{A s} ds B, evaluated with the rotation form of e^{A s}.)
 //
-// It follows the generated-model contract (runtime/rtmor/rt/model_contract.hpp), so the
-// runtime can run it, and it serves as the independent check of the header `rtmor compile`
-// generates for the same model. The rate is a template parameter because the contract fixes
-// kSamplePeriod at compile time.
+// It follows the generated-model contract (runtime/rtmor/rt/model_contract.hpp), and serves
+// only as the independent check of the headers `rtmor compile` generates for the same model
+// (test_washer_closed_form.cpp; the demo and the loop tests run the generated headers). The
+// rate is a template parameter because the contract fixes kSamplePeriod at compile time.
 #pragma once
 
 #include <cmath>
 
-namespace rtmor::examples {
+namespace rtmor::test {
 
 template <int RateHz>
 class Washer1DofClosedForm {
@@ -72,4 +72,4 @@ class Washer1DofClosedForm {
   double x_[2] = {0.0, 0.0};
 };
 
-}  // namespace rtmor::examples
+}  // namespace rtmor::test
