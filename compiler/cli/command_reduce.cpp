@@ -4,10 +4,12 @@
 // model as a MatrixMarket folder with the input and output names of MODEL.
 #include <fmt/format.h>
 
+#include <cmath>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
 
+#include "analysis/hinf_norm.hpp"
 #include "cli/command.hpp"
 #include "io/load_model.hpp"
 #include "io/model_folder.hpp"
@@ -69,6 +71,15 @@ Command add_reduce_command(CLI::App& parent) {
             options.stability_margin = o->stability_margin;
             const ReductionResult result = reduce_balanced(model, options);
             write_model_folder(result.reduced, o->out);
+            // ‖G‖∞ of the full model, the scale for the error figures (an error budget of
+            // "1 % of ‖G‖∞"); only for a stable model (infinite otherwise) and within the same
+            // size limit as hinf_error.
+            std::optional<HinfNorm> norm;
+            if (model.states() <= options.hinf_error_max_states) {
+              const HinfNorm h = hinf_norm(model);
+              if (std::isfinite(h.value))
+                norm = h;
+            }
             if (o->json) {
               nlohmann::ordered_json out;
               out["order"] = result.order;
@@ -79,6 +90,10 @@ Command add_reduce_command(CLI::App& parent) {
               out["error_bound"] = result.error_bound;
               out["hinf_error"] = optional_json(result.hinf_error);
               out["dc_gain_error"] = optional_json(result.dc_gain_error);
+              out["hinf_norm"] =
+                  optional_json(norm ? std::optional<double>(norm->value) : std::nullopt);
+              out["hinf_norm_hz"] = optional_json(
+                  norm ? std::optional<double>(norm->frequency / (2 * M_PI)) : std::nullopt);
               out["minimal_order"] = result.minimal_order;
               out["notes"] = result.notes;
               std::cout << out.dump(2) << "\n";
@@ -91,6 +106,9 @@ Command add_reduce_command(CLI::App& parent) {
                 fmt::print("hinf error     {:.6e}\n", *result.hinf_error);
               if (result.dc_gain_error)
                 fmt::print("dc gain error  {:.6e}\n", *result.dc_gain_error);
+              if (norm)
+                fmt::print("hinf norm      {:.6e} of the full model, at {:.6g} Hz\n", norm->value,
+                           norm->frequency / (2 * M_PI));
               if (!result.notes.empty())
                 fmt::print("notes\n  {}\n", result.notes);
               fmt::print("written        {}\n", o->out);

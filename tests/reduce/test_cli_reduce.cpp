@@ -1,6 +1,7 @@
 // `rtmor hsv` and `rtmor reduce` end to end: JSON keys, the written folder, and exit codes.
 #include <doctest/doctest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -99,4 +100,37 @@ TEST_CASE("rtmor reduce: usage errors exit 2 and write nothing") {
   CHECK(missing.err.find("rtmor: error: /nonexistent: no such file or folder") == 0);
   CHECK(!std::filesystem::exists(out));
   CHECK(run_rtmor("hsv").exit_code == 2);
+}
+
+TEST_CASE("rtmor reduce reports the full model's H-inf norm (closed form), null with a pole at 0") {
+  // G(s) = 1 / (s² + 2ζω s + ω²), ω = 10 rad/s, ζ = 0.05: the resonance peak
+  // 1 / (2ζ sqrt(1 - ζ²) ω²) at ω sqrt(1 - 2ζ²).
+  const double w = 10.0, z = 0.05;
+  rtmor::Matrix A(2, 2), B(2, 1), C(1, 2);
+  A << 0.0, 1.0, -w * w, -2 * z * w;
+  B << 0.0, 1.0;
+  C << 1.0, 0.0;
+  rtmor::StateSpace g = rtmor::test::make_model(A, B, C);
+  rtmor::fill_default_names(g);
+  rtmor::test::TempDir dir;
+  rtmor::write_model_folder(g, dir / "oscillator");
+  const auto result = run_rtmor("reduce '" + (dir / "oscillator").string() + "' --order 1 -o '" +
+                                (dir / "reduced").string() + "' --json");
+  REQUIRE(result.exit_code == 0);
+  const auto json = nlohmann::json::parse(result.out);
+  const double peak = 1.0 / (2 * z * std::sqrt(1 - z * z) * w * w);
+  CHECK(json["hinf_norm"].get<double>() == doctest::Approx(peak).epsilon(1e-8));
+  CHECK(json["hinf_norm_hz"].get<double>() ==
+        doctest::Approx(w * std::sqrt(1 - 2 * z * z) / (2 * M_PI)).epsilon(1e-4));
+  // Truncating only the smallest HSV attains the a-priori bound exactly: ‖G − Gr‖∞ = 2σ_n
+  // (Glover 1984), a check that hinf_norm and hinf_error are computed alike.
+  CHECK(json["hinf_error"].get<double>() ==
+        doctest::Approx(json["error_bound"].get<double>()).epsilon(1e-8));
+
+  // The SLICOT example with its integrator: ‖G‖∞ is infinite, reported as null.
+  const auto unstable = write_example(dir);
+  const auto with_pole = run_rtmor("reduce '" + unstable.string() + "' --order 6 -o '" +
+                                   (dir / "reduced2").string() + "' --json");
+  REQUIRE(with_pole.exit_code == 0);
+  CHECK(nlohmann::json::parse(with_pole.out)["hinf_norm"].is_null());
 }
