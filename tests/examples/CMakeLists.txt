@@ -1,0 +1,14 @@
+# examples/washer_rig as a rig team builds it: against an install of this build (a temporary
+# prefix), with WASHER_RIG_CHECK=ON, so the test fails when the committed generated/ sources are
+# stale; then 1 s of the simulated loop with its summary checked (washer_rig_test.cmake). A
+# second configure, of a copy whose generated header was altered, must fail the check.
+add_test(NAME example_washer_rig_installed_package
+         COMMAND ${CMAKE_COMMAND}
+                 -DBUILD_DIR=${PROJECT_BINARY_DIR}
+                 -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/washer_rig_test
+                 -DGENERATOR=${CMAKE_GENERATOR}
+                 -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
+                 -DCXX_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/washer_rig_test.cmake)
+set_tests_properties(example_washer_rig_installed_package PROPERTIES TIMEOUT 900)

@@ -1,0 +1,92 @@
+# Runs as `cmake -P` (tests/examples/CMakeLists.txt): installs BUILD_DIR into a temporary
+# prefix, configures and builds SOURCE_DIR/examples/washer_rig against it with the check of the
+# committed generated sources, runs 1 s of the loop and checks its summary JSON; then checks
+# that an altered generated header fails the build.
+cmake_minimum_required(VERSION 3.25)
+
+function(run_step what)
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "${what} failed (${rc}):\n${out}\n${err}")
+  endif()
+  set(step_output "${out}" PARENT_SCOPE)
+endfunction()
+
+set(prefix ${WORK_DIR}/prefix)
+set(build ${WORK_DIR}/build)
+file(REMOVE_RECURSE ${WORK_DIR})
+set(configure_args -G ${GENERATOR} -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH=${prefix}
+                   -DCMAKE_CXX_COMPILER=${CXX_COMPILER} -DWASHER_RIG_CHECK=ON)
+if(CXX_LAUNCHER)
+  list(APPEND configure_args -DCMAKE_CXX_COMPILER_LAUNCHER=${CXX_LAUNCHER})
+endif()
+
+run_step("install" ${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${prefix})
+run_step("configure" ${CMAKE_COMMAND} -S ${SOURCE_DIR}/examples/washer_rig -B ${build}
+         ${configure_args})
+run_step("build (with rtmor compile --check)" ${CMAKE_COMMAND} --build ${build})
+set(summary_file ${WORK_DIR}/summary.json)
+run_step("washer_rig" ${build}/washer_rig --duration 1 --summary ${summary_file}
+         --log ${WORK_DIR}/log.csv)
+message(STATUS "${step_output}")
+
+file(READ ${summary_file} summary)
+string(JSON rate GET "${summary}" model rate_hz)
+string(JSON cycles GET "${summary}" cycles)
+string(JSON skipped GET "${summary}" skipped_periods)
+string(JSON trips LENGTH "${summary}" trips)
+string(JSON produced GET "${summary}" log produced)
+string(JSON written GET "${summary}" log written)
+string(JSON dropped GET "${summary}" log dropped)
+string(JSON rms GET "${summary}" tracking rms_m)
+string(JSON peak GET "${summary}" tracking peak_m)
+string(JSON end_stops GET "${summary}" end_stop_hits)
+
+set(failures)
+# expect(MESSAGE CONDITION...): records MESSAGE when the if() condition is false.
+macro(expect text)
+  if(NOT (${ARGN}))
+    list(APPEND failures "${text}")
+  endif()
+endmacro()
+# 1 s at 5 kHz: every period is a cycle or a skipped one (best-effort on a shared machine may
+# overrun, and then skips).
+math(EXPR periods "${cycles} + ${skipped}")
+expect("rate_hz ${rate} != 5000" rate EQUAL 5000)
+expect("cycles + skipped_periods = ${periods}, expected 5000" periods EQUAL 5000)
+expect("${trips} safety trips" trips EQUAL 0)
+expect("log produced ${produced} written ${written} dropped ${dropped}, cycles ${cycles}"
+       produced EQUAL cycles AND written EQUAL cycles AND dropped EQUAL 0)
+expect("${end_stops} end-stop hits" end_stops EQUAL 0)
+# X1 - X2 over the first second (drum 0 -> 60 rpm, PID): measured rms 2.9e-8 m, peak 6.5e-8 m
+# (examples/washer_rig/README.md); the bounds leave a factor 3.5 and 4.6 for overruns on a
+# loaded machine, whose held commands widen the error. Without the PID it is 3.0e-5 m.
+expect("tracking rms ${rms} m not below 1e-7 m" rms LESS 1.0e-7)
+expect("tracking peak ${peak} m not below 3e-7 m" peak LESS 3.0e-7)
+file(STRINGS ${WORK_DIR}/log.csv rows)
+list(LENGTH rows lines)
+math(EXPR records "${lines} - 1")
+expect("log.csv has ${records} records, summary says ${written}" records EQUAL written)
+if(failures)
+  list(JOIN failures "\n  " text)
+  message(FATAL_ERROR "washer_rig summary:\n  ${text}\n${summary}")
+endif()
+
+# The check is real: a copy of the example whose generated header differs by one byte fails.
+set(copy ${WORK_DIR}/stale)
+file(COPY ${SOURCE_DIR}/examples/washer_rig/ DESTINATION ${copy}/examples/washer_rig)
+file(COPY ${SOURCE_DIR}/models/washer_multibody/feet DESTINATION ${copy}/models/washer_multibody)
+file(READ ${copy}/examples/washer_rig/generated/WasherRigModel.hpp header)
+string(REPLACE "kStates = " "kStates =  " header "${header}")
+file(WRITE ${copy}/examples/washer_rig/generated/WasherRigModel.hpp "${header}")
+run_step("configure (stale copy)" ${CMAKE_COMMAND} -S ${copy}/examples/washer_rig
+         -B ${WORK_DIR}/stale_build ${configure_args})
+execute_process(COMMAND ${CMAKE_COMMAND} --build ${WORK_DIR}/stale_build --target washer_model_sources
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(rc EQUAL 0)
+  message(FATAL_ERROR "the build of an altered generated header passed the check:\n${out}")
+endif()
+if(NOT "${out}${err}" MATCHES "differs [^\n]*WasherRigModel.hpp")
+  message(FATAL_ERROR "the stale check failed without naming the header:\n${out}\n${err}")
+endif()
+message(STATUS "stale generated header rejected: ${out}")
