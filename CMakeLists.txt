@@ -57,6 +57,7 @@ add_subdirectory(models/washer_multibody/generator)
 include(rtmorAddModel)
 set(RTMOR_EXECUTABLE rtmor)
 add_subdirectory(examples/rig_demo)
+add_subdirectory(examples/paper_validation)
 add_subdirectory(tools)
 
 if(RTMOR_BUILD_TESTS)

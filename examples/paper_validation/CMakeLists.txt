@@ -1,0 +1,5 @@
+# rtmor-paper-validation: the paper's Fig. 8 experiment (docs/paper-validation.md), on the
+# generated 1-DOF washer headers of the rig demo.
+add_executable(rtmor-paper-validation main.cpp)
+target_link_libraries(rtmor-paper-validation PRIVATE rtmor_rig_config rtmor_demo_washer_models
+                      rtmor_warnings)
