@@ -20,8 +20,10 @@ emit:
 # magnitude_relative 4.7 (strut_right_rate / strut_right_tension; the reduced rate has a
 # nonzero static gain where the full one has none). The limits below are those figures with
 # 1.5x headroom: they catch a model or reduction change that makes things worse, they are not
-# an accuracy claim. Making the elongations accurate needs output scaling before the
-# truncation (open work); a smaller budget alone does not (order 141 still has 10 %).
+# an accuracy claim. The order is too low for per-channel time accuracy: scaling each output to
+# unit peak gain before the truncation only halves the elongation errors at order 35, while
+# order 60 brings every step error under 5 % and order 96 (examples/washer_rig, the rig's
+# model) the worst time error to 4.9 %.
 # The double header reproduces the discrete model to 4.3e-12 (emitted_relative).
 verify:
   signals: [step, impulse, chirp, noise]
