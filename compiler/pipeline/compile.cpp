@@ -53,7 +53,9 @@ StateSpace select_signals(const StateSpace& model,
 }
 
 CompileOutput compile_model(const CompileSpec& spec) {
-  StateSpace model = load_model(spec.model);
+  LoadOptions load_options;
+  load_options.units = spec.units;
+  StateSpace model = load_model(spec.model, load_options);
   fill_default_names(model);
   CompileOutput result;
   result.summary += fmt::format("model        {} ({} states, {} inputs, {} outputs)\n",

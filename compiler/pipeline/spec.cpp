@@ -333,6 +333,22 @@ CompileSpec load_compile_spec(const std::filesystem::path& file) {
          spec.model_name = full.filename().string();
          has_model = true;
        }},
+      {"time_unit",
+       [&](const YAML::Node& v) {
+         spec.units.time = in.text(v, "time_unit");
+         if (!seconds_per(spec.units.time))
+           in.fail(v, fmt::format("time_unit '{}' is not a time unit; expected s, ms, us, min, h "
+                                  "(or an Adams spelling such as MILLISECOND)",
+                                  spec.units.time));
+       }},
+      {"length_unit",
+       [&](const YAML::Node& v) {
+         spec.units.length = in.text(v, "length_unit");
+         if (!meters_per(spec.units.length))
+           in.fail(v, fmt::format("length_unit '{}' is not a length unit; expected m, cm, mm, "
+                                  "um, km, in, ft (or an Adams spelling such as MILLIMETER)",
+                                  spec.units.length));
+       }},
       {"inputs",
        [&](const YAML::Node& v) {
          spec.inputs = in.names(v, "inputs");
@@ -396,6 +412,11 @@ CompileSpec load_compile_spec(const std::filesystem::path& file) {
 
   auto& o = spec.options;
   o.emplace_back("model", spec.model_name);
+  // Only when given, so that the headers of specs without them read as before.
+  if (!spec.units.time.empty())
+    o.emplace_back("time_unit", spec.units.time);
+  if (!spec.units.length.empty())
+    o.emplace_back("length_unit", spec.units.length);
   if (spec.inputs)
     o.emplace_back("inputs", joined(*spec.inputs));
   if (spec.outputs)

@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "discretize/discretize.hpp"
+#include "model/unit_scaling.hpp"
 #include "realize/precision.hpp"
 #include "realize/realization.hpp"
 #include "reduce/balanced_truncation.hpp"
@@ -55,6 +56,9 @@ struct CompileSpec {
   std::filesystem::path model;  // resolved against the spec file's folder
   std::string model_name;       // the last component of the model path (for provenance)
 
+  // The model's units when the export does not state them (or states them wrongly): the same
+  // as `--time-unit` / `--length-unit` (model/unit_scaling.hpp); empty: the .adm UNITS, else SI.
+  UnitOptions units;
   std::optional<std::vector<std::string>> inputs, outputs;
   SourceLocation inputs_at, outputs_at, reduce_at, discretize_at;  // where they were given
 
