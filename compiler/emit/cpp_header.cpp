@@ -139,15 +139,17 @@ void state_update(Writer& w, const Realization& realization) {
     case RealizationForm::kModal: {
       Index state = 0, coefficient = 0;
       for (const Index size : realization.block_sizes) {
+        // Increment form x + (A - I) x (realize/simulate.hpp): kA holds λ - 1 for a 1x1 block,
+        // σ - 1 then ω for a 2x2 block [[σ, ω], [-ω, σ]], so that the digits of a pole close to
+        // z = 1 are kept.
         if (size == 1) {
-          w.line("    next[{0}] = kA[{1}] * x_[{0}];", state, coefficient);
+          w.line("    next[{0}] = x_[{0}] + kA[{1}] * x_[{0}];", state, coefficient);
           coefficient += 1;
         } else {
-          // [[σ, ω], [-ω, σ]]: kA holds σ then ω.
-          w.line("    next[{0}] = kA[{2}] * x_[{0}] + kA[{3}] * x_[{1}];", state, state + 1,
-                 coefficient, coefficient + 1);
-          w.line("    next[{1}] = -kA[{3}] * x_[{0}] + kA[{2}] * x_[{1}];", state, state + 1,
-                 coefficient, coefficient + 1);
+          w.line("    next[{0}] = x_[{0}] + (kA[{2}] * x_[{0}] + kA[{3}] * x_[{1}]);", state,
+                 state + 1, coefficient, coefficient + 1);
+          w.line("    next[{1}] = x_[{1}] + (-kA[{3}] * x_[{0}] + kA[{2}] * x_[{1}]);", state,
+                 state + 1, coefficient, coefficient + 1);
           coefficient += 2;
         }
         state += size;
@@ -166,7 +168,7 @@ std::vector<double> state_coefficients(const Realization& realization) {
   std::vector<double> values;
   Index state = 0;
   for (const Index size : realization.block_sizes) {
-    values.push_back(A(state, state));
+    values.push_back(A(state, state) - 1.0);
     if (size == 2)
       values.push_back(A(state, state + 1));
     state += size;

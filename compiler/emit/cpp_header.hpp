@@ -25,7 +25,8 @@
 // is the one realize/simulate.hpp describes: every sum starts at 0 and runs over the nonzero
 // coefficients of a row in ascending column order, first the state part, then the input part.
 // Structure is exploited per form: dense loops over full row-major arrays; modal is unrolled
-// block by block (a 1×1 block stores λ, a 2×2 block σ and ω: two multiply-adds per state);
+// block by block in increment form x + (A - I) x (a 1×1 block stores λ - 1, a 2×2 block σ - 1
+// and ω: two multiply-adds and one add per state; realize/simulate.hpp says why);
 // schur runs each row from its first nonzero (the subdiagonal of a 2×2 block, else the
 // diagonal). A D of zeros is left out entirely.
 //

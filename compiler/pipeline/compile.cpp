@@ -109,7 +109,8 @@ CompileOutput compile_model(const CompileSpec& spec) {
   result.realization = realize(model, spec.realization, spec.max_condition);
   PrecisionOptions precision_options;
   precision_options.tolerance = spec.precision_tolerance;
-  result.precision = analyze_precision(result.realization.model, spec.scalar, precision_options);
+  result.precision = analyze_precision(result.realization.model, spec.scalar, precision_options,
+                                       state_update_of(result.realization));
   provenance.precision_report = result.precision.text("");
 
   EmitOptions emit_options;

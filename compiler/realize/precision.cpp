@@ -44,9 +44,19 @@ double relative_deviation(const Matrix& implemented, const Matrix& reference) {
 
 namespace {
 
-Matrix implementation_outputs(const StateSpace& model, const Matrix& inputs, ScalarType scalar) {
-  return scalar == ScalarType::kFloat ? simulate<float>(model, inputs)
-                                      : simulate<double>(model, inputs);
+Matrix implementation_outputs(const StateSpace& model, const Matrix& inputs, ScalarType scalar,
+                              StateUpdate update) {
+  return scalar == ScalarType::kFloat ? simulate<float>(model, inputs, update)
+                                      : simulate<double>(model, inputs, update);
+}
+
+// The state matrix the implementation effectively has: A rounded to Scalar, or I + (A - I)
+// rounded for the increment form (realize/simulate.hpp).
+Matrix implemented_state_matrix(const Matrix& A, ScalarType scalar, StateUpdate update) {
+  if (update == StateUpdate::kProduct)
+    return rounded(A, scalar);
+  const Matrix I = Matrix::Identity(A.rows(), A.cols());
+  return I + rounded(A - I, scalar);
 }
 
 }  // namespace
@@ -85,7 +95,7 @@ Matrix chirp_input(Index inputs, Index steps, double sample_time, double f0_hz, 
 }
 
 PrecisionReport analyze_precision(const StateSpace& realized, ScalarType scalar,
-                                  const PrecisionOptions& options) {
+                                  const PrecisionOptions& options, StateUpdate update) {
   if (!realized.is_discrete())
     throw InputError({}, "the precision analysis needs a discrete model (a sample time)");
   const double T = realized.sample_time;
@@ -95,7 +105,7 @@ PrecisionReport analyze_precision(const StateSpace& realized, ScalarType scalar,
 
   // 1. Pole displacement.
   const Eigen::VectorXcd exact = poles(realized.A);
-  const Eigen::VectorXcd moved = poles(rounded(realized.A, scalar));
+  const Eigen::VectorXcd moved = poles(implemented_state_matrix(realized.A, scalar, update));
   std::vector<bool> taken(static_cast<std::size_t>(moved.size()), false);
   double slowest_decay = std::numeric_limits<double>::infinity();
   double lowest_frequency = std::numeric_limits<double>::infinity();
@@ -140,10 +150,11 @@ PrecisionReport analyze_precision(const StateSpace& realized, ScalarType scalar,
   const Index m = realized.inputs();
   const Matrix step = step_input(m, report.steps);
   const Matrix chirp = chirp_input(m, report.steps, T, report.chirp_f0_hz, report.chirp_f1_hz);
-  report.step_deviation = relative_deviation(implementation_outputs(realized, step, scalar),
+  report.step_deviation = relative_deviation(implementation_outputs(realized, step, scalar, update),
                                              simulate<long double>(realized, step));
-  report.chirp_deviation = relative_deviation(implementation_outputs(realized, chirp, scalar),
-                                              simulate<long double>(realized, chirp));
+  report.chirp_deviation =
+      relative_deviation(implementation_outputs(realized, chirp, scalar, update),
+                         simulate<long double>(realized, chirp));
   report.safe = !report.stability_lost && report.step_deviation <= options.tolerance &&
                 report.chirp_deviation <= options.tolerance;
   return report;

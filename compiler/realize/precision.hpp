@@ -25,6 +25,7 @@
 #include <string>
 
 #include "model/state_space.hpp"
+#include "realize/simulate.hpp"
 
 namespace rtmor {
 
@@ -55,8 +56,11 @@ struct PrecisionReport {
   std::string text(const std::string& prefix) const;
 };
 
+// `update`: how the generated code forms the state update (realize/simulate.hpp; kIncrement for
+// the modal form), which decides what rounding the coefficients does to the poles.
 PrecisionReport analyze_precision(const StateSpace& realized, ScalarType scalar,
-                                  const PrecisionOptions& options = {});
+                                  const PrecisionOptions& options = {},
+                                  StateUpdate update = StateUpdate::kProduct);
 
 // max over outputs i of (max over k of |implemented(i,k) - reference(i,k)|) / max over k of
 // |reference(i,k)|, skipping outputs whose reference stays 0; infinity when a value is not

@@ -32,6 +32,7 @@
 #include <vector>
 
 #include "model/state_space.hpp"
+#include "realize/simulate.hpp"
 
 namespace rtmor {
 
@@ -45,6 +46,13 @@ struct Realization {
   double basis_condition = 1.0;    // κ₂ of the similarity used (1 for dense and schur)
   std::string notes;               // what the user should know (e.g. the fallback and why)
 };
+
+// How the generated code updates the state of this realization: the modal form in increment
+// form (realize/simulate.hpp), the others as products.
+inline StateUpdate state_update_of(const Realization& realization) {
+  return realization.form == RealizationForm::kModal ? StateUpdate::kIncrement
+                                                     : StateUpdate::kProduct;
+}
 
 inline constexpr double kDefaultMaxBasisCondition = 1e6;
 

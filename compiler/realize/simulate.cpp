@@ -5,9 +5,13 @@
 namespace rtmor {
 
 template <typename Scalar>
-Matrix simulate(const StateSpace& model, const Matrix& inputs) {
+Matrix simulate(const StateSpace& model, const Matrix& inputs, StateUpdate update) {
   using Coefficients = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>;
-  const Coefficients A = model.A.cast<Scalar>(), B = model.B.cast<Scalar>(),
+  const bool increment = update == StateUpdate::kIncrement;
+  // A - I is formed in double before the rounding, as the emitter does.
+  const Matrix state_matrix =
+      increment ? Matrix(model.A - Matrix::Identity(model.states(), model.states())) : model.A;
+  const Coefficients A = state_matrix.cast<Scalar>(), B = model.B.cast<Scalar>(),
                      C = model.C.cast<Scalar>(), D = model.D.cast<Scalar>();
   const Index n = model.states(), m = model.inputs(), p = model.outputs();
   std::vector<Scalar> x(static_cast<std::size_t>(n), Scalar(0)), next(x.size()),
@@ -35,6 +39,8 @@ Matrix simulate(const StateSpace& model, const Matrix& inputs) {
         if (A(i, j) != Scalar(0))
           acc += A(i, j) * x[at(j)];
       }
+      if (increment)
+        acc = x[at(i)] + acc;
       for (Index j = 0; j < m; ++j) {
         if (B(i, j) != Scalar(0))
           acc += B(i, j) * u[at(j)];
@@ -46,8 +52,8 @@ Matrix simulate(const StateSpace& model, const Matrix& inputs) {
   return outputs;
 }
 
-template Matrix simulate<float>(const StateSpace&, const Matrix&);
-template Matrix simulate<double>(const StateSpace&, const Matrix&);
-template Matrix simulate<long double>(const StateSpace&, const Matrix&);
+template Matrix simulate<float>(const StateSpace&, const Matrix&, StateUpdate);
+template Matrix simulate<double>(const StateSpace&, const Matrix&, StateUpdate);
+template Matrix simulate<long double>(const StateSpace&, const Matrix&, StateUpdate);
 
 }  // namespace rtmor

@@ -47,6 +47,7 @@ void check_against_reference(const std::string& discretize, const std::string& e
   test::TempDir dir;
   const Compiled c = compile_spec(dir, discretize, emit);
   const StateSpace& model = c.output.realization.model;
+  const StateUpdate update = state_update_of(c.output.realization);
   const PrecisionReport& report = c.output.precision;
   const Matrix step = step_input(model.inputs(), report.steps);
   const Matrix chirp = chirp_input(model.inputs(), report.steps, model.sample_time,
@@ -63,10 +64,10 @@ void check_against_reference(const std::string& discretize, const std::string& e
     if (c.spec.scalar == ScalarType::kDouble) {
       // Same operations in the same order as simulate<double>: equal to round-off (an FMA
       // contraction by the compiler may change the last bits).
-      CHECK(relative_deviation(run.outputs, simulate<double>(model, *inputs)) <= 1e-13);
+      CHECK(relative_deviation(run.outputs, simulate<double>(model, *inputs, update)) <= 1e-13);
       CHECK(relative_deviation(run.outputs, exact) <= 1e-12);
     } else {
-      CHECK(relative_deviation(run.outputs, simulate<float>(model, *inputs)) <= 1e-5);
+      CHECK(relative_deviation(run.outputs, simulate<float>(model, *inputs, update)) <= 1e-5);
       // Within the bound printed in the header; 1 % slack for contracted FMAs on targets
       // that have them (none on baseline x86-64, where the two are identical).
       CHECK(relative_deviation(run.outputs, exact) <= 1.01 * printed + 1e-7);

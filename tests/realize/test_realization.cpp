@@ -167,3 +167,31 @@ TEST_CASE("simulate in double equals the plain matrix recursion") {
   }
   CHECK(worst <= 1e-15);
 }
+
+TEST_CASE("modal float in increment form keeps the damping of a pole near z = 1") {
+  // A 5 Hz mode with 0.1 % damping at 10 kHz: |z| = exp(-ζωT) = 1 - 3.1e-6. In float, σ rounds
+  // to within 3e-8 (up to 1 % of 1 - |z|); σ - 1 rounds to within 2e-13 of itself.
+  const double T = 1e-4, w = 2.0 * std::numbers::pi * 5.0, zeta = 1e-3;
+  const double radius = std::exp(-zeta * w * T), angle = w * std::sqrt(1.0 - zeta * zeta) * T;
+  StateSpace s;
+  s.A.resize(2, 2);
+  s.A << radius * std::cos(angle), radius * std::sin(angle), -radius * std::sin(angle),
+      radius * std::cos(angle);
+  s.B = Matrix::Ones(2, 1);
+  s.C = Matrix::Ones(1, 2);
+  s.D = Matrix::Zero(1, 1);
+  s.sample_time = T;
+  fill_default_names(s);
+  PrecisionOptions options;
+  options.max_steps = 20000;
+  const PrecisionReport product =
+      analyze_precision(s, ScalarType::kFloat, options, StateUpdate::kProduct);
+  const PrecisionReport increment =
+      analyze_precision(s, ScalarType::kFloat, options, StateUpdate::kIncrement);
+  CAPTURE(product.max_damping_error);
+  CAPTURE(increment.max_damping_error);
+  // The increment form's damping error comes from rounding σ - 1 and ω, each to 6e-8 relative.
+  CHECK(increment.max_damping_error <= 1e-5);
+  CHECK(product.max_damping_error >= 100.0 * increment.max_damping_error);
+  CHECK(increment.step_deviation <= product.step_deviation);
+}
