@@ -8,6 +8,7 @@ target_sources(rtmor_tests PRIVATE
   test_safety.cpp
   test_log.cpp
   test_udp.cpp
+  test_udp_process.cpp
   test_hil_loop.cpp
   test_allocation_free.cpp
   test_rig_config.cpp
@@ -25,3 +26,10 @@ add_test(NAME runtime_headers_compile_cxx17_werror
          COMMAND ${CMAKE_CXX_COMPILER} -std=c++17 -Wall -Wextra -Wpedantic -Wconversion
                  -Wsign-conversion -Wshadow -Werror -fsyntax-only
                  -I${PROJECT_SOURCE_DIR}/runtime ${CMAKE_CURRENT_SOURCE_DIR}/all_runtime_headers.cpp)
+
+# The fake UDP I/O target as a process of its own (test_udp_process.cpp runs it).
+add_executable(rtmor-fake-udp-target fake_udp_target_main.cpp)
+target_link_libraries(rtmor-fake-udp-target PRIVATE rtmor::runtime rtmor_warnings)
+target_compile_definitions(rtmor_tests PRIVATE
+  RTMOR_FAKE_UDP_TARGET_EXE="$<TARGET_FILE:rtmor-fake-udp-target>")
+add_dependencies(rtmor_tests rtmor-fake-udp-target)

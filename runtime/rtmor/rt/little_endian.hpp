@@ -12,7 +12,8 @@ namespace rtmor::rt::le {
 template <class Unsigned>
 inline void put(unsigned char* out, Unsigned value) noexcept {
   for (std::size_t i = 0; i < sizeof(Unsigned); ++i)
-    out[i] = static_cast<unsigned char>((value >> (8 * i)) & 0xFFu);
+    // Widened first: a 16-bit Unsigned would otherwise be promoted to (signed) int.
+    out[i] = static_cast<unsigned char>((static_cast<std::uint64_t>(value) >> (8 * i)) & 0xFFu);
 }
 
 template <class Unsigned>
