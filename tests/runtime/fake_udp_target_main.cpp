@@ -5,7 +5,8 @@
 //   rtmor-fake-udp-target --port-file F [--gain G] [--drop-every N] [--report-file R]
 //
 // Binds a loopback port, writes it to F (atomically: written to F.tmp, then renamed), answers
-// command datagrams until SIGTERM or SIGINT, then writes "commands <n> dropped <m>" to R.
+// command datagrams until SIGTERM or SIGINT, drains what is queued, then writes "commands <n>
+// dropped <m>" to R.
 #include <unistd.h>
 #include <csignal>
 #include <cstdio>
@@ -69,6 +70,16 @@ int main(int argc, char** argv) {
   }
   while (g_stop == 0)
     ::usleep(1000);
+  // Datagrams the client sent just before stopping us may still wait in the socket: let the
+  // answering thread drain them (until 100 ms pass without a new command) so the report counts
+  // every command that reached this process.
+  for (std::uint32_t seen = target.commands_received();;) {
+    ::usleep(100'000);
+    const std::uint32_t now = target.commands_received();
+    if (now == seen)
+      break;
+    seen = now;
+  }
   if (!report_file.empty() &&
       !write_text(report_file, "commands " + std::to_string(target.commands_received()) +
                                    " dropped " + std::to_string(target.replies_dropped()) + "\n"))
