@@ -98,22 +98,7 @@ SourceContent read_adamsmat(std::string_view text, const std::string& file,
                     fmt::format("{}: a FULL {}x{} matrix has {} values, but the count is {}", name,
                                 rows, cols, rows * cols, values));
       }
-      const bool by_rows = order == "RORDER";
-      const auto position = [&](Index k) {
-        return by_rows ? std::pair{k / std::max<Index>(cols, 1), k % std::max<Index>(cols, 1)}
-                       : std::pair{k % std::max<Index>(rows, 1), k / std::max<Index>(rows, 1)};
-      };
-      read_matrix_values(
-          reader, format, values,
-          [&](Index k) {
-            const auto [i, j] = position(k);
-            return fmt::format("{}({},{})", name, i + 1, j + 1);
-          },
-          [&](Index k, double v) {
-            const auto [i, j] = position(k);
-            m(i, j) = v;
-          },
-          diagnostics);
+      m = read_full_matrix(reader, format, name, rows, cols, order == "RORDER", diagnostics);
     } else {
       if (values > rows * cols) {
         reader.fail(header.words[5].column,
@@ -146,28 +131,13 @@ SourceContent read_adamsmat(std::string_view text, const std::string& file,
           },
           diagnostics);
     }
-    const int index = model_matrix_index(options, name);
-    if (index < 0) {
-      others.push_back(fmt::format("{} ({}x{})", name, rows, cols));
-      continue;
-    }
-    const auto slot = static_cast<std::size_t>(index);
-    if (content.matrices[slot]) {
-      throw InputError(
-          where, fmt::format("'{}' is a second matrix for {}", name, model_matrix_name(index)));
-    }
-    content.matrices[slot] = std::move(m);
-    content.matrix_locations[slot] = where;
+    keep_model_matrix(content, options, name, std::move(m), where, others);
   }
   if (reader.next_data_line(tokens, '\0')) {
     reader.fail(tokens.front().column,
                 fmt::format("text after the {} matrices record 2 declares", count));
   }
-  if (!others.empty()) {
-    warn(diagnostics, {file},
-         fmt::format("matrices kept out of the model (not A, B, C or D): {}",
-                     fmt::join(others, ", ")));
-  }
+  warn_other_matrices(diagnostics, file, others);
   return content;
 }
 

@@ -1,7 +1,10 @@
 #include "io/matrix_records.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
+#include <algorithm>
+#include <utility>
 #include <vector>
 
 #include "io/number_token.hpp"
@@ -85,6 +88,55 @@ HeaderLine split_header_line(const LineReader& reader) {
       header.words.push_back({words.substr(start, i - start), static_cast<long>(start + 1)});
   }
   return header;
+}
+
+Matrix read_full_matrix(LineReader& reader, const std::optional<FortranFormat>& format,
+                        const std::string& name, Index rows, Index cols, bool by_rows,
+                        Diagnostics* diagnostics) {
+  Matrix m(rows, cols);
+  const auto position = [&](Index k) {
+    return by_rows ? std::pair{k / std::max<Index>(cols, 1), k % std::max<Index>(cols, 1)}
+                   : std::pair{k % std::max<Index>(rows, 1), k / std::max<Index>(rows, 1)};
+  };
+  read_matrix_values(
+      reader, format, rows * cols,
+      [&](Index k) {
+        const auto [i, j] = position(k);
+        return fmt::format("{}({},{})", name, i + 1, j + 1);
+      },
+      [&](Index k, double v) {
+        const auto [i, j] = position(k);
+        m(i, j) = v;
+      },
+      diagnostics);
+  return m;
+}
+
+void keep_model_matrix(SourceContent& content, const ReaderOptions& options,
+                       const std::string& name, Matrix matrix, const SourceLocation& where,
+                       std::vector<std::string>& others) {
+  const int index = model_matrix_index(options, name);
+  if (index < 0) {
+    others.push_back(fmt::format("{} ({}x{})", name, matrix.rows(), matrix.cols()));
+    return;
+  }
+  const auto slot = static_cast<std::size_t>(index);
+  if (content.matrices[slot]) {
+    throw InputError(where,
+                     fmt::format("'{}' is a second matrix for {} (first at line {})", name,
+                                 model_matrix_name(index), content.matrix_locations[slot].line));
+  }
+  content.matrices[slot] = std::move(matrix);
+  content.matrix_locations[slot] = where;
+}
+
+void warn_other_matrices(Diagnostics* diagnostics, const std::string& file,
+                         const std::vector<std::string>& others) {
+  if (!others.empty()) {
+    warn(diagnostics, {file},
+         fmt::format("matrices kept out of the model (not A, B, C or D): {}",
+                     fmt::join(others, ", ")));
+  }
 }
 
 }  // namespace rtmor

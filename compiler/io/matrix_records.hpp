@@ -1,6 +1,7 @@
-// The value-reading step that MATRIXx FSAVE and ADAMSMAT share: `count` numbers that follow a
-// matrix header, by field width when the header declares a Fortran format, else as free-format
-// tokens over as many lines as needed (a line may not hold values of the next header).
+// What MATRIXx FSAVE and ADAMSMAT share: reading the `count` numbers that follow a matrix
+// header, by field width when the header declares a Fortran format, else as free-format tokens
+// over as many lines as needed (a line may not hold values of the next header); reading a full
+// matrix in row or column order; and sorting the matrices of a file into A, B, C, D and others.
 #pragma once
 
 #include <functional>
@@ -9,6 +10,8 @@
 
 #include "io/diagnostics.hpp"
 #include "io/fortran_format.hpp"
+#include "io/reader_options.hpp"
+#include "io/source_content.hpp"
 #include "io/text_lines.hpp"
 
 namespace rtmor {
@@ -18,6 +21,23 @@ namespace rtmor {
 void read_matrix_values(LineReader& reader, const std::optional<FortranFormat>& format, Index count,
                         const std::function<std::string(Index)>& element,
                         const std::function<void(Index, double)>& store, Diagnostics* diagnostics);
+
+// A dense rows x cols matrix whose values follow in row order (`by_rows`) or column order;
+// errors name the element as NAME(i,j), 1-based.
+Matrix read_full_matrix(LineReader& reader, const std::optional<FortranFormat>& format,
+                        const std::string& name, Index rows, Index cols, bool by_rows,
+                        Diagnostics* diagnostics);
+
+// Sorts the matrices of one file: a matrix that stands for A, B, C or D (model_matrix_index)
+// goes into `content` (a second one for the same slot is an InputError at `where` naming the
+// first), any other is listed in `others` for warn_other_matrices.
+void keep_model_matrix(SourceContent& content, const ReaderOptions& options,
+                       const std::string& name, Matrix matrix, const SourceLocation& where,
+                       std::vector<std::string>& others);
+
+// One warning naming the matrices of `file` that are not part of the model, if any.
+void warn_other_matrices(Diagnostics* diagnostics, const std::string& file,
+                         const std::vector<std::string>& others);
 
 // Refuses a declared size before anything is allocated: rows*cols above
 // ReaderOptions::max_matrix_elements, or `values` values that the rest of the file cannot hold

@@ -77,42 +77,12 @@ SourceContent read_matrixx_fsave(std::string_view text, const std::string& file,
       format = parse_fortran_format(*header.format, reader.at(header.format_column));
     check_declared_size(reader, header.words[1].column, name, rows, cols, rows * cols, format,
                         options.max_matrix_elements);
-    Matrix m(rows, cols);
-    const bool column_major = options.fsave_order == ValueOrder::kColumnMajor;
-    const auto position = [&](Index k) {
-      return column_major ? std::pair{k % std::max<Index>(rows, 1), k / std::max<Index>(rows, 1)}
-                          : std::pair{k / std::max<Index>(cols, 1), k % std::max<Index>(cols, 1)};
-    };
-    read_matrix_values(
-        reader, format, rows * cols,
-        [&](Index k) {
-          const auto [i, j] = position(k);
-          return fmt::format("{}({},{})", name, i + 1, j + 1);
-        },
-        [&](Index k, double v) {
-          const auto [i, j] = position(k);
-          m(i, j) = v;
-        },
-        diagnostics);
-    const int index = model_matrix_index(options, name);
-    if (index < 0) {
-      others.push_back(fmt::format("{} ({}x{})", name, rows, cols));
-      continue;
-    }
-    const auto slot = static_cast<std::size_t>(index);
-    if (content.matrices[slot]) {
-      throw InputError(where,
-                       fmt::format("'{}' is a second matrix for {} (first at line {})", name,
-                                   model_matrix_name(index), content.matrix_locations[slot].line));
-    }
-    content.matrices[slot] = std::move(m);
-    content.matrix_locations[slot] = where;
+    Matrix m =
+        read_full_matrix(reader, format, name, rows, cols,
+                         /*by_rows=*/options.fsave_order != ValueOrder::kColumnMajor, diagnostics);
+    keep_model_matrix(content, options, name, std::move(m), where, others);
   }
-  if (!others.empty()) {
-    warn(diagnostics, {file},
-         fmt::format("matrices kept out of the model (not A, B, C or D): {}",
-                     fmt::join(others, ", ")));
-  }
+  warn_other_matrices(diagnostics, file, others);
   return content;
 }
 
