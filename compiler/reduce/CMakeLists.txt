@@ -1,4 +1,10 @@
 # Sources of this stage are listed here as they are written (see docs/architecture.md).
 target_sources(rtmor_compiler PRIVATE balanced_truncation.cpp shifted_solver.cpp adi_shifts.cpp
-               low_rank_adi.cpp sparse_balanced_truncation.cpp)
+               low_rank_adi.cpp sparse_balanced_truncation.cpp tall_matrices.cpp)
 target_link_libraries(rtmor_compiler PRIVATE SuiteSparse::cholmod SuiteSparse::umfpack)
+# CBLAS (DGEMM, DSYRK) for the tall products of the low-rank path (reduce/tall_matrices.hpp);
+# on Debian the libblas.so alternative is OpenBLAS when libopenblas-dev is installed.
+find_path(CBLAS_INCLUDE_DIR cblas.h PATH_SUFFIXES x86_64-linux-gnu REQUIRED)
+find_library(BLAS_LIBRARY blas REQUIRED)
+target_include_directories(rtmor_compiler SYSTEM PRIVATE ${CBLAS_INCLUDE_DIR})
+target_link_libraries(rtmor_compiler PRIVATE ${BLAS_LIBRARY})

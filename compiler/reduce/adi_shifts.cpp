@@ -2,12 +2,14 @@
 
 #include <fmt/core.h>
 #include <Eigen/Eigenvalues>
-#include <Eigen/QR>
 
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <memory>
+#include <vector>
 
+#include "reduce/tall_matrices.hpp"
 #include "support/errors.hpp"
 
 namespace rtmor {
@@ -76,7 +78,61 @@ Complex representative(Complex value) {
   return {value.real(), std::abs(value.imag())};
 }
 
+// Jacobi's elliptic function dn(u | k) and the complete elliptic integral K(k), for the
+// modulus k given through its complement k' = sqrt(1 − k²) (passed directly: for the wide
+// spectra of interest k' = a/b ~ 1e-8, and k' computed from k would be lost to cancellation).
+// Arithmetic-geometric mean with descending Landen transformation (Abramowitz & Stegun 16.4,
+// 17.6): a_0 = 1, b_0 = k', c_0 = k; a_{n+1} = (a_n + b_n)/2, b_{n+1} = sqrt(a_n b_n),
+// c_{n+1} = (a_n − b_n)/2 until c_N is negligible; K = π / (2 a_N); φ_N = 2^N a_N u,
+// φ_{n−1} = (φ_n + asin(c_n sin φ_n / a_n)) / 2; dn = cos φ_0 / cos(φ_1 − φ_0).
+struct EllipticAgm {
+  std::vector<double> a, c;
+};
+
+EllipticAgm elliptic_agm(double complement) {
+  EllipticAgm agm;
+  double an = 1.0, bn = complement;
+  agm.a.push_back(an);
+  agm.c.push_back(std::sqrt((1.0 - complement) * (1.0 + complement)));
+  while (std::abs(agm.c.back()) > 1e-16 * an && agm.a.size() < 64) {
+    const double next_a = 0.5 * (an + bn);
+    const double next_b = std::sqrt(an * bn);
+    agm.c.push_back(0.5 * (an - bn));
+    an = next_a;
+    bn = next_b;
+    agm.a.push_back(an);
+  }
+  return agm;
+}
+
+double complete_elliptic_k(const EllipticAgm& agm) {
+  return M_PI / (2.0 * agm.a.back());
+}
+
+double jacobi_dn(const EllipticAgm& agm, double u) {
+  const std::size_t N = agm.a.size() - 1;
+  std::vector<double> phi(N + 1);
+  phi[N] = std::ldexp(agm.a[N] * u, static_cast<int>(N));
+  for (std::size_t n = N; n > 0; --n)
+    phi[n - 1] = 0.5 * (phi[n] + std::asin(agm.c[n] * std::sin(phi[n]) / agm.a[n]));
+  if (N == 0)
+    return 1.0;  // k = 0: dn ≡ 1
+  return std::cos(phi[0]) / std::cos(phi[1] - phi[0]);
+}
+
 }  // namespace
+
+// Wachspress's J parameters for the spectrum of −E^{-1}A in [a, b]: p_j = −b·dn((2j−1)K/(2J) | k)
+// with k' = a/b (E. Wachspress, "The ADI model problem", 1995, ch. 2; Li & White 2002, eq. 5.4).
+std::vector<double> wachspress_shifts_of_count(double a, double b, Index count) {
+  const EllipticAgm agm = elliptic_agm(a / b);
+  const double K = complete_elliptic_k(agm);
+  std::vector<double> shifts;
+  for (Index j = 1; j <= count; ++j)
+    shifts.push_back(
+        -b * jacobi_dn(agm, static_cast<double>(2 * j - 1) * K / static_cast<double>(2 * count)));
+  return shifts;
+}
 
 double adi_contraction(const std::vector<Complex>& shifts, const std::vector<Complex>& candidates) {
   const std::vector<Complex> expanded = expand_pairs(shifts);
@@ -86,8 +142,9 @@ double adi_contraction(const std::vector<Complex>& shifts, const std::vector<Com
   return worst;
 }
 
-std::vector<Complex> penzl_shifts(ShiftedSolver& solver, const SparseMatrix& A,
-                                  const SparseMatrix& E, const PenzlShiftParameters& parameters) {
+std::vector<Complex> pencil_ritz_values(ShiftedSolver& solver, const SparseMatrix& A,
+                                        const SparseMatrix& E,
+                                        const PenzlShiftParameters& parameters) {
   const Index n = A.rows();
   const Vector start = Vector::Ones(n);
   const bool identity_E = E.rows() == 0;
@@ -116,10 +173,45 @@ std::vector<Complex> penzl_shifts(ShiftedSolver& solver, const SparseMatrix& A,
       candidates.push_back(1.0 / r);
   if (candidates.empty())
     throw NumericalError(
-        "Penzl shifts: no Ritz value of the pencil lies in the left half-plane; is the model "
+        "ADI shifts: no Ritz value of the pencil lies in the left half-plane; is the model "
         "asymptotically stable?");
+  return candidates;
+}
 
-  return select_shifts(candidates, parameters.shift_count);
+std::vector<Complex> penzl_shifts(ShiftedSolver& solver, const SparseMatrix& A,
+                                  const SparseMatrix& E, const PenzlShiftParameters& parameters) {
+  return select_shifts(pencil_ritz_values(solver, A, E, parameters), parameters.shift_count);
+}
+
+std::vector<double> wachspress_shifts(double a, double b, double contraction) {
+  if (!(a > 0.0) || !(b >= a) || !std::isfinite(b))
+    throw NumericalError(fmt::format(
+        "Wachspress shifts need a spectral interval 0 < a <= b, got a = {:.6g}, b = {:.6g}", a, b));
+  if (!(contraction > 0.0 && contraction < 1.0))
+    throw NumericalError("Wachspress shifts need a contraction target in (0, 1)");
+  // The smallest J whose shifts meet the target on the interval (checked on a log-spaced grid;
+  // the asymptotic count J ≈ ln(4b/a)·ln(4/ε)/π² is only a guide).
+  const Index grid_points = 2000;
+  const auto worst_on_interval = [&](const std::vector<double>& shifts) {
+    double worst = 0.0;
+    for (Index i = 0; i < grid_points; ++i) {
+      const double lambda =
+          a * std::pow(b / a, static_cast<double>(i) / static_cast<double>(grid_points - 1));
+      double value = 1.0;
+      for (const double p : shifts)
+        value *= std::abs(p + lambda) / std::abs(p - lambda);  // p < 0, eigenvalue −λ
+      worst = std::max(worst, value);
+    }
+    return worst;
+  };
+  constexpr Index kMaxShifts = 200;
+  std::vector<double> shifts;
+  for (Index J = 1; J <= kMaxShifts; ++J) {
+    shifts = wachspress_shifts_of_count(a, b, J);
+    if (worst_on_interval(shifts) <= contraction)
+      return shifts;
+  }
+  return shifts;  // the interval is extremely wide; the ADI cycles these and checks the residual
 }
 
 std::vector<Complex> select_shifts(const std::vector<Complex>& candidates, Index count_wanted) {
@@ -159,14 +251,17 @@ std::vector<Complex> select_shifts(const std::vector<Complex>& candidates, Index
 }
 
 std::vector<Complex> projection_shifts(const ShiftedSolver& solver, const Matrix& columns) {
-  Eigen::ColPivHouseholderQR<Matrix> qr(columns);
-  qr.setThreshold(1e-12);
-  const Index rank = qr.rank();
+  // A basis of the numerically independent part of span(columns), U = Z V_r Λ_r^{-1/2}
+  // (orthonormal up to about ε·λ_1/λ_r, which Ritz values for shifts tolerate); directions
+  // with λ at the Gram matrix's rounding level are dropped.
+  const GramRange range = gram_range(columns, kGramResolution);
+  const Index rank = range.lambda.size();
   if (rank == 0)
     throw NumericalError("projection shifts: the ADI columns are numerically zero");
-  const Matrix u = qr.householderQ() * Matrix::Identity(columns.rows(), rank);
-  const Matrix projected_a = u.transpose() * solver.multiply_A(u);
-  const Matrix projected_e = u.transpose() * solver.multiply_E(u);
+  const Matrix u =
+      tall_product(columns, range.V * range.lambda.cwiseSqrt().cwiseInverse().asDiagonal());
+  const Matrix projected_a = transposed_product(u, solver.multiply_A(u));
+  const Matrix projected_e = transposed_product(u, solver.multiply_E(u));
   Eigen::GeneralizedEigenSolver<Matrix> eig(projected_a, projected_e, false);
   if (eig.info() != Eigen::Success)
     throw NumericalError("projection shifts: the QZ iteration of the projected pencil failed");

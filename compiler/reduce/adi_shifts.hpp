@@ -26,6 +26,14 @@ struct PenzlShiftParameters {
   Index shift_count = 20;    // l0: shifts selected (a complex pair counts as two)
 };
 
+// Ritz values of the pencil: those of E^{-1}A from Arnoldi (large magnitude) and reciprocals of
+// those of A^{-1}E (small magnitude), started at the all-ones vector, in the open left
+// half-plane. Needs one LU of E (skipped for E = I) and the factorization of A (shift 0).
+// Throws NumericalError when none is stable.
+std::vector<Complex> pencil_ritz_values(ShiftedSolver& solver, const SparseMatrix& A,
+                                        const SparseMatrix& E,
+                                        const PenzlShiftParameters& parameters);
+
 // Penzl's heuristic: Ritz values R of E^{-1}A and reciprocals of Ritz values of A^{-1}E, from
 // Arnoldi started at the all-ones vector; those in the open left half-plane form the candidate
 // set, and shifts are picked greedily from it to minimise max_{r ∈ R} s(r) (Penzl's lp_mnmx).
@@ -45,6 +53,23 @@ std::vector<Complex> projection_shifts(const ShiftedSolver& solver, const Matrix
 // `candidates`: first the one minimising max_{c} s(c), then repeatedly the candidate where the
 // contraction of the shifts chosen so far is worst.
 std::vector<Complex> select_shifts(const std::vector<Complex>& candidates, Index count);
+
+// Wachspress's optimal real shifts for a real spectrum Λ(A, E) ⊂ [−b, −a], 0 < a <= b: the
+// solution of the rational minimax (Zolotarev) problem min_p max_{λ ∈ [a, b]} s(−λ), in
+// closed form p_j = −b·dn((2j−1)K/(2J) | k), j = 1..J, with the modulus k = sqrt(1 − (a/b)²)
+// and K = K(k). The count J is the smallest whose contraction on [a, b] is <= `contraction`;
+// about ln(4b/a)·ln(4/contraction)/π². For a symmetric definite pencil (A = A^T < 0,
+// E = E^T > 0) these beat the heuristics: no shift is spent on a part of the spectrum twice.
+//
+// References
+//   E. L. Wachspress, "Iterative solution of the Lyapunov matrix equation", Appl. Math. Lett.
+//   1(1), 1988; "The ADI model problem", 1995. J.-R. Li, J. White, "Low rank solution of
+//   Lyapunov equations", SIAM J. Matrix Anal. Appl. 24(1), 2002, Sec. 5.
+//   M. Abramowitz, I. Stegun, Handbook of Mathematical Functions, 16.4 and 17.6 (AGM for dn, K).
+std::vector<double> wachspress_shifts(double a, double b, double contraction);
+
+// The J Wachspress shifts for [−b, −a] (the closed form above, for a given J).
+std::vector<double> wachspress_shifts_of_count(double a, double b, Index count);
 
 // max over `candidates` of s(λ) for the given shifts (pairs expanded): the ADI contraction
 // estimate that Penzl's selection minimises; used by the tests as an independent check.

@@ -2,14 +2,13 @@
 
 #include <fmt/core.h>
 #include <Eigen/Eigenvalues>
-#include <Eigen/QR>
-#include <Eigen/SVD>
 
 #include <chrono>
 #include <cmath>
 #include <deque>
 #include <limits>
 
+#include "reduce/tall_matrices.hpp"
 #include "support/errors.hpp"
 
 namespace rtmor {
@@ -26,7 +25,7 @@ Index column_budget(Index n) {
 double squared_norm2(const Matrix& w) {
   if (w.cols() == 0)
     return 0.0;
-  const Matrix gram = w.transpose() * w;  // m x m: ||W^T W||_2 = λ_max(W^T W)
+  const Matrix gram = gram_matrix(w);  // m x m: ||W^T W||_2 = λ_max(W^T W)
   Eigen::SelfAdjointEigenSolver<Matrix> eig(gram, Eigen::EigenvaluesOnly);
   return eig.eigenvalues().maxCoeff();
 }
@@ -71,15 +70,49 @@ struct Equation {
     fresh_from = 1;  // the compressed block mixes old and new columns: do not project on it
   }
 
+  // The newest columns since the shifts were last computed, at most `limit` of them (taken
+  // from the back, so the older blocks are never copied).
   Matrix fresh_columns(Index limit) const {
-    std::vector<Matrix> recent(blocks.begin() + static_cast<std::ptrdiff_t>(fresh_from),
-                               blocks.end());
-    Matrix cols = concatenate(recent, W.rows());
-    if (cols.cols() > limit)
-      cols = Matrix(cols.rightCols(limit));
+    Index taken = 0;
+    std::size_t first = blocks.size();
+    while (first > static_cast<std::size_t>(fresh_from) && taken < limit) {
+      --first;
+      taken += blocks[first].cols();
+    }
+    Matrix cols(W.rows(), std::min(taken, limit));
+    Index at = cols.cols();
+    for (std::size_t b = blocks.size(); b > first && at > 0; --b) {
+      const Matrix& block = blocks[b - 1];
+      const Index use = std::min(block.cols(), at);
+      cols.middleCols(at - use, use) = block.rightCols(use);
+      at -= use;
+    }
     return cols;
   }
 };
+
+// Wachspress shifts (reduce/adi_shifts.hpp) for the interval spanned by the pencil's Ritz
+// values, when they are all real (a symmetric definite pencil); empty otherwise. The Ritz
+// values bound the spectrum from inside, so the interval is widened by kWachspressMargin at
+// both ends (which costs only a few shifts: J grows with ln(b/a)). The contraction target
+// sqrt(tolerance) makes the residual W W^T, quadratic in the contraction, about the tolerance.
+constexpr double kWachspressMargin = 2.0;
+
+std::vector<Complex> real_spectrum_shifts(ShiftedSolver& solver, const SparseMatrix& A,
+                                          const SparseMatrix& E, const LowRankAdiOptions& options) {
+  double a = std::numeric_limits<double>::infinity(), b = 0.0;
+  for (const Complex r : pencil_ritz_values(solver, A, E, options.penzl)) {
+    if (std::abs(r.imag()) > 1e-8 * std::abs(r))
+      return {};
+    a = std::min(a, -r.real());
+    b = std::max(b, -r.real());
+  }
+  std::vector<Complex> shifts;
+  for (const double p : wachspress_shifts(a / kWachspressMargin, b * kWachspressMargin,
+                                          std::sqrt(options.residual_tolerance)))
+    shifts.emplace_back(p, 0.0);
+  return shifts;
+}
 
 // [W, A W]: the first projection space. span(W) alone can miss the dynamics entirely (for a
 // structural model with C^T = [c; 0], (C^T)^T A C^T = 0 projects A onto a zero eigenvalue).
@@ -140,12 +173,28 @@ void run_adi(std::vector<Equation>& equations, bool shared_solver, const SparseM
   constexpr Index kProjectionColumns = 60;
 
   std::deque<Complex> queue;
-  std::vector<Complex> penzl_cycle;
+  std::vector<Complex> cycle;  // the fixed shifts of the penzl and wachspress strategies
+  AdiShiftStrategy strategy = options.shifts;
+  if (strategy == AdiShiftStrategy::kAuto) {
+    strategy = AdiShiftStrategy::kProjection;
+    if (shared_solver && equations.front().solver->symmetric()) {
+      cycle = real_spectrum_shifts(*equations.front().solver, A, E, options);
+      if (!cycle.empty())
+        strategy = AdiShiftStrategy::kWachspress;
+    }
+  }
   const auto refill = [&](bool initial) {
-    if (options.shifts == AdiShiftStrategy::kPenzl) {
-      if (penzl_cycle.empty())
-        penzl_cycle = penzl_shifts(*equations.front().solver, A, E, options.penzl);
-      queue.assign(penzl_cycle.begin(), penzl_cycle.end());
+    if (strategy == AdiShiftStrategy::kPenzl || strategy == AdiShiftStrategy::kWachspress) {
+      if (cycle.empty() && strategy == AdiShiftStrategy::kPenzl)
+        cycle = penzl_shifts(*equations.front().solver, A, E, options.penzl);
+      if (cycle.empty()) {
+        cycle = real_spectrum_shifts(*equations.front().solver, A, E, options);
+        if (cycle.empty())
+          throw NumericalError(
+              "Wachspress shifts need a real spectrum, but the pencil has complex Ritz values; "
+              "use the projection or penzl shifts");
+      }
+      queue.assign(cycle.begin(), cycle.end());
       return;
     }
     // Projection shifts, from each active equation's newest columns (or its right-hand side
@@ -253,9 +302,10 @@ void run_adi(std::vector<Equation>& equations, bool shared_solver, const SparseM
     }
   }
   for (Equation& eq : equations) {
-    eq.result.Z = eq.blocks.empty() ? Matrix(eq.W.rows(), 0)
-                                    : compress_columns(concatenate(eq.blocks, eq.W.rows()),
-                                                       options.compression_tolerance);
+    // Not compressed again at the end: the SVD of Zo^T E Zc that follows copes with dependent
+    // columns at no loss of accuracy, where a compression would cost as much as the SVD and
+    // drop the directions that resolve the smallest HSVs.
+    eq.result.Z = concatenate(eq.blocks, eq.W.rows());
     eq.blocks.clear();
     eq.result.residual_factor = eq.W;
   }
@@ -266,17 +316,7 @@ void run_adi(std::vector<Equation>& equations, bool shared_solver, const SparseM
 Matrix compress_columns(const Matrix& Z, double tolerance) {
   if (Z.cols() == 0)
     return Z;
-  Eigen::HouseholderQR<Matrix> qr(Z);
-  const Index k = std::min(Z.rows(), Z.cols());
-  const Matrix r = qr.matrixQR().topRows(k).triangularView<Eigen::Upper>();
-  Eigen::BDCSVD<Matrix> svd(r, Eigen::ComputeThinU);
-  const Vector& sigma = svd.singularValues();
-  Index rank = 0;
-  while (rank < sigma.size() && sigma(rank) > tolerance * sigma(0))
-    ++rank;
-  Matrix small = Matrix::Zero(Z.rows(), rank);
-  small.topRows(k) = svd.matrixU().leftCols(rank) * sigma.head(rank).asDiagonal();
-  return qr.householderQ() * small;
+  return tall_product(Z, gram_range(Z, tolerance * tolerance).V);
 }
 
 LowRankGramians low_rank_gramians(const SparseStateSpace& model, const LowRankAdiOptions& options) {

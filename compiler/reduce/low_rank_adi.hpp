@@ -18,16 +18,23 @@
 //   with (A^T, E^T, C^T). Both share the shifts (the two pencils have the same spectrum) and,
 //   for a symmetric pencil, every factorization: the two right-hand sides are solved together.
 //
-// Shifts (reduce/adi_shifts.hpp): `projection` (default) recomputes shifts from the newest
-//   columns of Z each time the current set is used up, starting from span(B, A B) (resp.
-//   span(C^T, A^T C^T)), and keeps at most projection_shift_count of them (Penzl selection);
-//   this adapts to lightly damped structural spectra close to the imaginary axis. `penzl`
-//   computes one cyclic set from Arnoldi Ritz values up front; it works well on real spectra.
+// Shifts (reduce/adi_shifts.hpp): `auto` (default) takes `wachspress` for a symmetric pencil
+//   whose Ritz values are all real (A = A^T, E = E^T > 0: heat-type and steel-profile models)
+//   and `projection` otherwise. `wachspress` computes the optimal real shifts for the spectral
+//   interval spanned by the Ritz values (widened twofold at both ends), as many as the
+//   contraction sqrt(residual_tolerance) needs, and cycles them. `projection` recomputes shifts
+//   from the newest columns of Z each time the current set is used up, starting from
+//   span(B, A B) (resp. span(C^T, A^T C^T)), and keeps at most projection_shift_count of them
+//   (Penzl selection); this adapts to lightly damped structural spectra close to the imaginary
+//   axis. `penzl` computes one cyclic set from Arnoldi Ritz values up front.
 //
-// Column compression: Z is kept as a list of blocks; whenever it grows past a memory budget,
-//   and once at the end, Z = Q R (Householder), R = U Σ V^T, Z ← Q U_r Σ_r, dropping the
-//   singular values below compression_tolerance · σ_1. This changes X by at most
-//   (compression_tolerance · σ_1)² in the 2-norm, far below the ADI residual.
+// Column compression: Z is kept as a list of blocks; whenever it grows past a memory budget
+//   (about 1 GiB per factor, so only for n in the 10^5..10^6 range), Z^T Z = V Λ V^T
+//   (reduce/tall_matrices.hpp), Z ← Z V_r, keeping the eigenvalues λ_i >
+//   max(compression_tolerance², 1e-14) · λ_1. The λ_i are the eigenvalues of X = Z Z^T, so this
+//   changes X by at most that fraction of ||X||_2 (1e-14 by default), far below the ADI residual.
+//   (A Householder QR of Z would resolve smaller singular values, but on a tall Z it costs ten
+//   times as much and nothing here needs them.)
 //
 // References
 //   P. Benner, P. Kürschner, J. Saak, "Efficient handling of complex shift parameters in the
@@ -51,7 +58,7 @@
 
 namespace rtmor {
 
-enum class AdiShiftStrategy { kProjection, kPenzl };
+enum class AdiShiftStrategy { kAuto, kProjection, kPenzl, kWachspress };
 
 // What the progress callback sees after every ADI step.
 struct AdiProgress {
@@ -65,16 +72,16 @@ struct AdiProgress {
 struct LowRankAdiOptions {
   double residual_tolerance = 1e-10;  // stop at ||W^T W|| <= tolerance · ||B^T B||
   Index max_iterations = 400;         // NumericalError beyond this many shifts
-  AdiShiftStrategy shifts = AdiShiftStrategy::kProjection;
+  AdiShiftStrategy shifts = AdiShiftStrategy::kAuto;
   PenzlShiftParameters penzl;
   // Projection shifts per refill at most (Penzl's greedy selection among the Ritz values).
   Index projection_shift_count = 8;
-  double compression_tolerance = 1e-13;              // relative to the largest singular value of Z
+  double compression_tolerance = 1e-7;               // relative to the largest singular value of Z
   std::function<void(const AdiProgress&)> progress;  // called after every step when set
 };
 
 struct LowRankFactor {
-  Matrix Z;                              // n x k, X ≈ Z Z^T, columns compressed
+  Matrix Z;  // n x k, X ≈ Z Z^T; compressed only when over the memory budget (see above)
   Index iterations = 0;                  // shifts used until this equation converged
   double relative_residual = 0.0;        // ||W^T W|| / ||B^T B|| at the end
   std::vector<double> residual_history;  // after every step
@@ -96,8 +103,8 @@ LowRankGramians low_rank_gramians(const SparseStateSpace& model, const LowRankAd
 LowRankFactor low_rank_lyapunov(const SparseMatrix& A, const SparseMatrix& E, const Matrix& B,
                                 bool transposed, const LowRankAdiOptions& options);
 
-// Z ← Q U_r Σ_r from Z = Q R, R = U Σ V^T, keeping σ_i > tolerance · σ_1 (Z Z^T is preserved up
-// to (tolerance · σ_1)²). Memory: one extra n x rank matrix.
+// Z ← Z V_r with Z^T Z = V Λ V^T, keeping λ_i > max(tolerance², 1e-14)·λ_1: Z Z^T is preserved
+// up to that fraction of its norm. Memory: one extra n x rank matrix.
 Matrix compress_columns(const Matrix& Z, double tolerance);
 
 }  // namespace rtmor

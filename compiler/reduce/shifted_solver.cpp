@@ -15,6 +15,9 @@ namespace {
 
 using ComplexSparse = Eigen::SparseMatrix<Complex, Eigen::ColMajor, int>;
 
+// Flops per nonzero of the Cholesky factor above which CHOLMOD factors supernodally.
+constexpr double kSupernodalSwitch = 400.0;
+
 bool same_pattern(const SparseMatrix& a, const SparseMatrix& b) {
   return a.rows() == b.rows() && a.cols() == b.cols() && a.nonZeros() == b.nonZeros() &&
          std::equal(a.outerIndexPtr(), a.outerIndexPtr() + a.outerSize() + 1, b.outerIndexPtr()) &&
@@ -82,7 +85,19 @@ ShiftedSolver::ShiftedSolver(const SparseMatrix& A, const SparseMatrix& E, bool 
   symmetric_ = exactly_symmetric(A_) && exactly_symmetric(E_);
   backends_->real_matrix = A_;
   backends_->complex_matrix = A_.cast<Complex>();
-  backends_->cholesky.setMode(Eigen::CholmodSupernodalLLt);
+  cholmod_common& common = backends_->cholesky.cholmod();
+  // Orderings: AMD and METIS nested dissection both tried once, the one with the sparser
+  // factor kept (METIS wins on the 2-D meshes of the steel profiles: 7 % fewer nonzeros, 22 %
+  // fewer flops on rail_79841).
+  common.nmethods = 2;
+  common.method[0].ordering = CHOLMOD_AMD;
+  common.method[1].ordering = CHOLMOD_METIS;
+  // Supernodal only for factors dense enough to feed BLAS sizeable blocks: CHOLMOD's default
+  // switch (40 flops per factor nonzero) picks it for rail_79841 (70), where the many small
+  // BLAS calls make it 4x slower here than the simplicial factorization (0.23 s against
+  // 0.057 s per shift).
+  backends_->cholesky.setMode(Eigen::CholmodAuto);
+  common.supernodal_switch = kSupernodalSwitch;
   backends_->cholesky.cholmod().print = 0;  // a failed Cholesky is handled, not printed
 }
 
@@ -95,7 +110,7 @@ Matrix ShiftedSolver::solve(double p, const Matrix& rhs) {
                                                   b.current == Backends::Current::kLuReal);
   if (!reuse) {
     b.current = Backends::Current::kNone;
-    if (symmetric_ && p < 0.0 && !b.cholesky_failed_once) {
+    if (symmetric_ && p <= 0.0 && !b.cholesky_failed_once) {
       fill_values(b.real_matrix, A_, E_, -1.0, -p);
       if (!b.cholesky_analyzed) {
         b.cholesky.analyzePattern(b.real_matrix);

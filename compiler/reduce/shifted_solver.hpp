@@ -6,10 +6,12 @@
 //   thin W (n x k), or with the transposed pencil (A^T + p E^T) when constructed `transposed`.
 //
 // Method
-//   - CHOLMOD supernodal Cholesky of M = -(A + p E) when the pencil is symmetric (A = A^T and
-//     E = E^T) and p is real and negative: for the heat-type models (A symmetric negative
-//     definite, E symmetric positive definite) M is SPD for every p < 0. A failed Cholesky
-//     (M not positive definite after all) falls back to LU.
+//   - CHOLMOD Cholesky of M = -(A + p E) when the pencil is symmetric (A = A^T and
+//     E = E^T) and p is real and not positive: for the heat-type models (A symmetric negative
+//     definite, E symmetric positive definite) M is SPD for every p <= 0. A failed Cholesky
+//     (M not positive definite after all) falls back to LU. The ordering is AMD or METIS,
+//     whichever fills less; the factorization simplicial unless the factor is dense enough
+//     (over 400 flops per nonzero) for supernodal BLAS blocks to pay.
 //   - UMFPACK LU otherwise, in real arithmetic for real p and complex arithmetic (umfpack_zi_*
 //     through Eigen's UmfPackSupport) for complex p.
 //   A and E are first brought onto the union of their sparsity patterns, so every shifted

@@ -2,9 +2,9 @@
 
 #include <fmt/core.h>
 #include <Eigen/LU>
-#include <Eigen/QR>
-#include <Eigen/SVD>
 
+#include "analysis/dense_svd.hpp"
+#include "reduce/tall_matrices.hpp"
 #include "support/errors.hpp"
 
 namespace rtmor {
@@ -50,11 +50,6 @@ Index choose_order(const Vector& hsv, const ReductionOptions& options, std::stri
   throw InputError({}, "balanced truncation needs an order, an HSV tolerance or an error budget");
 }
 
-Matrix orthonormal_basis(const Matrix& x) {
-  Eigen::HouseholderQR<Matrix> qr(x);
-  return qr.householderQ() * Matrix::Identity(x.rows(), x.cols());
-}
-
 }  // namespace
 
 SparseHankelResult sparse_hankel_singular_values(const SparseStateSpace& model,
@@ -63,9 +58,7 @@ SparseHankelResult sparse_hankel_singular_values(const SparseStateSpace& model,
   result.gramians = low_rank_gramians(model, adi);
   const Matrix& zc = result.gramians.controllability.Z;
   const Matrix& zo = result.gramians.observability.Z;
-  const Matrix product = zo.transpose() * times_E(model, zc);
-  Eigen::BDCSVD<Matrix> svd(product);
-  result.hsv = svd.singularValues();
+  result.hsv = dense_svd(transposed_product(zo, times_E(model, zc)), false).sigma;
   return result;
 }
 
@@ -79,11 +72,10 @@ ReductionResult reduce_balanced_sparse(const SparseStateSpace& model,
   const LowRankGramians gramians = low_rank_gramians(model, adi);
   const Matrix& zc = gramians.controllability.Z;
   const Matrix& zo = gramians.observability.Z;
-  const Matrix product = zo.transpose() * times_E(model, zc);
-  Eigen::BDCSVD<Matrix> svd(product, Eigen::ComputeThinU | Eigen::ComputeThinV);
+  const DenseSvd svd = dense_svd(transposed_product(zo, times_E(model, zc)), true);
 
   ReductionResult result;
-  result.hsv = svd.singularValues();
+  result.hsv = svd.sigma;
   // σ = 0 carry no information (rank deficiency of Zo^T E Zc); they are not HSVs to report.
   Index nonzero = 0;
   while (nonzero < result.hsv.size() && result.hsv(nonzero) > 0.0)
@@ -94,18 +86,18 @@ ReductionResult reduce_balanced_sparse(const SparseStateSpace& model,
   Matrix right, left;  // T_R, T_L (n x r)
   if (options.method == TruncationMethod::kSquareRoot) {
     const Vector scale = result.hsv.head(r).cwiseSqrt().cwiseInverse();
-    right = zc * (svd.matrixV().leftCols(r) * scale.asDiagonal());
-    left = zo * (svd.matrixU().leftCols(r) * scale.asDiagonal());
+    right = tall_product(zc, svd.V.leftCols(r) * scale.asDiagonal());
+    left = tall_product(zo, svd.U.leftCols(r) * scale.asDiagonal());
   } else {
-    right = orthonormal_basis(zc * svd.matrixV().leftCols(r));
-    left = orthonormal_basis(zo * svd.matrixU().leftCols(r));
+    right = orthonormal_columns(tall_product(zc, svd.V.leftCols(r)));
+    left = orthonormal_columns(tall_product(zo, svd.U.leftCols(r)));
   }
-  const Matrix er = left.transpose() * times_E(model, right);
+  const Matrix er = transposed_product(left, times_E(model, right));
   const Eigen::PartialPivLU<Matrix> er_lu(er);
 
   StateSpace& reduced = result.reduced;
-  reduced.A = er_lu.solve(left.transpose() * (model.A * right));
-  reduced.B = er_lu.solve(left.transpose() * model.B);
+  reduced.A = er_lu.solve(transposed_product(left, model.A * right));
+  reduced.B = er_lu.solve(transposed_product(left, model.B));
   reduced.C = model.C * right;
   reduced.D = model.D;
   reduced.sample_time = model.sample_time;

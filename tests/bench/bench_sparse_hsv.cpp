@@ -5,7 +5,7 @@
 // (/usr/bin/time -v), see tests/bench/run-sparse-bench.
 //
 //   rtmor-bench-sparse-hsv FOLDER [--tolerance 1e-10] [--hsv-tolerance 1e-5]
-//                          [--shifts projection|penzl] [--leading 10]
+//                          [--shifts auto|projection|penzl|wachspress] [--leading 10]
 #include <fmt/core.h>
 #include <CLI/CLI.hpp>
 
@@ -14,6 +14,7 @@
 
 #include "io/model_folder.hpp"
 #include "reduce/sparse_balanced_truncation.hpp"
+#include "support/allocator.hpp"
 #include "support/errors.hpp"
 
 namespace {
@@ -25,18 +26,22 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  rtmor::keep_freed_memory_for_reuse();
   CLI::App app{"Benchmark of the sparse low-rank balanced truncation"};
   std::string folder;
   double tolerance = 1e-10;
   double hsv_tolerance = 1e-5;
-  std::string shifts = "projection";
+  std::string shifts = "auto";
   int leading = 10;
+  rtmor::Index projection_shifts = rtmor::LowRankAdiOptions{}.projection_shift_count;
   bool verbose = false;
   app.add_option("folder", folder, "MatrixMarket model folder")->required();
   app.add_option("--tolerance", tolerance, "ADI relative residual tolerance");
   app.add_option("--hsv-tolerance", hsv_tolerance, "keep HSVs above this times the largest");
-  app.add_option("--shifts", shifts, "projection or penzl");
+  app.add_option("--shifts", shifts, "auto, projection, penzl or wachspress")
+      ->check(CLI::IsMember({"auto", "projection", "penzl", "wachspress"}));
   app.add_option("--leading", leading, "how many leading HSVs to print");
+  app.add_option("--projection-shifts", projection_shifts, "projection shifts per refill");
   app.add_flag("--verbose", verbose, "ADI progress on stderr");
   CLI11_PARSE(app, argc, argv);
 
@@ -47,8 +52,11 @@ int main(int argc, char** argv) {
 
     rtmor::LowRankAdiOptions adi;
     adi.residual_tolerance = tolerance;
-    adi.shifts =
-        shifts == "penzl" ? rtmor::AdiShiftStrategy::kPenzl : rtmor::AdiShiftStrategy::kProjection;
+    adi.projection_shift_count = projection_shifts;
+    adi.shifts = shifts == "penzl"        ? rtmor::AdiShiftStrategy::kPenzl
+                 : shifts == "projection" ? rtmor::AdiShiftStrategy::kProjection
+                 : shifts == "wachspress" ? rtmor::AdiShiftStrategy::kWachspress
+                                          : rtmor::AdiShiftStrategy::kAuto;
     if (verbose)
       adi.progress = [](const rtmor::AdiProgress& p) {
         fmt::print(stderr, "ADI {:4d}  shift {:.4g}{:+.4g}i  residual {:.3e} {:.3e}  {:.2f} s\n",

@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "model/lattice_model.hpp"
+#include "reduce/adi_shifts.hpp"
 #include "reduce/low_rank_adi.hpp"
 #include "support/errors.hpp"
 
@@ -57,7 +58,8 @@ TEST_CASE("LR-ADI on a heat lattice (E != I, CHOLMOD): true residual below toler
   const SparseStateSpace model = lattice_model(p);
   REQUIRE_FALSE(model.has_identity_E());
   for (const AdiShiftStrategy strategy :
-       {AdiShiftStrategy::kProjection, AdiShiftStrategy::kPenzl}) {
+       {AdiShiftStrategy::kAuto, AdiShiftStrategy::kProjection, AdiShiftStrategy::kPenzl,
+        AdiShiftStrategy::kWachspress}) {
     CAPTURE(static_cast<int>(strategy));
     LowRankAdiOptions options;
     options.residual_tolerance = 1e-10;
@@ -86,6 +88,44 @@ TEST_CASE("LR-ADI on a damped mass-spring lattice (complex shift pairs, UMFPACK)
     complex_shift = complex_shift || s.imag() != 0.0;
   CHECK(complex_shift);
   CHECK(g.factorizations.find("transposed pencil") != std::string::npos);
+}
+
+TEST_CASE("LR-ADI with Wachspress shifts: one cycle, every shift factored once, real shifts") {
+  // The heat lattice's pencil is symmetric definite, so `auto` takes Wachspress shifts; they are
+  // computed for the whole spectral interval, so the residual reaches the tolerance within
+  // (about) one cycle and every factorization serves both equations.
+  LatticeParameters p;
+  p.kind = LatticeKind::kHeat;
+  p.nx = 30;
+  p.ny = 20;
+  p.inputs = 2;
+  p.outputs = 2;
+  const SparseStateSpace model = lattice_model(p);
+  LowRankAdiOptions options;
+  options.residual_tolerance = 1e-10;
+  const LowRankGramians g = low_rank_gramians(model, options);
+  for (const Complex s : g.shifts)
+    CHECK(s.imag() == 0.0);
+  const Index iterations = std::max(g.controllability.iterations, g.observability.iterations);
+  CHECK(static_cast<Index>(g.shifts.size()) == iterations);
+  // Factorizations: one per shift, plus shift 0 for the inverse Arnoldi of the Ritz values.
+  CHECK(g.factorizations.starts_with(std::to_string(iterations + 1) + " CHOLMOD"));
+  check_factor(model, g.controllability, model.B, false, options.residual_tolerance);
+}
+
+TEST_CASE("Wachspress shifts on a complex spectrum are refused with a clear message") {
+  LatticeParameters p;
+  p.nx = 10;
+  p.ny = 6;
+  const SparseStateSpace model = lattice_model(p);
+  LowRankAdiOptions options;
+  options.shifts = AdiShiftStrategy::kWachspress;
+  try {
+    (void)low_rank_gramians(model, options);
+    FAIL("expected NumericalError");
+  } catch (const NumericalError& e) {
+    CHECK(std::string(e.what()).find("need a real spectrum") != std::string::npos);
+  }
 }
 
 TEST_CASE("LR-ADI stops with NumericalError at the iteration limit, naming the residual") {
@@ -131,4 +171,63 @@ TEST_CASE("Penzl shift selection contracts every candidate and beats a single sh
   const double best_single = adi_contraction({chosen.front()}, candidates);
   CHECK(adi_contraction(chosen, candidates) < best_single);
   CHECK(adi_contraction(chosen, candidates) < 1.0);
+}
+
+TEST_CASE("Wachspress shifts: closed forms and the equioscillation of the minimax solution") {
+  const double a = 1e-3, b = 10.0;
+  // J = 1: the minimax shift of |(λ − p)/(λ + p)| over [a, b] is −sqrt(a b).
+  const std::vector<double> one = wachspress_shifts_of_count(a, b, 1);
+  REQUIRE(one.size() == 1);
+  CHECK(one[0] == doctest::Approx(-std::sqrt(a * b)).epsilon(1e-12));
+  // Any J: the shifts are symmetric about sqrt(a b) on a log scale, p_j p_{J+1-j} = a b
+  // (dn(u) dn(K − u) = k'), and lie in [−b, −a].
+  const Index J = 7;
+  const std::vector<double> shifts = wachspress_shifts_of_count(a, b, J);
+  REQUIRE(static_cast<Index>(shifts.size()) == J);
+  for (Index j = 0; j < J; ++j) {
+    const auto jj = static_cast<std::size_t>(j);
+    CHECK(shifts[jj] <= -a);
+    CHECK(shifts[jj] >= -b);
+    CHECK(shifts[jj] * shifts[static_cast<std::size_t>(J - 1 - j)] ==
+          doctest::Approx(a * b).epsilon(1e-10));
+  }
+  // Minimax optimality shows as equioscillation: the error function reaches its maximum over
+  // [a, b] at both ends, and at J − 1 interior points.
+  std::vector<Complex> spectrum;
+  for (int i = 0; i <= 4000; ++i)
+    spectrum.emplace_back(-a * std::pow(b / a, i / 4000.0), 0.0);
+  std::vector<Complex> as_complex;
+  for (const double p : shifts)
+    as_complex.emplace_back(p, 0.0);
+  const double worst = adi_contraction(as_complex, spectrum);
+  CHECK(adi_contraction(as_complex, {Complex(-a, 0.0)}) == doctest::Approx(worst).epsilon(1e-6));
+  CHECK(adi_contraction(as_complex, {Complex(-b, 0.0)}) == doctest::Approx(worst).epsilon(1e-6));
+  // And it beats J log-spaced shifts, the usual hand-made choice.
+  std::vector<Complex> log_spaced;
+  for (Index j = 0; j < J; ++j)
+    log_spaced.emplace_back(-a * std::pow(b / a, (static_cast<double>(j) + 0.5) / J), 0.0);
+  CHECK(worst < adi_contraction(log_spaced, spectrum));
+}
+
+TEST_CASE("Wachspress shift count meets the contraction target, close to the asymptotic count") {
+  const double a = 1.8e-5, b = 618.0;  // the spectral interval of the steel profile rail_79841
+  const double target = 1e-5;
+  const std::vector<double> shifts = wachspress_shifts(a, b, target);
+  std::vector<Complex> as_complex, spectrum;
+  for (const double p : shifts)
+    as_complex.emplace_back(p, 0.0);
+  for (int i = 0; i <= 4000; ++i)
+    spectrum.emplace_back(-a * std::pow(b / a, i / 4000.0), 0.0);
+  CHECK(adi_contraction(as_complex, spectrum) <= target * 1.001);
+  // One shift fewer misses it: the count is the smallest.
+  const std::vector<double> fewer =
+      wachspress_shifts_of_count(a, b, static_cast<Index>(shifts.size()) - 1);
+  std::vector<Complex> fewer_complex;
+  for (const double p : fewer)
+    fewer_complex.emplace_back(p, 0.0);
+  CHECK(adi_contraction(fewer_complex, spectrum) > target);
+  // Asymptotic count for k' = a/b -> 0: the error is about 4 exp(-π² J / (2 ln(4 b / a))).
+  const double asymptotic = 2.0 * std::log(4.0 * b / a) * std::log(4.0 / target) / (M_PI * M_PI);
+  CHECK(static_cast<double>(shifts.size()) == doctest::Approx(asymptotic).epsilon(0.1));
+  CHECK_THROWS_AS(wachspress_shifts(0.0, 1.0, 1e-3), NumericalError);
 }
