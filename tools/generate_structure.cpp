@@ -13,9 +13,11 @@
 
 #include "io/model_folder.hpp"
 #include "model/lattice_model.hpp"
+#include "support/allocator.hpp"
 #include "support/errors.hpp"
 
 int main(int argc, char** argv) {
+  rtmor::keep_freed_memory_for_reuse();
   CLI::App app{"Writes a damped mass-spring (or heat) lattice model as MatrixMarket files"};
   rtmor::LatticeParameters p;
   std::string folder;

@@ -7,9 +7,11 @@
 #include <vector>
 
 #include "cli/command.hpp"
+#include "support/allocator.hpp"
 #include "support/errors.hpp"
 
 int main(int argc, char** argv) {
+  rtmor::keep_freed_memory_for_reuse();
   using rtmor::ExitCode;
   CLI::App app{"rtmor: model reduction compiler and real-time runtime for HIL rigs"};
   app.set_version_flag("--version", std::string("rtmor ") + RTMOR_VERSION);

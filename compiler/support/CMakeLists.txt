@@ -1,1 +1,1 @@
-target_sources(rtmor_compiler PRIVATE errors.cpp sha256.cpp file_io.cpp)
+target_sources(rtmor_compiler PRIVATE errors.cpp sha256.cpp file_io.cpp allocator.cpp)

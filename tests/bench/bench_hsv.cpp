@@ -23,6 +23,7 @@
 #include "analysis/poles.hpp"
 #include "io/load_model.hpp"
 #include "io/model_folder.hpp"
+#include "support/allocator.hpp"
 
 namespace {
 
@@ -81,6 +82,7 @@ rtmor::StateSpace generate(const std::string& kind, Index n) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  rtmor::keep_freed_memory_for_reuse();
   const std::vector<std::string> args(argv + 1, argv + argc);
   if (args.size() == 4 && args[0] == "generate") {
     rtmor::write_model_folder(generate(args[1], std::stol(args[2])), args[3]);
