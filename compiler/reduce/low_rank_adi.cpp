@@ -44,50 +44,52 @@ Matrix concatenate(const std::vector<Matrix>& blocks, Index rows) {
 }
 
 // The state of one of the (one or two) equations being solved.
+//
+// Z lives in one n x budget matrix allocated up front and filled from the left, so that it is
+// never copied while it grows and the final factor is the same storage shrunk in place (a
+// realloc): the pages of the columns not yet written are never touched and cost no memory.
 struct Equation {
   ShiftedSolver* solver = nullptr;
-  Matrix W;                    // residual factor
-  std::vector<Matrix> blocks;  // Z = [blocks...]
+  Matrix W;      // residual factor
+  Matrix store;  // Z = store.leftCols(columns)
   Index columns = 0;
-  Index budget = 0;
   double rhs_norm = 0.0;  // ||B^T B||
   bool done = false;
-  Index fresh_from = 0;  // first block since the shifts were last computed
+  Index fresh_from = 0;  // first column since the shifts were last computed
   LowRankFactor result;
 
   double relative_residual() const { return squared_norm2(W) / rhs_norm; }
 
-  void append(Matrix block) {
+  void append(const Matrix& block, double compression_tolerance) {
+    if (columns + block.cols() > store.cols())
+      make_room(block.cols(), compression_tolerance);
+    store.middleCols(columns, block.cols()) = block;
     columns += block.cols();
-    blocks.push_back(std::move(block));
   }
 
-  void compress(double tolerance) {
-    Matrix z = compress_columns(concatenate(blocks, W.rows()), tolerance);
-    blocks.clear();
+  // Compresses Z in place; when even the compressed Z leaves less than half the budget free,
+  // the budget doubles (the only time the storage is copied).
+  void make_room(Index incoming, double compression_tolerance) {
+    const Matrix z = compress_columns(store.leftCols(columns), compression_tolerance);
     columns = z.cols();
-    blocks.push_back(std::move(z));
-    fresh_from = 1;  // the compressed block mixes old and new columns: do not project on it
+    if (2 * (columns + incoming) > store.cols()) {
+      Matrix bigger(store.rows(), 2 * (columns + incoming));
+      store = Matrix();  // release before the bigger allocation is written
+      store = std::move(bigger);
+    }
+    store.leftCols(columns) = z;
+    fresh_from = columns;  // the compressed columns mix old and new ones: do not project on them
   }
 
-  // The newest columns since the shifts were last computed, at most `limit` of them (taken
-  // from the back, so the older blocks are never copied).
+  // The newest columns since the shifts were last computed, at most `limit` of them.
   Matrix fresh_columns(Index limit) const {
-    Index taken = 0;
-    std::size_t first = blocks.size();
-    while (first > static_cast<std::size_t>(fresh_from) && taken < limit) {
-      --first;
-      taken += blocks[first].cols();
-    }
-    Matrix cols(W.rows(), std::min(taken, limit));
-    Index at = cols.cols();
-    for (std::size_t b = blocks.size(); b > first && at > 0; --b) {
-      const Matrix& block = blocks[b - 1];
-      const Index use = std::min(block.cols(), at);
-      cols.middleCols(at - use, use) = block.rightCols(use);
-      at -= use;
-    }
-    return cols;
+    const Index first = std::max(fresh_from, columns - limit);
+    return store.middleCols(first, columns - first);
+  }
+
+  Matrix take_factor() {
+    store.conservativeResize(Eigen::NoChange, columns);  // same rows: shrinks in place
+    return std::move(store);
   }
 };
 
@@ -124,7 +126,8 @@ Matrix with_image(const ShiftedSolver& solver, const Matrix& w) {
 }
 
 // One ADI step with shift p for the equations in `active` that share `solver`.
-void adi_step(ShiftedSolver& solver, Complex p, const std::vector<Equation*>& active) {
+void adi_step(ShiftedSolver& solver, Complex p, const std::vector<Equation*>& active,
+              double compression_tolerance) {
   Index total = 0;
   for (const Equation* eq : active)
     total += eq->W.cols();
@@ -142,7 +145,7 @@ void adi_step(ShiftedSolver& solver, Complex p, const std::vector<Equation*>& ac
     for (Equation* eq : active) {
       const Index k = eq->W.cols();
       eq->W -= 2.0 * shift * ev.middleCols(at, k);
-      eq->append(std::sqrt(-2.0 * shift) * v.middleCols(at, k));
+      eq->append(std::sqrt(-2.0 * shift) * v.middleCols(at, k), compression_tolerance);
       at += k;
     }
     return;
@@ -160,7 +163,7 @@ void adi_step(ShiftedSolver& solver, Complex p, const std::vector<Equation*>& ac
     Matrix block(eq->W.rows(), 2 * k);
     block.leftCols(k) = gamma * real_part.middleCols(at, k);
     block.rightCols(k) = gamma * std::sqrt(delta * delta + 1.0) * imag_part.middleCols(at, k);
-    eq->append(std::move(block));
+    eq->append(block, compression_tolerance);
     at += k;
   }
 }
@@ -221,7 +224,7 @@ void run_adi(std::vector<Equation>& equations, bool shared_solver, const SparseM
               initial ? with_image(*eq.solver, eq.W) : eq.fresh_columns(kProjectionColumns));
     }
     for (Equation& eq : equations)
-      eq.fresh_from = static_cast<Index>(eq.blocks.size());
+      eq.fresh_from = eq.columns;
     if (static_cast<Index>(fresh.size()) > options.projection_shift_count)
       fresh = select_shifts(fresh, options.projection_shift_count);
     queue.assign(fresh.begin(), fresh.end());
@@ -229,7 +232,9 @@ void run_adi(std::vector<Equation>& equations, bool shared_solver, const SparseM
 
   for (Equation& eq : equations) {
     eq.rhs_norm = squared_norm2(eq.W);
-    eq.budget = column_budget(eq.W.rows());
+    eq.store = Matrix(eq.W.rows(), options.factor_column_budget > 0
+                                       ? std::max(options.factor_column_budget, 2 * eq.W.cols())
+                                       : column_budget(eq.W.rows()));
     if (eq.rhs_norm == 0.0) {  // B = 0: X = 0 solves the equation
       eq.done = true;
       eq.result.relative_residual = 0.0;
@@ -263,10 +268,10 @@ void run_adi(std::vector<Equation>& equations, bool shared_solver, const SparseM
           reached, iteration, options.residual_tolerance));
     }
     if (shared_solver) {
-      adi_step(*active.front()->solver, p, active);
+      adi_step(*active.front()->solver, p, active, options.compression_tolerance);
     } else {
       for (Equation* eq : active)
-        adi_step(*eq->solver, p, {eq});
+        adi_step(*eq->solver, p, {eq}, options.compression_tolerance);
     }
     iteration += steps;
     used_shifts.push_back(p);
@@ -278,10 +283,6 @@ void run_adi(std::vector<Equation>& equations, bool shared_solver, const SparseM
         eq->done = true;
         eq->result.iterations = iteration;
         eq->result.relative_residual = residual;
-      }
-      if (eq->columns > eq->budget) {
-        eq->compress(options.compression_tolerance);
-        eq->budget = std::max(eq->budget, 2 * eq->columns);
       }
     }
     if (options.progress) {
@@ -305,17 +306,16 @@ void run_adi(std::vector<Equation>& equations, bool shared_solver, const SparseM
     // Not compressed again at the end: the SVD of Zo^T E Zc that follows copes with dependent
     // columns at no loss of accuracy, where a compression would cost as much as the SVD and
     // drop the directions that resolve the smallest HSVs.
-    eq.result.Z = concatenate(eq.blocks, eq.W.rows());
-    eq.blocks.clear();
+    eq.result.Z = eq.take_factor();
     eq.result.residual_factor = eq.W;
   }
 }
 
 }  // namespace
 
-Matrix compress_columns(const Matrix& Z, double tolerance) {
+Matrix compress_columns(Eigen::Ref<const Matrix> Z, double tolerance) {
   if (Z.cols() == 0)
-    return Z;
+    return Matrix(Z.rows(), 0);
   return tall_product(Z, gram_range(Z, tolerance * tolerance).V);
 }
 

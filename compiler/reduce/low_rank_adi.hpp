@@ -76,6 +76,9 @@ struct LowRankAdiOptions {
   PenzlShiftParameters penzl;
   // Projection shifts per refill at most (Penzl's greedy selection among the Ritz values).
   Index projection_shift_count = 8;
+  // Columns of Z kept before it is compressed during the iteration; 0: about 1 GiB per factor
+  // (never fewer than 128 columns).
+  Index factor_column_budget = 0;
   double compression_tolerance = 1e-7;               // relative to the largest singular value of Z
   std::function<void(const AdiProgress&)> progress;  // called after every step when set
 };
@@ -105,6 +108,6 @@ LowRankFactor low_rank_lyapunov(const SparseMatrix& A, const SparseMatrix& E, co
 
 // Z ← Z V_r with Z^T Z = V Λ V^T, keeping λ_i > max(tolerance², 1e-14)·λ_1: Z Z^T is preserved
 // up to that fraction of its norm. Memory: one extra n x rank matrix.
-Matrix compress_columns(const Matrix& Z, double tolerance);
+Matrix compress_columns(Eigen::Ref<const Matrix> Z, double tolerance);
 
 }  // namespace rtmor

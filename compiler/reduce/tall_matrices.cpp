@@ -46,38 +46,38 @@ HouseholderFactors householder_qr(const Matrix& X) {
 
 }  // namespace
 
-Matrix gram_matrix(const Matrix& X) {
+Matrix gram_matrix(ConstMatrixRef X) {
   const Index k = X.cols();
   Matrix G = Matrix::Zero(k, k);
   if (k == 0 || X.rows() == 0)
     return G;
   cblas_dsyrk(CblasColMajor, CblasUpper, CblasTrans, blas_size(k), blas_size(X.rows()), 1.0,
-              X.data(), blas_size(X.rows()), 0.0, G.data(), blas_size(k));
+              X.data(), blas_size(X.outerStride()), 0.0, G.data(), blas_size(k));
   G.triangularView<Eigen::StrictlyLower>() = G.transpose();
   return G;
 }
 
-Matrix transposed_product(const Matrix& X, const Matrix& Y) {
+Matrix transposed_product(ConstMatrixRef X, ConstMatrixRef Y) {
   if (X.rows() != Y.rows())
     throw NumericalError("transposed_product: the factors have different row counts");
   Matrix P = Matrix::Zero(X.cols(), Y.cols());
   if (P.size() == 0 || X.rows() == 0)
     return P;
   cblas_dgemm(CblasColMajor, CblasTrans, CblasNoTrans, blas_size(X.cols()), blas_size(Y.cols()),
-              blas_size(X.rows()), 1.0, X.data(), blas_size(X.rows()), Y.data(),
-              blas_size(Y.rows()), 0.0, P.data(), blas_size(X.cols()));
+              blas_size(X.rows()), 1.0, X.data(), blas_size(X.outerStride()), Y.data(),
+              blas_size(Y.outerStride()), 0.0, P.data(), blas_size(X.cols()));
   return P;
 }
 
-Matrix tall_product(const Matrix& X, const Matrix& M) {
+Matrix tall_product(ConstMatrixRef X, ConstMatrixRef M) {
   if (X.cols() != M.rows())
     throw NumericalError("tall_product: inner dimensions differ");
   Matrix P = Matrix::Zero(X.rows(), M.cols());
   if (P.size() == 0 || X.cols() == 0)
     return P;
   cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, blas_size(X.rows()), blas_size(M.cols()),
-              blas_size(X.cols()), 1.0, X.data(), blas_size(X.rows()), M.data(),
-              blas_size(M.rows()), 0.0, P.data(), blas_size(X.rows()));
+              blas_size(X.cols()), 1.0, X.data(), blas_size(X.outerStride()), M.data(),
+              blas_size(M.outerStride()), 0.0, P.data(), blas_size(X.rows()));
   return P;
 }
 
@@ -95,7 +95,7 @@ Matrix orthonormal_columns(const Matrix& X) {
   return std::move(f.qr);
 }
 
-GramRange gram_range(const Matrix& Z, double threshold) {
+GramRange gram_range(ConstMatrixRef Z, double threshold) {
   GramRange range{Matrix(Z.cols(), 0), Vector(0)};
   if (Z.cols() == 0 || Z.rows() == 0)
     return range;

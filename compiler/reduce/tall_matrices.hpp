@@ -30,14 +30,17 @@
 
 namespace rtmor {
 
+// Any column-major matrix or contiguous column block of one, without a copy.
+using ConstMatrixRef = Eigen::Ref<const Matrix>;
+
 // X^T X (k x k, both triangles filled).
-Matrix gram_matrix(const Matrix& X);
+Matrix gram_matrix(ConstMatrixRef X);
 
 // X^T Y (k x l) for X (n x k) and Y (n x l).
-Matrix transposed_product(const Matrix& X, const Matrix& Y);
+Matrix transposed_product(ConstMatrixRef X, ConstMatrixRef Y);
 
 // X M (n x l) for X (n x k) and M (k x l).
-Matrix tall_product(const Matrix& X, const Matrix& M);
+Matrix tall_product(ConstMatrixRef X, ConstMatrixRef M);
 
 // Q of the thin QR factorization X = Q R (n x k, Q^T Q = I), for n >= k.
 Matrix orthonormal_columns(const Matrix& X);
@@ -52,7 +55,7 @@ struct GramRange {
   Matrix V;       // k x r
   Vector lambda;  // r, descending
 };
-GramRange gram_range(const Matrix& Z, double threshold);
+GramRange gram_range(ConstMatrixRef Z, double threshold);
 
 // Eigenvalues of a Gram matrix below this fraction of the largest are rounding noise (forming
 // Z^T Z and its eigensolver leave errors of a small multiple of ε·λ_1), so no threshold below

@@ -113,6 +113,30 @@ TEST_CASE("LR-ADI with Wachspress shifts: one cycle, every shift factored once, 
   check_factor(model, g.controllability, model.B, false, options.residual_tolerance);
 }
 
+TEST_CASE("LR-ADI compresses Z in place when it outgrows its column budget") {
+  LatticeParameters p;
+  p.kind = LatticeKind::kHeat;
+  p.nx = 18;
+  p.ny = 12;
+  p.inputs = 3;
+  p.outputs = 2;
+  const SparseStateSpace model = lattice_model(p);
+  LowRankAdiOptions options;
+  options.residual_tolerance = 1e-10;
+  options.factor_column_budget = 24;  // ~8 steps of 3 columns: several compressions
+  const LowRankGramians g = low_rank_gramians(model, options);
+  LowRankAdiOptions unlimited = options;
+  unlimited.factor_column_budget = 0;
+  const LowRankGramians reference = low_rank_gramians(model, unlimited);
+  // Compression happened (fewer columns than 3 per step) and Z Z^T is the same up to the
+  // ADI residual: the same equations are solved to the same tolerance.
+  CHECK(g.controllability.Z.cols() < 3 * g.controllability.iterations);
+  check_factor(model, g.controllability, model.B, false, options.residual_tolerance);
+  const Matrix x = g.controllability.Z * g.controllability.Z.transpose();
+  const Matrix x_ref = reference.controllability.Z * reference.controllability.Z.transpose();
+  CHECK((x - x_ref).norm() <= 1e-8 * x_ref.norm());
+}
+
 TEST_CASE("Wachspress shifts on a complex spectrum are refused with a clear message") {
   LatticeParameters p;
   p.nx = 10;
