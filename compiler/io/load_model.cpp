@@ -1,7 +1,5 @@
 #include "io/load_model.hpp"
 
-#include <type_traits>
-
 #include "io/bundle.hpp"
 #include "io/model_folder.hpp"
 #include "support/errors.hpp"
@@ -28,17 +26,12 @@ bool has_units(const UnitOptions& units) {
          !units.output_factors.empty();
 }
 
-// Units options on a MatrixMarket folder: the folder is taken to be in those units.
+// Units options on a MatrixMarket folder: the folder is taken to be in those units. A sparse
+// model stays sparse (the large-model path must never densify it).
 template <typename Model>
 void rescale_folder(Model& model, const UnitOptions& units) {
   if (!has_units(units))
     return;
-  StateSpace dense;
-  if constexpr (std::is_same_v<Model, StateSpace>) {
-    dense = model;
-  } else {
-    dense = to_dense(model);
-  }
   const auto tau = units.time.empty() ? std::optional<double>(1.0) : seconds_per(units.time);
   const auto meters = units.length.empty() ? std::optional<double>(1.0) : meters_per(units.length);
   if (!tau || !meters) {
@@ -47,21 +40,10 @@ void rescale_folder(Model& model, const UnitOptions& units) {
   }
   std::vector<double> outputs = units.output_factors;
   if (outputs.empty() && *meters != 1.0)
-    outputs.assign(static_cast<std::size_t>(dense.outputs()), *meters);
-  rescale_to_si(dense, *tau, units.input_factors, outputs,
+    outputs.assign(static_cast<std::size_t>(model.outputs()), *meters);
+  rescale_to_si(model, *tau, units.input_factors, outputs,
                 "options; converted from time " + (units.time.empty() ? "s" : units.time) +
                     ", length " + (units.length.empty() ? "m" : units.length));
-  if constexpr (std::is_same_v<Model, StateSpace>) {
-    model = dense;
-  } else {
-    model.E = SparseMatrix();
-    model.A = dense.A.sparseView();
-    model.B = dense.B;
-    model.C = dense.C;
-    model.D = dense.D;
-    model.sample_time = dense.sample_time;
-    model.units = dense.units;
-  }
 }
 
 SparseStateSpace to_sparse(const StateSpace& dense) {

@@ -70,8 +70,14 @@ std::optional<double> meters_per(const std::string& unit) {
                        {"mile", 1609.344}});
 }
 
-void rescale_to_si(StateSpace& model, double tau, const std::vector<double>& input_factors,
-                   const std::vector<double>& output_factors, const std::string& source) {
+namespace {
+
+// One body for both model forms: A is scaled as a whole (dense or sparse, same pattern), E of a
+// descriptor model is left alone (E x' = (A / tau) x + ... is the same model in seconds), and
+// B, C, D are dense in both.
+template <typename Model>
+void rescale(Model& model, double tau, const std::vector<double>& input_factors,
+             const std::vector<double>& output_factors, const std::string& source) {
   if (!(tau > 0.0) || !std::isfinite(tau))
     throw InputError({}, fmt::format("time unit factor {} must be a finite number > 0", tau));
   check_factors(input_factors, model.inputs(), "input");
@@ -95,6 +101,18 @@ void rescale_to_si(StateSpace& model, double tau, const std::vector<double>& inp
   model.units.time = "s";
   model.units.length = "m";
   model.units.source = source;
+}
+
+}  // namespace
+
+void rescale_to_si(StateSpace& model, double tau, const std::vector<double>& input_factors,
+                   const std::vector<double>& output_factors, const std::string& source) {
+  rescale(model, tau, input_factors, output_factors, source);
+}
+
+void rescale_to_si(SparseStateSpace& model, double tau, const std::vector<double>& input_factors,
+                   const std::vector<double>& output_factors, const std::string& source) {
+  rescale(model, tau, input_factors, output_factors, source);
 }
 
 }  // namespace rtmor

@@ -45,5 +45,9 @@ struct UnitOptions {
 // channel, each finite and non-zero; throws InputError otherwise.
 void rescale_to_si(StateSpace& model, double tau, const std::vector<double>& input_factors,
                    const std::vector<double>& output_factors, const std::string& source);
+// The same for a sparse descriptor model, without densifying it: A and B are divided by tau
+// (E stays), so a 10^6-state MatrixMarket model can be given a time unit.
+void rescale_to_si(SparseStateSpace& model, double tau, const std::vector<double>& input_factors,
+                   const std::vector<double>& output_factors, const std::string& source);
 
 }  // namespace rtmor

@@ -2,6 +2,7 @@
 
 #include <fstream>
 
+#include "io/load_model.hpp"
 #include "io/model_folder.hpp"
 #include "support/errors.hpp"
 #include "support/sha256.hpp"
@@ -15,6 +16,17 @@ namespace {
 
 void write_text(const std::filesystem::path& path, const std::string& text) {
   std::ofstream(path, std::ios::binary) << text;
+}
+
+// 2 E x' = diag(-2, -4) x + 2 u, y = x1 + x2: E != I, no D.mtx, no signals.yaml.
+void write_descriptor_folder(const std::filesystem::path& folder) {
+  std::filesystem::create_directories(folder);
+  write_text(folder / "A.mtx",
+             "%%MatrixMarket matrix coordinate real general\n2 2 2\n1 1 -2\n2 2 -4\n");
+  write_text(folder / "E.mtx",
+             "%%MatrixMarket matrix coordinate real general\n2 2 2\n1 1 2\n2 2 2\n");
+  write_text(folder / "B.mtx", "%%MatrixMarket matrix array real general\n2 1\n2\n2\n");
+  write_text(folder / "C.mtx", "%%MatrixMarket matrix array real general\n1 2\n1\n1\n");
 }
 
 }  // namespace
@@ -42,13 +54,7 @@ TEST_CASE("a model folder round-trips with names and sample time") {
 
 TEST_CASE("D defaults to zeros, names to x1.., and E is folded into the dense model") {
   TempDir dir;
-  std::filesystem::create_directories(dir / "m");
-  write_text(dir / "m" / "A.mtx",
-             "%%MatrixMarket matrix coordinate real general\n2 2 2\n1 1 -2\n2 2 -4\n");
-  write_text(dir / "m" / "E.mtx",
-             "%%MatrixMarket matrix coordinate real general\n2 2 2\n1 1 2\n2 2 2\n");
-  write_text(dir / "m" / "B.mtx", "%%MatrixMarket matrix array real general\n2 1\n2\n2\n");
-  write_text(dir / "m" / "C.mtx", "%%MatrixMarket matrix array real general\n1 2\n1\n1\n");
+  write_descriptor_folder(dir / "m");
   const rtmor::SparseStateSpace sparse = rtmor::read_sparse_model_folder(dir / "m");
   CHECK_FALSE(sparse.has_identity_E());
   CHECK(sparse.D == Matrix::Zero(1, 1));
@@ -66,6 +72,29 @@ TEST_CASE("D defaults to zeros, names to x1.., and E is folded into the dense mo
         std::string(name) + ".mtx\n" + std::string(std::istreambuf_iterator<char>(in), {});
   }
   CHECK(dense.provenance.sha256 == rtmor::sha256_hex(digest_input));
+}
+
+TEST_CASE("units on a sparse descriptor folder keep it sparse, E untouched") {
+  TempDir dir;
+  write_descriptor_folder(dir / "m");
+  rtmor::LoadOptions options;
+  options.units.time = "ms";
+  options.units.length = "mm";
+  const rtmor::SparseStateSpace sparse = rtmor::load_sparse_model(dir / "m", options);
+  REQUIRE_FALSE(sparse.has_identity_E());
+  CHECK(Matrix(sparse.E) == Matrix(Matrix::Identity(2, 2) * 2.0));
+  CHECK(sparse.A.nonZeros() == 2);
+  Matrix expected_a(2, 2);
+  expected_a << -2000, 0, 0, -4000;
+  CHECK(Matrix(sparse.A) == expected_a);
+  CHECK(sparse.C == Matrix::Constant(1, 2, 1e-3));
+  // The dense load of the same folder and options is the same model.
+  const rtmor::StateSpace dense = rtmor::load_model(dir / "m", options);
+  const rtmor::StateSpace folded = rtmor::to_dense(sparse);
+  CHECK(folded.A == dense.A);
+  CHECK(folded.B == dense.B);
+  CHECK(folded.C == dense.C);
+  CHECK(folded.units.source == dense.units.source);
 }
 
 TEST_CASE("signals.yaml errors name the file and line") {
