@@ -1,6 +1,7 @@
 #include "analysis/dc_gain.hpp"
 
 #include <Eigen/LU>
+#include <Eigen/UmfPackSupport>
 #include <limits>
 
 namespace rtmor {
@@ -13,6 +14,25 @@ std::optional<Matrix> dc_gain(const StateSpace& model) {
   if (!(lu.rcond() > threshold))
     return std::nullopt;
   const Matrix x = lu.solve(model.B);
+  return model.is_discrete() ? Matrix(model.D + model.C * x) : Matrix(model.D - model.C * x);
+}
+
+std::optional<Matrix> dc_gain(const SparseStateSpace& model) {
+  // UMFPACK rather than Eigen::SparseLU: the latter never returns on a structurally empty
+  // matrix (Eigen 3.4, SparseLUImpl::expand), e.g. A of a model that is all rigid-body modes.
+  Eigen::UmfPackLU<SparseMatrix> lu;
+  SparseMatrix M = model.A;
+  if (model.is_discrete()) {
+    SparseMatrix identity(M.rows(), M.cols());
+    identity.setIdentity();
+    M = (model.has_identity_E() ? identity : model.E) - M;
+  }
+  lu.compute(M);
+  if (lu.info() != Eigen::Success)
+    return std::nullopt;
+  const Matrix x = lu.solve(model.B);
+  if (lu.info() != Eigen::Success || !x.allFinite())
+    return std::nullopt;
   return model.is_discrete() ? Matrix(model.D + model.C * x) : Matrix(model.D - model.C * x);
 }
 

@@ -16,4 +16,9 @@ namespace rtmor {
 
 std::optional<Matrix> dc_gain(const StateSpace& model);
 
+// The same from the sparse descriptor form, for models too large to densify: one sparse LU
+// (UMFPACK) of A (continuous; E does not enter at s = 0) or of E - A (discrete). Only a
+// structurally or exactly singular matrix is detected (no condition estimate): nullopt then.
+std::optional<Matrix> dc_gain(const SparseStateSpace& model);
+
 }  // namespace rtmor

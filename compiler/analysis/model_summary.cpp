@@ -1,33 +1,10 @@
 #include "analysis/model_summary.hpp"
 
-#include <Eigen/SparseLU>
 #include <algorithm>
 
 #include "analysis/dc_gain.hpp"
 
 namespace rtmor {
-namespace {
-
-// G(0) = D - C A^{-1} B straight from the sparse A (E does not enter at s = 0), for models too
-// large to densify. A structurally or numerically singular A gives no gain.
-std::optional<Matrix> sparse_dc_gain(const SparseStateSpace& model) {
-  Eigen::SparseLU<SparseMatrix> lu;
-  SparseMatrix M = model.A;
-  if (model.is_discrete()) {
-    SparseMatrix identity(M.rows(), M.cols());
-    identity.setIdentity();
-    M = (model.has_identity_E() ? identity : model.E) - M;
-  }
-  lu.compute(M);
-  if (lu.info() != Eigen::Success)
-    return std::nullopt;
-  const Matrix x = lu.solve(model.B);
-  if (lu.info() != Eigen::Success || !x.allFinite())
-    return std::nullopt;
-  return model.is_discrete() ? Matrix(model.D + model.C * x) : Matrix(model.D - model.C * x);
-}
-
-}  // namespace
 
 ModelSummary summarize(const SparseStateSpace& model, const SummaryOptions& options) {
   ModelSummary summary;
@@ -62,7 +39,7 @@ ModelSummary summarize(const SparseStateSpace& model, const SummaryOptions& opti
     summary.lowest_modes = std::move(modes);
     summary.dc_gain = dc_gain(dense);
   } else {
-    summary.dc_gain = sparse_dc_gain(model);
+    summary.dc_gain = dc_gain(model);
   }
   return summary;
 }

@@ -1,5 +1,7 @@
 #include <doctest/doctest.h>
 
+#include <Eigen/LU>
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -8,6 +10,7 @@
 #include "analysis/model_summary.hpp"
 #include "analysis/modes.hpp"
 #include "analysis/poles.hpp"
+#include "model/lattice_model.hpp"
 #include "support/two_mass.hpp"
 
 using rtmor::Matrix;
@@ -35,6 +38,35 @@ TEST_CASE("two-mass chain: DC gain is K^-1 b, x1/F = 1/k and x2/F = 2/k") {
   REQUIRE(gain.has_value());
   CHECK((*gain)(0, 0) == doctest::Approx(1.0 / chain.k).epsilon(1e-13));
   CHECK((*gain)(1, 0) == doctest::Approx(2.0 / chain.k).epsilon(1e-13));
+}
+
+TEST_CASE("DC gain from the sparse descriptor form: a lattice's static compliance, E ignored") {
+  // Structural lattice at rest: K q = F, so G(0) = output_map K^-1 input_map whatever M and D.
+  rtmor::LatticeParameters p;
+  p.nx = 6;
+  p.ny = 5;
+  p.inputs = 2;
+  p.outputs = 3;
+  const rtmor::LatticeMatrices lattice = rtmor::lattice_matrices(p);
+  const Matrix compliance = Matrix(lattice.K).partialPivLu().solve(lattice.input_map);
+  const auto sparse = rtmor::dc_gain(rtmor::lattice_model(p));
+  REQUIRE(sparse.has_value());
+  const Matrix expected = lattice.output_map * compliance;
+  CHECK((*sparse - expected).norm() <= 1e-12 * expected.norm());
+
+  // Discrete, E != I: G(1) = D + C (E - A)^-1 B, the same as the dense form.
+  rtmor::SparseStateSpace discrete = rtmor::lattice_model(p);
+  discrete.A = discrete.E * 0.5;  // (E - A) = E / 2 at z = 1
+  discrete.sample_time = 1e-3;
+  const auto gain = rtmor::dc_gain(discrete);
+  const auto dense = rtmor::dc_gain(rtmor::to_dense(discrete));
+  REQUIRE(gain.has_value());
+  REQUIRE(dense.has_value());
+  CHECK((*gain - *dense).norm() <= 1e-12 * dense->norm());
+
+  rtmor::SparseStateSpace free = rtmor::lattice_model(p);
+  free.A.setZero();  // every pole at s = 0
+  CHECK_FALSE(rtmor::dc_gain(free).has_value());
 }
 
 TEST_CASE("a free-floating mass has marginal poles and no DC gain") {
