@@ -2,6 +2,8 @@
 target_sources(rtmor PRIVATE
   main.cpp
   load_options.cpp
+  reduction_path.cpp
+  adi_options.cpp
   command_info.cpp
   command_convert.cpp
   command_hsv.cpp

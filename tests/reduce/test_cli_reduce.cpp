@@ -46,8 +46,9 @@ TEST_CASE("rtmor hsv --json prints the HSVs of the stable part and the unstable 
   const auto result = run_rtmor("hsv --json '" + folder.string() + "'");
   REQUIRE(result.exit_code == 0);
   const auto json = nlohmann::json::parse(result.out);
-  CHECK(json.size() == 2);
+  CHECK(json.size() == 3);
   CHECK(json["unstable_states"] == 1);
+  CHECK(json["path"] == "dense");
   REQUIRE(json["hsv"].size() == 7);
   // The integrator is split off exactly; the stable part is SLICOT's example.
   CHECK(json["hsv"][0].get<double>() == doctest::Approx(2.5139).epsilon(2e-5));

@@ -1,0 +1,72 @@
+#include "cli/adi_options.hpp"
+
+#include <fmt/core.h>
+
+#include <cstdio>
+
+namespace rtmor::cli {
+namespace {
+
+nlohmann::ordered_json factor_json(const LowRankFactor& factor) {
+  nlohmann::ordered_json out;
+  out["iterations"] = factor.iterations;
+  out["relative_residual"] = factor.relative_residual;
+  out["rank"] = factor.Z.cols();
+  return out;
+}
+
+}  // namespace
+
+void add_adi_options(CLI::App* app, AdiCliOptions& options) {
+  app->add_option("--adi-tol", options.tolerance,
+                  "Sparse path: stop ADI at this relative Lyapunov residual")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  app->add_option("--adi-max-iterations", options.max_iterations,
+                  "Sparse path: fail (exit 3) beyond this many ADI shifts")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  app->add_option("--shifts", options.shifts,
+                  "Sparse path: ADI shifts, projection (adaptive) or penzl (one cyclic set)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"projection", "penzl"}));
+  app->add_flag("--quiet", options.quiet, "Sparse path: no ADI progress lines on stderr");
+}
+
+LowRankAdiOptions make_adi_options(const AdiCliOptions& options) {
+  LowRankAdiOptions adi;
+  adi.residual_tolerance = options.tolerance;
+  adi.max_iterations = options.max_iterations;
+  adi.shifts = options.shifts == "penzl" ? AdiShiftStrategy::kPenzl : AdiShiftStrategy::kProjection;
+  if (!options.quiet) {
+    adi.progress = [](const AdiProgress& p) {
+      fmt::print(stderr,
+                 "adi {:>4}  shift {:.4e}{:+.4e}i  residual ctrb {:.3e} obsv {:.3e}  {:.2f} s\n",
+                 p.iteration, p.shift.real(), p.shift.imag(), p.controllability_residual,
+                 p.observability_residual, p.elapsed_seconds);
+    };
+  }
+  return adi;
+}
+
+nlohmann::ordered_json adi_json(const LowRankGramians& run, const AdiCliOptions& options) {
+  nlohmann::ordered_json out;
+  out["controllability"] = factor_json(run.controllability);
+  out["observability"] = factor_json(run.observability);
+  out["shifts_used"] = run.shifts.size();  // a complex pair counts once
+  out["tolerance"] = options.tolerance;
+  out["shift_strategy"] = options.shifts;
+  out["factorizations"] = run.factorizations;
+  out["seconds"] = run.seconds;
+  return out;
+}
+
+std::string adi_text(const LowRankGramians& run) {
+  return fmt::format(
+      "{} / {} iterations, relative residual {:.2e} / {:.2e}, factor ranks {} / {}, {:.2f} s",
+      run.controllability.iterations, run.observability.iterations,
+      run.controllability.relative_residual, run.observability.relative_residual,
+      run.controllability.Z.cols(), run.observability.Z.cols(), run.seconds);
+}
+
+}  // namespace rtmor::cli

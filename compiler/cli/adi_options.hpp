@@ -1,0 +1,37 @@
+// The low-rank ADI options of the sparse path (reduce/low_rank_adi.hpp) as `rtmor hsv` and
+// `rtmor reduce` expose them, the progress lines a long run prints on stderr, and how a run is
+// reported (JSON and text).
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "reduce/low_rank_adi.hpp"
+
+namespace rtmor::cli {
+
+struct AdiCliOptions {
+  double tolerance = LowRankAdiOptions{}.residual_tolerance;  // --adi-tol
+  Index max_iterations = LowRankAdiOptions{}.max_iterations;  // --adi-max-iterations
+  std::string shifts = "projection";                          // --shifts projection|penzl
+  bool quiet = false;                                         // --quiet: no progress lines
+};
+
+// Registers the options above on `app`; `options` must outlive `app`.
+void add_adi_options(CLI::App* app, AdiCliOptions& options);
+
+// The library options; unless quiet, `progress` prints one line per ADI step on stderr (never
+// stdout, which may be carrying JSON): iteration, shift, both relative residuals, seconds.
+LowRankAdiOptions make_adi_options(const AdiCliOptions& options);
+
+// {"controllability": {"iterations", "relative_residual", "rank"}, "observability": {...},
+//  "shifts_used", "tolerance", "shift_strategy", "factorizations", "seconds"}
+nlohmann::ordered_json adi_json(const LowRankGramians& run, const AdiCliOptions& options);
+
+// One line, controllability / observability: "41 / 41 iterations, relative residual
+// 8.9e-11 / 8.9e-11, factor ranks 96 / 96, 0.42 s" (the factorization counts are
+// run.factorizations).
+std::string adi_text(const LowRankGramians& run);
+
+}  // namespace rtmor::cli

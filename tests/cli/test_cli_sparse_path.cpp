@@ -1,0 +1,133 @@
+// `rtmor hsv` on the sparse low-rank path: the same answers as the dense path,
+// the path chosen by size, the ADI progress on stderr only, and the usage errors. The models are
+// small generated lattices so that the tests stay fast under the sanitizers.
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "io/model_folder.hpp"
+#include "model/lattice_model.hpp"
+#include "support/run_command.hpp"
+
+using rtmor::test::run_rtmor;
+
+namespace {
+
+// n = 2·15·10 = 300; damped enough that ADI converges in well under 100 shifts, and the 10th
+// HSV is still about 5e-3·σ_1 (far above the ADI accuracy), so "10 leading HSVs" is a
+// meaningful comparison.
+rtmor::LatticeParameters test_lattice() {
+  rtmor::LatticeParameters p;
+  p.nx = 15;
+  p.ny = 10;
+  p.alpha = 10.0;
+  p.beta = 5e-3;
+  return p;
+}
+
+std::string write_lattice(const rtmor::test::TempDir& dir, const rtmor::LatticeParameters& p,
+                          const std::string& name) {
+  const auto folder = dir / name;
+  rtmor::write_model_folder(rtmor::lattice_model(p), folder);
+  return "'" + folder.string() + "'";
+}
+
+}  // namespace
+
+TEST_CASE("rtmor hsv: --dense and --sparse agree on the 10 leading HSVs of a lattice to 1e-8") {
+  rtmor::test::TempDir dir;
+  const std::string model = write_lattice(dir, test_lattice(), "lattice");
+  const auto dense = run_rtmor("hsv --json --dense " + model);
+  REQUIRE(dense.exit_code == 0);
+  const auto sparse = run_rtmor("hsv --json --sparse --quiet --adi-tol 1e-12 " + model);
+  REQUIRE(sparse.exit_code == 0);
+  CHECK(sparse.err.empty());  // --quiet: no progress lines
+  const auto d = nlohmann::json::parse(dense.out);
+  const auto s = nlohmann::json::parse(sparse.out);
+  CHECK(d["path"] == "dense");
+  CHECK_FALSE(d.contains("adi"));
+  CHECK(d["unstable_states"] == 0);
+  CHECK(s["path"] == "sparse");
+  CHECK(s["unstable_states"] == 0);
+  REQUIRE(s["hsv"].size() >= 10);
+  for (std::size_t i = 0; i < 10; ++i) {
+    CAPTURE(i);
+    const double reference = d["hsv"][i].get<double>();
+    CHECK(std::abs(s["hsv"][i].get<double>() - reference) <= 1e-8 * reference);
+  }
+  const auto& adi = s["adi"];
+  for (const char* equation : {"controllability", "observability"}) {
+    CAPTURE(equation);
+    CHECK(adi[equation]["iterations"].get<int>() > 0);
+    CHECK(adi[equation]["relative_residual"].get<double>() <= 1e-12);
+    CHECK(adi[equation]["rank"].get<int>() >= 10);
+  }
+  CHECK(adi["tolerance"] == 1e-12);
+  CHECK(adi["shift_strategy"] == "projection");
+  CHECK(adi["factorizations"].get<std::string>().find("UMFPACK") != std::string::npos);
+  CHECK(adi["seconds"].get<double>() >= 0.0);
+}
+
+TEST_CASE("rtmor hsv: the path follows --sparse-above, and the text output says why") {
+  rtmor::LatticeParameters p = test_lattice();
+  p.nx = 4;
+  p.ny = 3;  // n = 24
+  rtmor::test::TempDir dir;
+  const std::string model = write_lattice(dir, p, "small");
+  const auto above = run_rtmor("hsv --json --quiet --sparse-above 23 " + model);
+  REQUIRE(above.exit_code == 0);
+  CHECK(nlohmann::json::parse(above.out)["path"] == "sparse");
+  const auto at = run_rtmor("hsv --json --sparse-above 24 " + model);
+  REQUIRE(at.exit_code == 0);
+  CHECK(nlohmann::json::parse(at.out)["path"] == "dense");
+  CHECK(nlohmann::json::parse(run_rtmor("hsv --json " + model).out)["path"] == "dense");
+
+  const auto text = run_rtmor("hsv --quiet --sparse-above 23 " + model);
+  REQUIRE(text.exit_code == 0);
+  CHECK(text.out.find("path             sparse low-rank (n = 24 > 23") != std::string::npos);
+  const auto dense_text = run_rtmor("hsv " + model);
+  CHECK(dense_text.out.find("path             dense (n = 24 <= 2000") != std::string::npos);
+}
+
+TEST_CASE("rtmor hsv: ADI progress goes to stderr, one line per step, stdout stays JSON") {
+  rtmor::test::TempDir dir;
+  const std::string model = write_lattice(dir, test_lattice(), "lattice");
+  const auto result = run_rtmor("hsv --json --sparse " + model);
+  REQUIRE(result.exit_code == 0);
+  const auto json = nlohmann::json::parse(result.out);  // throws on anything but JSON
+  std::size_t lines = 0;
+  for (std::size_t at = 0; (at = result.err.find("adi ", at)) != std::string::npos; ++at)
+    ++lines;
+  CHECK(lines > 1);
+  CHECK(result.err.find("shift ") != std::string::npos);
+  CHECK(result.err.find("residual ctrb ") != std::string::npos);
+  CHECK(result.err.find(" obsv ") != std::string::npos);
+  // One line per step: as many lines as shifts used (a complex pair is one step).
+  CHECK(static_cast<std::size_t>(std::count(result.err.begin(), result.err.end(), '\n')) ==
+        json["adi"]["shifts_used"].get<std::size_t>());
+}
+
+TEST_CASE("rtmor hsv: path usage errors exit 2 and name what to use") {
+  rtmor::LatticeParameters p = test_lattice();
+  p.nx = 4;
+  p.ny = 3;
+  rtmor::test::TempDir dir;
+  const std::string model = write_lattice(dir, p, "small");
+  const auto both = run_rtmor("hsv --dense --sparse " + model);
+  CHECK(both.exit_code == 2);
+  CHECK(both.err.find("--dense excludes --sparse") != std::string::npos);
+  CHECK(run_rtmor("hsv --shifts newton " + model).exit_code == 2);
+  CHECK(run_rtmor("hsv --adi-tol 0 " + model).exit_code == 2);
+
+  // The sparse path solves continuous-time Lyapunov equations: a discrete model is refused.
+  rtmor::SparseStateSpace discrete = rtmor::lattice_model(p);
+  discrete.sample_time = 1e-3;
+  rtmor::write_model_folder(discrete, dir / "discrete");
+  const auto refused = run_rtmor("hsv --sparse '" + (dir / "discrete").string() + "'");
+  CHECK(refused.exit_code == 2);
+  CHECK(refused.err.find("discrete") != std::string::npos);
+  CHECK(refused.err.find("--dense") != std::string::npos);
+}
