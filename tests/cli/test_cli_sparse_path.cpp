@@ -1,4 +1,4 @@
-// `rtmor hsv` on the sparse low-rank path: the same answers as the dense path,
+// `rtmor hsv` and `rtmor reduce` on the sparse low-rank path: the same answers as the dense path,
 // the path chosen by size, the ADI progress on stderr only, and the usage errors. The models are
 // small generated lattices so that the tests stay fast under the sanitizers.
 #include <doctest/doctest.h>
@@ -8,6 +8,8 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
+#include "analysis/dc_gain.hpp"
+#include "analysis/dense_svd.hpp"
 #include "io/model_folder.hpp"
 #include "model/lattice_model.hpp"
 #include "support/run_command.hpp"
@@ -110,17 +112,66 @@ TEST_CASE("rtmor hsv: ADI progress goes to stderr, one line per step, stdout sta
         json["adi"]["shifts_used"].get<std::size_t>());
 }
 
-TEST_CASE("rtmor hsv: path usage errors exit 2 and name what to use") {
+TEST_CASE("rtmor reduce --sparse: the written model's DC gain error is the one reported") {
+  const rtmor::LatticeParameters p = test_lattice();
+  rtmor::test::TempDir dir;
+  const std::string model = write_lattice(dir, p, "lattice");
+  const auto out = dir / "reduced";
+  const auto result =
+      run_rtmor("reduce --sparse --quiet --hsv-tol 1e-6 --json -o '" + out.string() + "' " + model);
+  REQUIRE(result.exit_code == 0);
+  CHECK(result.err.empty());
+  const auto json = nlohmann::json::parse(result.out);
+  for (const char* key :
+       {"order", "kept_unstable", "method", "hsv", "error_bound", "hinf_error", "dc_gain_error",
+        "hinf_norm", "hinf_norm_hz", "minimal_order", "notes", "path", "adi"}) {
+    CHECK_MESSAGE(json.contains(key), key);
+  }
+  CHECK(json["path"] == "sparse");
+  CHECK(json["kept_unstable"] == 0);
+  CHECK(json["hinf_error"].is_null());
+  CHECK(json["notes"].get<std::string>().find("hinf_error") != std::string::npos);
+  const rtmor::StateSpace reduced = rtmor::read_model_folder(out);
+  CHECK(reduced.states() == json["order"].get<rtmor::Index>());
+  CHECK(reduced.states() > 0);
+
+  // Independently: both DC gains densely, from the generated model and the written folder.
+  const auto full_gain = rtmor::dc_gain(rtmor::to_dense(rtmor::lattice_model(p)));
+  const auto reduced_gain = rtmor::dc_gain(reduced);
+  REQUIRE(full_gain.has_value());
+  REQUIRE(reduced_gain.has_value());
+  const double error = rtmor::dense_svd(*full_gain - *reduced_gain, false).sigma(0);
+  const double reported = json["dc_gain_error"].get<double>();
+  CAPTURE(error);
+  CAPTURE(reported);
+  // The two differ by the round-off of two G(0) computations (and of the 17 written digits).
+  CHECK(std::abs(error - reported) <= 1e-6 * reported + 1e-14 * full_gain->norm());
+  CHECK(reported <= json["error_bound"].get<double>());
+}
+
+TEST_CASE("rtmor hsv/reduce: path usage errors exit 2 and name what to use") {
   rtmor::LatticeParameters p = test_lattice();
   p.nx = 4;
   p.ny = 3;
   rtmor::test::TempDir dir;
   const std::string model = write_lattice(dir, p, "small");
+  const auto out = dir / "never";
   const auto both = run_rtmor("hsv --dense --sparse " + model);
   CHECK(both.exit_code == 2);
   CHECK(both.err.find("--dense excludes --sparse") != std::string::npos);
+  CHECK(
+      run_rtmor("reduce --dense --sparse --order 2 -o '" + out.string() + "' " + model).exit_code ==
+      2);
   CHECK(run_rtmor("hsv --shifts newton " + model).exit_code == 2);
   CHECK(run_rtmor("hsv --adi-tol 0 " + model).exit_code == 2);
+
+  const auto spa =
+      run_rtmor("reduce --sparse --method spa --order 2 -o '" + out.string() + "' " + model);
+  CHECK(spa.exit_code == 2);
+  CHECK(spa.err.find("--dense") != std::string::npos);
+  CHECK(spa.err.find("spa") != std::string::npos);
+  CHECK(spa.err.find("adi ") == std::string::npos);  // refused before any ADI step
+  CHECK_FALSE(std::filesystem::exists(out));
 
   // The sparse path solves continuous-time Lyapunov equations: a discrete model is refused.
   rtmor::SparseStateSpace discrete = rtmor::lattice_model(p);
