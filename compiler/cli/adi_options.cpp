@@ -27,9 +27,10 @@ void add_adi_options(CLI::App* app, AdiCliOptions& options) {
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
   app->add_option("--shifts", options.shifts,
-                  "Sparse path: ADI shifts, projection (adaptive) or penzl (one cyclic set)")
+                  "Sparse path: ADI shifts, auto (wachspress for a symmetric pencil, else "
+                  "projection), projection (adaptive), penzl or wachspress (cyclic sets)")
       ->capture_default_str()
-      ->check(CLI::IsMember({"projection", "penzl"}));
+      ->check(CLI::IsMember({"auto", "projection", "penzl", "wachspress"}));
   app->add_flag("--quiet", options.quiet, "Sparse path: no ADI progress lines on stderr");
 }
 
@@ -37,7 +38,10 @@ LowRankAdiOptions make_adi_options(const AdiCliOptions& options) {
   LowRankAdiOptions adi;
   adi.residual_tolerance = options.tolerance;
   adi.max_iterations = options.max_iterations;
-  adi.shifts = options.shifts == "penzl" ? AdiShiftStrategy::kPenzl : AdiShiftStrategy::kProjection;
+  adi.shifts = options.shifts == "penzl"        ? AdiShiftStrategy::kPenzl
+               : options.shifts == "projection" ? AdiShiftStrategy::kProjection
+               : options.shifts == "wachspress" ? AdiShiftStrategy::kWachspress
+                                                : AdiShiftStrategy::kAuto;
   if (!options.quiet) {
     adi.progress = [](const AdiProgress& p) {
       fmt::print(stderr,
@@ -55,7 +59,7 @@ nlohmann::ordered_json adi_json(const LowRankGramians& run, const AdiCliOptions&
   out["observability"] = factor_json(run.observability);
   out["shifts_used"] = run.shifts.size();  // a complex pair counts once
   out["tolerance"] = options.tolerance;
-  out["shift_strategy"] = options.shifts;
+  out["shift_strategy"] = to_string(run.strategy);  // what `auto` resolved to
   out["factorizations"] = run.factorizations;
   out["seconds"] = run.seconds;
   return out;

@@ -14,8 +14,8 @@ namespace rtmor::cli {
 struct AdiCliOptions {
   double tolerance = LowRankAdiOptions{}.residual_tolerance;  // --adi-tol
   Index max_iterations = LowRankAdiOptions{}.max_iterations;  // --adi-max-iterations
-  std::string shifts = "projection";                          // --shifts projection|penzl
-  bool quiet = false;                                         // --quiet: no progress lines
+  std::string shifts = "auto";  // --shifts auto|projection|penzl|wachspress
+  bool quiet = false;           // --quiet: no progress lines
 };
 
 // Registers the options above on `app`; `options` must outlive `app`.

@@ -168,9 +168,9 @@ void adi_step(ShiftedSolver& solver, Complex p, const std::vector<Equation*>& ac
   }
 }
 
-void run_adi(std::vector<Equation>& equations, bool shared_solver, const SparseMatrix& A,
-             const SparseMatrix& E, const LowRankAdiOptions& options,
-             std::vector<Complex>& used_shifts) {
+AdiShiftStrategy run_adi(std::vector<Equation>& equations, bool shared_solver,
+                         const SparseMatrix& A, const SparseMatrix& E,
+                         const LowRankAdiOptions& options, std::vector<Complex>& used_shifts) {
   const auto start = std::chrono::steady_clock::now();
   const double nan = std::numeric_limits<double>::quiet_NaN();
   constexpr Index kProjectionColumns = 60;
@@ -309,9 +309,24 @@ void run_adi(std::vector<Equation>& equations, bool shared_solver, const SparseM
     eq.result.Z = eq.take_factor();
     eq.result.residual_factor = eq.W;
   }
+  return strategy;
 }
 
 }  // namespace
+
+const char* to_string(AdiShiftStrategy strategy) {
+  switch (strategy) {
+    case AdiShiftStrategy::kAuto:
+      return "auto";
+    case AdiShiftStrategy::kProjection:
+      return "projection";
+    case AdiShiftStrategy::kPenzl:
+      return "penzl";
+    case AdiShiftStrategy::kWachspress:
+      return "wachspress";
+  }
+  return "auto";
+}
 
 Matrix compress_columns(Eigen::Ref<const Matrix> Z, double tolerance) {
   if (Z.cols() == 0)
@@ -333,7 +348,7 @@ LowRankGramians low_rank_gramians(const SparseStateSpace& model, const LowRankAd
   equations[1].W = model.C.transpose();
 
   LowRankGramians result;
-  run_adi(equations, !backward, model.A, model.E, options, result.shifts);
+  result.strategy = run_adi(equations, !backward, model.A, model.E, options, result.shifts);
   result.controllability = std::move(equations[0].result);
   result.observability = std::move(equations[1].result);
   result.factorizations = forward.statistics();
@@ -350,7 +365,7 @@ LowRankFactor low_rank_lyapunov(const SparseMatrix& A, const SparseMatrix& E, co
   equations[0].solver = &solver;
   equations[0].W = B;
   std::vector<Complex> shifts;
-  run_adi(equations, true, A, E, options, shifts);
+  (void)run_adi(equations, true, A, E, options, shifts);
   return std::move(equations[0].result);
 }
 

@@ -60,6 +60,9 @@ namespace rtmor {
 
 enum class AdiShiftStrategy { kAuto, kProjection, kPenzl, kWachspress };
 
+// "auto", "projection", "penzl", "wachspress".
+const char* to_string(AdiShiftStrategy strategy);
+
 // What the progress callback sees after every ADI step.
 struct AdiProgress {
   Index iteration = 0;                  // shifts used so far (a complex pair counts two)
@@ -95,7 +98,8 @@ struct LowRankGramians {
   LowRankFactor controllability;  // Zc
   LowRankFactor observability;    // Zo
   std::vector<Complex> shifts;    // every shift used, in order (pairs listed once)
-  std::string factorizations;     // ShiftedSolver statistics
+  AdiShiftStrategy strategy = AdiShiftStrategy::kAuto;  // the one used (never kAuto)
+  std::string factorizations;                           // ShiftedSolver statistics
   double seconds = 0.0;
 };
 
