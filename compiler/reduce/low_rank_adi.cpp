@@ -103,7 +103,10 @@ constexpr double kWachspressMargin = 2.0;
 std::vector<Complex> real_spectrum_shifts(ShiftedSolver& solver, const SparseMatrix& A,
                                           const SparseMatrix& E, const LowRankAdiOptions& options) {
   double a = std::numeric_limits<double>::infinity(), b = 0.0;
-  for (const Complex r : pencil_ritz_values(solver, A, E, options.penzl)) {
+  PenzlShiftParameters steps;
+  steps.arnoldi_steps = options.spectral_bound_steps;
+  steps.inverse_steps = options.spectral_bound_steps;
+  for (const Complex r : pencil_ritz_values(solver, A, E, steps)) {
     if (std::abs(r.imag()) > 1e-8 * std::abs(r))
       return {};
     a = std::min(a, -r.real());

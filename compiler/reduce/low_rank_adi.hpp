@@ -77,6 +77,9 @@ struct LowRankAdiOptions {
   Index max_iterations = 400;         // NumericalError beyond this many shifts
   AdiShiftStrategy shifts = AdiShiftStrategy::kAuto;
   PenzlShiftParameters penzl;
+  // Wachspress: Arnoldi steps at each end of the spectrum for the spectral interval (the
+  // extreme Ritz values converge first, and the interval is widened twofold anyway).
+  Index spectral_bound_steps = 20;
   // Projection shifts per refill at most (Penzl's greedy selection among the Ritz values).
   Index projection_shift_count = 8;
   // Columns of Z kept before it is compressed during the iteration; 0: about 1 GiB per factor

@@ -16,7 +16,7 @@ namespace {
 using ComplexSparse = Eigen::SparseMatrix<Complex, Eigen::ColMajor, int>;
 
 // Flops per nonzero of the Cholesky factor above which CHOLMOD factors supernodally.
-constexpr double kSupernodalSwitch = 400.0;
+constexpr double kSupernodalSwitch = 200.0;
 
 bool same_pattern(const SparseMatrix& a, const SparseMatrix& b) {
   return a.rows() == b.rows() && a.cols() == b.cols() && a.nonZeros() == b.nonZeros() &&
@@ -92,10 +92,11 @@ ShiftedSolver::ShiftedSolver(const SparseMatrix& A, const SparseMatrix& E, bool 
   common.nmethods = 2;
   common.method[0].ordering = CHOLMOD_AMD;
   common.method[1].ordering = CHOLMOD_METIS;
-  // Supernodal only for factors dense enough to feed BLAS sizeable blocks: CHOLMOD's default
-  // switch (40 flops per factor nonzero) picks it for rail_79841 (70), where the many small
-  // BLAS calls make it 4x slower here than the simplicial factorization (0.23 s against
-  // 0.057 s per shift).
+  // Supernodal only for factors dense enough to feed BLAS sizeable blocks. CHOLMOD's default
+  // switch (40 flops per factor nonzero) picks it for rail_79841 (70 flops per nonzero), where
+  // the many small BLAS calls make it 4x slower than the simplicial factorization (0.23 s
+  // against 0.057 s per shift); for the heat lattice of n = 10^6 (370 flops per nonzero)
+  // supernodal is 3x faster (3.4 s against 10.5 s). The switch sits between the two.
   backends_->cholesky.setMode(Eigen::CholmodAuto);
   common.supernodal_switch = kSupernodalSwitch;
   backends_->cholesky.cholmod().print = 0;  // a failed Cholesky is handled, not printed

@@ -11,7 +11,7 @@
 //     definite, E symmetric positive definite) M is SPD for every p <= 0. A failed Cholesky
 //     (M not positive definite after all) falls back to LU. The ordering is AMD or METIS,
 //     whichever fills less; the factorization simplicial unless the factor is dense enough
-//     (over 400 flops per nonzero) for supernodal BLAS blocks to pay.
+//     (over 200 flops per nonzero) for supernodal BLAS blocks to pay.
 //   - UMFPACK LU otherwise, in real arithmetic for real p and complex arithmetic (umfpack_zi_*
 //     through Eigen's UmfPackSupport) for complex p.
 //   A and E are first brought onto the union of their sparsity patterns, so every shifted
