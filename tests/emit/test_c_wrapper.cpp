@@ -13,18 +13,12 @@
 #include "pipeline/compile.hpp"
 #include "pipeline/spec.hpp"
 #include "support/run_command.hpp"
+#include "support/temp_dir.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 using namespace rtmor;
-
-fs::path fresh_dir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("rtmor_c_wrapper_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
 
 // Writes the spec's generated files into `dir`.
 void compile_into(const fs::path& spec_file, const fs::path& dir) {
@@ -50,7 +44,8 @@ TEST_CASE("C wrapper: prefix from namespace and class name") {
 }
 
 TEST_CASE("C wrapper: a C99 program steps the model bit for bit like the C++ class") {
-  const fs::path dir = fresh_dir("washer");
+  const test::TempDir temp;
+  const fs::path& dir = temp.path();
   const fs::path spec_file = dir / "spec.yaml";
   std::ofstream(spec_file) << fmt::format(
       "model: {}/models/washer_1dof/washer_1dof\n"
@@ -118,7 +113,8 @@ int main() {
 }
 
 TEST_CASE("C wrapper: emit.c_wrapper must be a boolean, and is off by default") {
-  const fs::path dir = fresh_dir("spec");
+  const test::TempDir temp;
+  const fs::path& dir = temp.path();
   const fs::path spec_file = dir / "spec.yaml";
   std::ofstream(spec_file) << fmt::format(
       "model: {}/models/washer_1dof/washer_1dof\n"

@@ -18,6 +18,7 @@
 #include "rig_fixture.hpp"
 #include "rtmor/rt/hil_loop.hpp"
 #include "rtmor/rt/udp_rig_io.hpp"
+#include "support/temp_dir.hpp"
 
 extern char** environ;
 
@@ -78,17 +79,11 @@ class TargetProcess {
   long commands_ = -1, dropped_ = -1;
 };
 
-fs::path fresh_dir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("rtmor_udp_process_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
 }  // namespace
 
 TEST_CASE("udp backend across processes: round trips, and losses seen on both sides") {
-  TargetProcess target(fresh_dir("round_trip"), "1000", "5");
+  const rtmor::test::TempDir dir;
+  TargetProcess target(dir.path(), "1000", "5");
   REQUIRE(target.running());
   UdpSettings settings;
   settings.target_port = target.port();
@@ -115,7 +110,8 @@ TEST_CASE("udp backend across processes: round trips, and losses seen on both si
 }
 
 TEST_CASE("udp backend across processes: a HIL loop runs to its end over the socket") {
-  TargetProcess target(fresh_dir("hil"), "0", "0");
+  const rtmor::test::TempDir dir;
+  TargetProcess target(dir.path(), "0", "0");
   REQUIRE(target.running());
   UdpSettings settings;
   settings.target_port = target.port();
