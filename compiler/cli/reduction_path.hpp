@@ -7,9 +7,11 @@
 //           continuous-time pencil.
 //
 // Unless --dense or --sparse forces one, the sparse path is taken above kDefaultSparseAbove
-// states (--sparse-above N moves the threshold). The default is where the two cost about the
-// same on this project's 2-core reference machine for generated damped lattices
-// (tools/generate_structure.cpp, default ADI options); docs/performance.md has the figures.
+// states (--sparse-above N moves the threshold). The two cost about the same at 300–500 states
+// on this project's 2-core reference machine (generated damped lattices); the default is kept
+// higher because the dense path resolves every HSV, keeps marginal and unstable parts exactly
+// and measures hinf_error, and at 2000 states it still takes under about 40 s and 0.5 GB.
+// docs/performance.md has the figures.
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -33,10 +35,10 @@ void add_path_options(CLI::App* app, PathOptions& options);
 
 struct ChosenPath {
   bool sparse = false;
-  std::string reason;  // "--sparse", "n = 79841 > 3000, the --sparse-above threshold", ...
+  std::string reason;  // "--sparse", "n = 79841 > 2000, the --sparse-above threshold", ...
 
   const char* name() const { return sparse ? "sparse" : "dense"; }  // the JSON "path" value
-  // "sparse low-rank (n = 79841 > 3000, the --sparse-above threshold)", for the text output.
+  // "sparse low-rank (n = 79841 > 2000, the --sparse-above threshold)", for the text output.
   std::string description() const;
 };
 
