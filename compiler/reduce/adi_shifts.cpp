@@ -250,7 +250,8 @@ std::vector<Complex> select_shifts(const std::vector<Complex>& candidates, Index
   return shifts;
 }
 
-std::vector<Complex> projection_shifts(const ShiftedSolver& solver, const Matrix& columns) {
+std::vector<Complex> projection_shifts(const ShiftedSolver& solver, const Matrix& columns,
+                                       bool transposed) {
   // A basis of the numerically independent part of span(columns), U = Z V_r Λ_r^{-1/2}
   // (orthonormal up to about ε·λ_1/λ_r, which Ritz values for shifts tolerate); directions
   // with λ at the Gram matrix's rounding level are dropped.
@@ -260,8 +261,8 @@ std::vector<Complex> projection_shifts(const ShiftedSolver& solver, const Matrix
     throw NumericalError("projection shifts: the ADI columns are numerically zero");
   const Matrix u =
       tall_product(columns, range.V * range.lambda.cwiseSqrt().cwiseInverse().asDiagonal());
-  const Matrix projected_a = transposed_product(u, solver.multiply_A(u));
-  const Matrix projected_e = transposed_product(u, solver.multiply_E(u));
+  const Matrix projected_a = transposed_product(u, solver.multiply_A(u, transposed));
+  const Matrix projected_e = transposed_product(u, solver.multiply_E(u, transposed));
   Eigen::GeneralizedEigenSolver<Matrix> eig(projected_a, projected_e, false);
   if (eig.info() != Eigen::Success)
     throw NumericalError("projection shifts: the QZ iteration of the projected pencil failed");

@@ -47,7 +47,9 @@ std::vector<Complex> penzl_shifts(ShiftedSolver& solver, const SparseMatrix& A,
 // Eigenvalues in the right half-plane are reflected into the left one (the projected pencil
 // of a stable but non-normal pencil may have some); infinite and purely imaginary ones are
 // dropped. `columns` are the newest ADI solution columns (or B for the first shifts).
-std::vector<Complex> projection_shifts(const ShiftedSolver& solver, const Matrix& columns);
+// With `transposed`, the columns belong to the dual equation and the pencil is (A^T, E^T).
+std::vector<Complex> projection_shifts(const ShiftedSolver& solver, const Matrix& columns,
+                                       bool transposed = false);
 
 // Penzl's greedy choice (lp_mnmx) of about `count` shifts (pairs count two) from stable
 // `candidates`: first the one minimising max_{c} s(c), then repeatedly the candidate where the

@@ -50,8 +50,9 @@ Matrix concatenate(const std::vector<Matrix>& blocks, Index rows) {
 // realloc): the pages of the columns not yet written are never touched and cost no memory.
 struct Equation {
   ShiftedSolver* solver = nullptr;
-  Matrix W;      // residual factor
-  Matrix store;  // Z = store.leftCols(columns)
+  bool transposed = false;  // the dual equation of a non-symmetric pencil: (A^T, E^T)
+  Matrix W;                 // residual factor
+  Matrix store;             // Z = store.leftCols(columns)
   Index columns = 0;
   double rhs_norm = 0.0;  // ||B^T B||
   bool done = false;
@@ -121,16 +122,17 @@ std::vector<Complex> real_spectrum_shifts(ShiftedSolver& solver, const SparseMat
 
 // [W, A W]: the first projection space. span(W) alone can miss the dynamics entirely (for a
 // structural model with C^T = [c; 0], (C^T)^T A C^T = 0 projects A onto a zero eigenvalue).
-Matrix with_image(const ShiftedSolver& solver, const Matrix& w) {
+Matrix with_image(const ShiftedSolver& solver, const Matrix& w, bool transposed) {
   Matrix both(w.rows(), 2 * w.cols());
   both.leftCols(w.cols()) = w;
-  both.rightCols(w.cols()) = solver.multiply_A(w);
+  both.rightCols(w.cols()) = solver.multiply_A(w, transposed);
   return both;
 }
 
-// One ADI step with shift p for the equations in `active` that share `solver`.
+// One ADI step with shift p for the equations in `active`, all with the pencil of `solver` or
+// all (`transposed`) with its transpose: their right-hand sides are solved together.
 void adi_step(ShiftedSolver& solver, Complex p, const std::vector<Equation*>& active,
-              double compression_tolerance) {
+              bool transposed, double compression_tolerance) {
   Index total = 0;
   for (const Equation* eq : active)
     total += eq->W.cols();
@@ -142,8 +144,8 @@ void adi_step(ShiftedSolver& solver, Complex p, const std::vector<Equation*>& ac
   }
   if (p.imag() == 0.0) {
     const double shift = p.real();
-    const Matrix v = solver.solve(shift, rhs);
-    const Matrix ev = solver.multiply_E(v);
+    const Matrix v = solver.solve(shift, rhs, transposed);
+    const Matrix ev = solver.multiply_E(v, transposed);
     at = 0;
     for (Equation* eq : active) {
       const Index k = eq->W.cols();
@@ -153,12 +155,12 @@ void adi_step(ShiftedSolver& solver, Complex p, const std::vector<Equation*>& ac
     }
     return;
   }
-  const ComplexMatrix v = solver.solve(p, rhs);
+  const ComplexMatrix v = solver.solve(p, rhs, transposed);
   const double gamma = 2.0 * std::sqrt(-p.real());
   const double delta = p.real() / p.imag();
   const Matrix real_part = v.real() + delta * v.imag();
   const Matrix imag_part = v.imag();
-  const Matrix e_real = solver.multiply_E(real_part);
+  const Matrix e_real = solver.multiply_E(real_part, transposed);
   at = 0;
   for (Equation* eq : active) {
     const Index k = eq->W.cols();
@@ -206,25 +208,27 @@ AdiShiftStrategy run_adi(std::vector<Equation>& equations, bool shared_solver,
     // Projection shifts, from each active equation's newest columns (or its right-hand side
     // for the first set); for a shared symmetric pencil the columns are projected together.
     std::vector<Complex> fresh;
-    const auto add = [&](const ShiftedSolver& solver, const Matrix& columns) {
-      for (const Complex s : projection_shifts(solver, columns))
+    const auto add = [&](const ShiftedSolver& solver, const Matrix& columns, bool transposed) {
+      for (const Complex s : projection_shifts(solver, columns, transposed))
         fresh.push_back(s);
     };
     if (shared_solver) {
       std::vector<Matrix> parts;
       for (const Equation& eq : equations)
         if (!eq.done)
-          parts.push_back(initial ? with_image(*eq.solver, eq.W)
+          parts.push_back(initial ? with_image(*eq.solver, eq.W, false)
                                   : eq.fresh_columns(kProjectionColumns));
       Matrix stacked = concatenate(parts, A.rows());
       if (stacked.cols() > kProjectionColumns)
         stacked = Matrix(stacked.rightCols(kProjectionColumns));
-      add(*equations.front().solver, stacked);
+      add(*equations.front().solver, stacked, false);
     } else {
       for (const Equation& eq : equations)
         if (!eq.done)
           add(*eq.solver,
-              initial ? with_image(*eq.solver, eq.W) : eq.fresh_columns(kProjectionColumns));
+              initial ? with_image(*eq.solver, eq.W, eq.transposed)
+                      : eq.fresh_columns(kProjectionColumns),
+              eq.transposed);
     }
     for (Equation& eq : equations)
       eq.fresh_from = eq.columns;
@@ -270,11 +274,11 @@ AdiShiftStrategy run_adi(std::vector<Equation>& equations, bool shared_solver,
           "iterations or the dense path)",
           reached, iteration, options.residual_tolerance));
     }
-    if (shared_solver) {
-      adi_step(*active.front()->solver, p, active, options.compression_tolerance);
-    } else {
+    if (shared_solver) {  // a symmetric pencil: one solve for both right-hand sides
+      adi_step(*active.front()->solver, p, active, false, options.compression_tolerance);
+    } else {  // the same factorization, solved with and transposed
       for (Equation* eq : active)
-        adi_step(*eq->solver, p, {eq}, options.compression_tolerance);
+        adi_step(*eq->solver, p, {eq}, eq->transposed, options.compression_tolerance);
     }
     iteration += steps;
     used_shifts.push_back(p);
@@ -339,24 +343,22 @@ Matrix compress_columns(Eigen::Ref<const Matrix> Z, double tolerance) {
 
 LowRankGramians low_rank_gramians(const SparseStateSpace& model, const LowRankAdiOptions& options) {
   const auto start = std::chrono::steady_clock::now();
-  ShiftedSolver forward(model.A, model.E, false);
-  std::unique_ptr<ShiftedSolver> backward;
-  if (!forward.symmetric())
-    backward = std::make_unique<ShiftedSolver>(model.A, model.E, true);
-
+  // One solver for both equations: the dual one uses the transposed solves of the same
+  // factorizations (every shift is factored once).
+  ShiftedSolver solver(model.A, model.E, false);
   std::vector<Equation> equations(2);
-  equations[0].solver = &forward;
+  equations[0].solver = &solver;
   equations[0].W = model.B;
-  equations[1].solver = backward ? backward.get() : &forward;
+  equations[1].solver = &solver;
+  equations[1].transposed = !solver.symmetric();
   equations[1].W = model.C.transpose();
 
   LowRankGramians result;
-  result.strategy = run_adi(equations, !backward, model.A, model.E, options, result.shifts);
+  result.strategy =
+      run_adi(equations, solver.symmetric(), model.A, model.E, options, result.shifts);
   result.controllability = std::move(equations[0].result);
   result.observability = std::move(equations[1].result);
-  result.factorizations = forward.statistics();
-  if (backward)
-    result.factorizations += "; transposed pencil: " + backward->statistics();
+  result.factorizations = solver.statistics();
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
 }

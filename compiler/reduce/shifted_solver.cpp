@@ -42,6 +42,29 @@ void fill_values(Target& target, const SparseMatrix& a, const SparseMatrix& e, S
     out[k] = alpha * av[k] + beta * ev[k];
 }
 
+// Eigen's UmfPackLU with a solve by the transposed matrix from the same factors (UMFPACK_Aat:
+// the array transpose, not the conjugate), so the dual Lyapunov equation of a non-symmetric
+// pencil needs no factorization of its own.
+template <typename SparseType>
+class TransposableUmfPackLU : public Eigen::UmfPackLU<SparseType> {
+ public:
+  using Scalar = typename SparseType::Scalar;
+  using Dense = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>;
+
+  bool solve_transposed(const Dense& b, Dense& x) const {
+    x.resize(b.rows(), b.cols());
+    for (Index j = 0; j < b.cols(); ++j) {
+      const auto code = Eigen::umfpack_solve(
+          UMFPACK_Aat, this->mp_matrix.outerIndexPtr(), this->mp_matrix.innerIndexPtr(),
+          this->mp_matrix.valuePtr(), &x.col(j).coeffRef(0), &b.col(j).coeffRef(0), this->m_numeric,
+          this->m_control.data(), this->m_umfpackInfo.data());
+      if (code != UMFPACK_OK)
+        return false;
+    }
+    return true;
+  }
+};
+
 }  // namespace
 
 struct ShiftedSolver::Backends {
@@ -49,9 +72,9 @@ struct ShiftedSolver::Backends {
   Cholesky cholesky;
   bool cholesky_analyzed = false;
   bool cholesky_failed_once = false;  // the pencil is not definite: stop trying Cholesky
-  Eigen::UmfPackLU<SparseMatrix> lu_real;
+  TransposableUmfPackLU<SparseMatrix> lu_real;
   bool lu_real_analyzed = false;
-  Eigen::UmfPackLU<ComplexSparse> lu_complex;
+  TransposableUmfPackLU<ComplexSparse> lu_complex;
   bool lu_complex_analyzed = false;
 
   SparseMatrix real_matrix;      // -(A + pE) or (A + pE), on the union pattern
@@ -104,7 +127,7 @@ ShiftedSolver::ShiftedSolver(const SparseMatrix& A, const SparseMatrix& E, bool 
 
 ShiftedSolver::~ShiftedSolver() = default;
 
-Matrix ShiftedSolver::solve(double p, const Matrix& rhs) {
+Matrix ShiftedSolver::solve(double p, const Matrix& rhs, bool transposed) {
   Backends& b = *backends_;
   const Complex shift(p, 0.0);
   const bool reuse = b.current_shift == shift && (b.current == Backends::Current::kCholesky ||
@@ -140,14 +163,19 @@ Matrix ShiftedSolver::solve(double p, const Matrix& rhs) {
     }
     b.current_shift = shift;
   }
-  if (b.current == Backends::Current::kCholesky)
+  if (b.current == Backends::Current::kCholesky)  // symmetric: the transpose is the matrix
     return -Matrix(b.cholesky.solve(rhs));
-  return b.lu_real.solve(rhs);
+  if (!transposed)
+    return b.lu_real.solve(rhs);
+  Matrix x;
+  if (!b.lu_real.solve_transposed(rhs, x))
+    throw NumericalError(fmt::format("UMFPACK transposed solve failed at the shift p = {:.6g}", p));
+  return x;
 }
 
-ComplexMatrix ShiftedSolver::solve(Complex p, const Matrix& rhs) {
+ComplexMatrix ShiftedSolver::solve(Complex p, const Matrix& rhs, bool transposed) {
   if (p.imag() == 0.0)
-    return solve(p.real(), rhs).cast<Complex>();
+    return solve(p.real(), rhs, transposed).cast<Complex>();
   Backends& b = *backends_;
   if (!(b.current == Backends::Current::kLuComplex && b.current_shift == p)) {
     b.current = Backends::Current::kNone;
@@ -166,16 +194,26 @@ ComplexMatrix ShiftedSolver::solve(Complex p, const Matrix& rhs) {
     ++lu_complex_count_;
   }
   const ComplexMatrix complex_rhs = rhs.cast<Complex>();
-  return b.lu_complex.solve(complex_rhs);
+  if (!transposed)
+    return b.lu_complex.solve(complex_rhs);
+  ComplexMatrix x;
+  if (!b.lu_complex.solve_transposed(complex_rhs, x))
+    throw NumericalError(fmt::format(
+        "UMFPACK transposed solve failed at the shift p = {:.6g}{:+.6g}i", p.real(), p.imag()));
+  return x;
 }
 
-Matrix ShiftedSolver::multiply_A(const Matrix& x) const {
+Matrix ShiftedSolver::multiply_A(const Matrix& x, bool transposed) const {
+  if (transposed)
+    return A_.transpose() * x;
   return A_ * x;
 }
 
-Matrix ShiftedSolver::multiply_E(const Matrix& x) const {
+Matrix ShiftedSolver::multiply_E(const Matrix& x, bool transposed) const {
   if (identity_E_)
     return x;
+  if (transposed)
+    return E_.transpose() * x;
   return E_ * x;
 }
 

@@ -18,7 +18,8 @@
 //   matrix has the same pattern; each backend runs its symbolic analysis (fill-reducing
 //   ordering, elimination tree) once, on the first shift it sees, and only the numeric
 //   factorization is repeated for later shifts. The last factorization is kept, so repeated
-//   solves with the same shift (e.g. both Lyapunov equations of a symmetric model) factor once.
+//   solves with the same shift factor once: both Lyapunov equations of a model, the dual one
+//   through the transposed solve (UMFPACK_Aat; the Cholesky factor serves both as it is).
 //
 // References
 //   Y. Chen, T. A. Davis, W. W. Hager, S. Rajamanickam, "Algorithm 887: CHOLMOD", ACM TOMS 35(3),
@@ -53,14 +54,16 @@ class ShiftedSolver {
   // True when A = A^T and E = E^T exactly (then the transposed pencil is the pencil itself).
   bool symmetric() const { return symmetric_; }
 
-  // (A + p E)^{-1} rhs for a real shift p.
-  Matrix solve(double p, const Matrix& rhs);
-  // (A + p E)^{-1} rhs for a complex shift p and a real rhs.
-  ComplexMatrix solve(Complex p, const Matrix& rhs);
+  // (A + p E)^{-1} rhs for a real shift p; with `transposed`, (A + p E)^{-T} rhs from the same
+  // factorization (so both Lyapunov equations of a non-symmetric pencil share every one).
+  Matrix solve(double p, const Matrix& rhs, bool transposed = false);
+  // (A + p E)^{-1} rhs for a complex shift p and a real rhs; `transposed`: (A + p E)^{-T} rhs
+  // (the transpose, not the conjugate transpose).
+  ComplexMatrix solve(Complex p, const Matrix& rhs, bool transposed = false);
 
-  // Products with the (possibly transposed) pencil matrices.
-  Matrix multiply_A(const Matrix& x) const;
-  Matrix multiply_E(const Matrix& x) const;
+  // Products with the pencil matrices (as constructed), or with their transposes.
+  Matrix multiply_A(const Matrix& x, bool transposed = false) const;
+  Matrix multiply_E(const Matrix& x, bool transposed = false) const;
 
   // Counts of numeric factorizations by backend, e.g. "cholmod 12, umfpack real 0, complex 3".
   std::string statistics() const;

@@ -87,7 +87,13 @@ TEST_CASE("LR-ADI on a damped mass-spring lattice (complex shift pairs, UMFPACK)
   for (const Complex s : g.shifts)
     complex_shift = complex_shift || s.imag() != 0.0;
   CHECK(complex_shift);
-  CHECK(g.factorizations.find("transposed pencil") != std::string::npos);
+  // The pencil is not symmetric: the dual equation solves with the transposed factors, so every
+  // complex shift is factored once, for both equations.
+  Index complex_shifts = 0;
+  for (const Complex s : g.shifts)
+    complex_shifts += s.imag() != 0.0 ? 1 : 0;
+  CHECK(g.factorizations.find(", " + std::to_string(complex_shifts) + " complex UMFPACK") !=
+        std::string::npos);
 }
 
 TEST_CASE("LR-ADI with Wachspress shifts: one cycle, every shift factored once, real shifts") {
