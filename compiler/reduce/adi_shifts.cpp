@@ -192,17 +192,12 @@ std::vector<double> wachspress_shifts(double a, double b, double contraction) {
   // The smallest J whose shifts meet the target on the interval (checked on a log-spaced grid;
   // the asymptotic count J ≈ ln(4b/a)·ln(4/ε)/π² is only a guide).
   const Index grid_points = 2000;
+  std::vector<Complex> interval;
+  for (Index i = 0; i < grid_points; ++i)
+    interval.emplace_back(
+        -a * std::pow(b / a, static_cast<double>(i) / static_cast<double>(grid_points - 1)), 0.0);
   const auto worst_on_interval = [&](const std::vector<double>& shifts) {
-    double worst = 0.0;
-    for (Index i = 0; i < grid_points; ++i) {
-      const double lambda =
-          a * std::pow(b / a, static_cast<double>(i) / static_cast<double>(grid_points - 1));
-      double value = 1.0;
-      for (const double p : shifts)
-        value *= std::abs(p + lambda) / std::abs(p - lambda);  // p < 0, eigenvalue −λ
-      worst = std::max(worst, value);
-    }
-    return worst;
+    return adi_contraction(std::vector<Complex>(shifts.begin(), shifts.end()), interval);
   };
   constexpr Index kMaxShifts = 200;
   std::vector<double> shifts;

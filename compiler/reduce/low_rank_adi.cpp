@@ -74,9 +74,7 @@ struct Equation {
     const Matrix z = compress_columns(store.leftCols(columns), compression_tolerance);
     columns = z.cols();
     if (2 * (columns + incoming) > store.cols()) {
-      Matrix bigger(store.rows(), 2 * (columns + incoming));
-      store = Matrix();  // release before the bigger allocation is written
-      store = std::move(bigger);
+      store = Matrix(store.rows(), 2 * (columns + incoming));
     }
     store.leftCols(columns) = z;
     fresh_from = columns;  // the compressed columns mix old and new ones: do not project on them

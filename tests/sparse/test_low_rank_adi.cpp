@@ -46,6 +46,19 @@ void check_factor(const SparseStateSpace& model, const LowRankFactor& f, const M
   CHECK(std::abs(residual - factor_residual) <= 5.0 * tolerance);
 }
 
+// Real shifts as the complex shifts adi_contraction takes, and a log-spaced real spectrum
+// [-b, -a] to evaluate them on.
+std::vector<Complex> as_complex(const std::vector<double>& shifts) {
+  return {shifts.begin(), shifts.end()};
+}
+
+std::vector<Complex> log_spaced_spectrum(double a, double b) {
+  std::vector<Complex> spectrum;
+  for (int i = 0; i <= 4000; ++i)
+    spectrum.emplace_back(-a * std::pow(b / a, i / 4000.0), 0.0);
+  return spectrum;
+}
+
 }  // namespace
 
 TEST_CASE("LR-ADI on a heat lattice (E != I, CHOLMOD): true residual below tolerance") {
@@ -223,15 +236,11 @@ TEST_CASE("Wachspress shifts: closed forms and the equioscillation of the minima
   }
   // Minimax optimality shows as equioscillation: the error function reaches its maximum over
   // [a, b] at both ends, and at J − 1 interior points.
-  std::vector<Complex> spectrum;
-  for (int i = 0; i <= 4000; ++i)
-    spectrum.emplace_back(-a * std::pow(b / a, i / 4000.0), 0.0);
-  std::vector<Complex> as_complex;
-  for (const double p : shifts)
-    as_complex.emplace_back(p, 0.0);
-  const double worst = adi_contraction(as_complex, spectrum);
-  CHECK(adi_contraction(as_complex, {Complex(-a, 0.0)}) == doctest::Approx(worst).epsilon(1e-6));
-  CHECK(adi_contraction(as_complex, {Complex(-b, 0.0)}) == doctest::Approx(worst).epsilon(1e-6));
+  const std::vector<Complex> spectrum = log_spaced_spectrum(a, b);
+  const std::vector<Complex> chosen = as_complex(shifts);
+  const double worst = adi_contraction(chosen, spectrum);
+  CHECK(adi_contraction(chosen, {Complex(-a, 0.0)}) == doctest::Approx(worst).epsilon(1e-6));
+  CHECK(adi_contraction(chosen, {Complex(-b, 0.0)}) == doctest::Approx(worst).epsilon(1e-6));
   // And it beats J log-spaced shifts, the usual hand-made choice.
   std::vector<Complex> log_spaced;
   for (Index j = 0; j < J; ++j)
@@ -243,19 +252,12 @@ TEST_CASE("Wachspress shift count meets the contraction target, close to the asy
   const double a = 1.8e-5, b = 618.0;  // the spectral interval of the steel profile rail_79841
   const double target = 1e-5;
   const std::vector<double> shifts = wachspress_shifts(a, b, target);
-  std::vector<Complex> as_complex, spectrum;
-  for (const double p : shifts)
-    as_complex.emplace_back(p, 0.0);
-  for (int i = 0; i <= 4000; ++i)
-    spectrum.emplace_back(-a * std::pow(b / a, i / 4000.0), 0.0);
-  CHECK(adi_contraction(as_complex, spectrum) <= target * 1.001);
+  const std::vector<Complex> spectrum = log_spaced_spectrum(a, b);
+  CHECK(adi_contraction(as_complex(shifts), spectrum) <= target * 1.001);
   // One shift fewer misses it: the count is the smallest.
   const std::vector<double> fewer =
       wachspress_shifts_of_count(a, b, static_cast<Index>(shifts.size()) - 1);
-  std::vector<Complex> fewer_complex;
-  for (const double p : fewer)
-    fewer_complex.emplace_back(p, 0.0);
-  CHECK(adi_contraction(fewer_complex, spectrum) > target);
+  CHECK(adi_contraction(as_complex(fewer), spectrum) > target);
   // Asymptotic count for k' = a/b -> 0: the error is about 4 exp(-π² J / (2 ln(4 b / a))).
   const double asymptotic = 2.0 * std::log(4.0 * b / a) * std::log(4.0 / target) / (M_PI * M_PI);
   CHECK(static_cast<double>(shifts.size()) == doctest::Approx(asymptotic).epsilon(0.1));
