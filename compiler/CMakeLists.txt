@@ -14,6 +14,11 @@ find_library(LAPACK_LIBRARY lapack REQUIRED)
 target_include_directories(rtmor_compiler SYSTEM PRIVATE ${LAPACKE_INCLUDE_DIR})
 target_link_libraries(rtmor_compiler PRIVATE ${LAPACKE_LIBRARY} ${LAPACK_LIBRARY})
 
+# Expat (Debian libexpat1-dev) parses the MotionSolve XML model that io/motionsolve_xml reads
+# names from: XML's entities, CDATA and encodings are a parser's job, not a name scanner's.
+find_package(EXPAT REQUIRED)
+target_link_libraries(rtmor_compiler PRIVATE EXPAT::EXPAT)
+
 # Each stage lists its own sources.
 foreach(stage support io model analysis reduce discretize realize emit verify pipeline)
   add_subdirectory(${stage})

@@ -10,10 +10,10 @@ namespace rtmor::cli {
 void add_load_options(CLI::App* app, LoadOptions& options) {
   app->add_option("--time-unit", options.units.time,
                   "Time unit of the model (s, ms, us, min, h); A and B are rescaled to seconds. "
-                  "Default: the .adm UNITS, else s");
+                  "Default: the .adm UNITS, else the .cmd defaults units, else s");
   app->add_option("--length-unit", options.units.length,
                   "Length unit of the outputs (m, cm, mm, km, in, ft); C and D are rescaled to "
-                  "meters. Default: the .adm UNITS, else m");
+                  "meters. Default: the .adm UNITS, else the .cmd defaults units, else m");
   const std::map<std::string, ValueOrder> orders = {{"column", ValueOrder::kColumnMajor},
                                                     {"row", ValueOrder::kRowMajor}};
   app->add_option("--fsave-order", options.reader.fsave_order,
@@ -22,9 +22,11 @@ void add_load_options(CLI::App* app, LoadOptions& options) {
   app->add_flag("--table-size-line", options.reader.table_size_line,
                 "Numeric tables start with a 'rows cols' line");
   app->add_option("--pinput-id", options.reader.pinput_id,
-                  "PINPUT statement id to take from an .adm holding several");
+                  "plant input id (PINPUT/id, adams_id, XML id) to take from an .adm, .cmd or .xml "
+                  "holding several");
   app->add_option("--poutput-id", options.reader.poutput_id,
-                  "POUTPUT statement id to take from an .adm holding several");
+                  "plant output id (POUTPUT/id, adams_id, XML id) to take from an .adm, .cmd or "
+                  ".xml holding several");
   app->add_flag("--lenient", options.reader.lenient,
                 "Accept near misses (a 'MATRIXX' header in another case) with a warning");
 }

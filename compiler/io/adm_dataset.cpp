@@ -1,12 +1,12 @@
 #include "io/adm_dataset.hpp"
 
 #include <fmt/format.h>
-#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <map>
 
 #include "io/number_token.hpp"
+#include "io/plant_elements.hpp"
 #include "io/text_lines.hpp"
 #include "support/ascii.hpp"
 
@@ -150,38 +150,18 @@ std::vector<long> variable_ids(const Statement& s, const std::string& file) {
   return ids;
 }
 
-// The one statement of `keyword` to use: by id, by element name, or the only one.
+// The one of `candidates` to use (io/plant_elements.hpp), nullptr when there are none.
 const Statement* choose(const std::vector<const Statement*>& candidates, long wanted_id,
                         const std::vector<std::string>& element_names, const char* keyword,
                         const char* option, const std::string& file) {
-  if (candidates.empty())
-    return nullptr;
-  if (wanted_id > 0) {
-    for (const auto* s : candidates) {
-      if (s->id == wanted_id)
-        return s;
-    }
-    throw InputError({file},
-                     fmt::format("there is no {}/{} (option {})", keyword, wanted_id, option));
+  std::vector<PlantElement> elements;
+  for (const auto* s : candidates) {
+    elements.push_back(
+        {s->id, s->view_name, fmt::format("{}/{} '{}'", keyword, s->id, s->view_name), s->line});
   }
-  if (candidates.size() == 1)
-    return candidates.front();
-  if (element_names.size() == 1) {
-    const std::string& name = element_names.front();
-    for (const auto* s : candidates) {
-      const std::string& v = s->view_name;
-      if (v == name || (v.size() > name.size() && v.substr(v.size() - name.size()) == name &&
-                        v[v.size() - name.size() - 1] == '.'))
-        return s;
-    }
-  }
-  std::vector<std::string> ids;
-  for (const auto* s : candidates)
-    ids.push_back(fmt::format("{}/{} '{}'", keyword, s->id, s->view_name));
-  throw InputError({file, candidates[1]->line, 0},
-                   fmt::format("the file holds {} {} statements ({}); choose one with the option "
-                               "{}",
-                               candidates.size(), keyword, fmt::join(ids, ", "), option));
+  const auto chosen = choose_plant_element(elements, wanted_id, element_names,
+                                           fmt::format("{} statements", keyword), option, file);
+  return chosen ? candidates[*chosen] : nullptr;
 }
 
 }  // namespace
@@ -224,6 +204,7 @@ SourceContent read_adm_dataset(std::string_view text, const std::string& file,
     } else if (s.keyword == "UNITS") {
       AdamsUnits units;
       units.where = {file, s.line, 0};
+      units.origin = "adm UNITS";
       for (const auto& a : s.arguments) {
         const std::string value = a.values.empty() ? std::string() : ascii_upper(a.values.front());
         if (a.key == "FORCE")

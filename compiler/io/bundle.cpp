@@ -7,6 +7,7 @@
 #include <cmath>
 #include <optional>
 
+#include "io/adams_view_commands.hpp"
 #include "io/adamsmat.hpp"
 #include "io/adm_dataset.hpp"
 #include "io/controls_script.hpp"
@@ -14,6 +15,7 @@
 #include "io/matlab_script.hpp"
 #include "io/matrix_market.hpp"
 #include "io/matrixx_fsave.hpp"
+#include "io/motionsolve_xml.hpp"
 #include "io/numeric_table.hpp"
 #include "io/text_lines.hpp"
 #include "support/ascii.hpp"
@@ -110,6 +112,13 @@ LoadedFile read_file(const fs::path& path, const ReaderOptions& options,
       loaded.content =
           read_adm_dataset(text, file, options, pinput_elements, poutput_elements, diagnostics);
       break;
+    case FileFormat::kAdamsViewCommands:
+      loaded.content = read_adams_view_commands(text, file, options, pinput_elements,
+                                                poutput_elements, diagnostics);
+      break;
+    case FileFormat::kMotionSolveXml:
+      loaded.content = read_motionsolve_xml(text, file, options, diagnostics);
+      break;
     case FileFormat::kMatrixMarket:
       throw InputError({file},
                        "a single MatrixMarket file is one matrix; give the model folder "
@@ -129,7 +138,8 @@ LoadedFile read_file(const fs::path& path, const ReaderOptions& options,
 }
 
 struct Sources {
-  std::vector<LoadedFile> files;  // in the fixed order: tables a..d, matrix file, .m, .adm
+  // In the fixed order: tables a..d, matrix file, .m, .xml, .adm, .cmd.
+  std::vector<LoadedFile> files;
 };
 
 // The names of one kind from the first source that has them, with that source's file.
@@ -216,13 +226,13 @@ StateSpace merge(const Sources& sources, const std::string& source_path, const U
   const Index n = m[0]->rows();
   // Names, per kind from the first source that has them (§9.4).
   std::vector<const SourceContent*> order = {matrix_content};
-  for (const auto& f : sources.files) {
-    if (f.format == FileFormat::kControlsScript)
-      order.push_back(&f.content);
-  }
-  for (const auto& f : sources.files) {
-    if (f.format == FileFormat::kAdmDataset)
-      order.push_back(&f.content);
+  for (const FileFormat names_source :
+       {FileFormat::kControlsScript, FileFormat::kAdmDataset, FileFormat::kAdamsViewCommands,
+        FileFormat::kMotionSolveXml}) {
+    for (const auto& f : sources.files) {
+      if (f.format == names_source)
+        order.push_back(&f.content);
+    }
   }
   const auto inputs = pick_names(order, &SourceContent::input_names);
   const auto outputs = pick_names(order, &SourceContent::output_names);
@@ -308,10 +318,11 @@ StateSpace merge(const Sources& sources, const std::string& source_path, const U
   }
   warn_large_values(model, matrix_file, diagnostics);
 
-  // Units: the user's options, else the .adm UNITS, else the default.
+  // Units: the user's options, else the .adm UNITS, else the .cmd default units, else the
+  // default (the dataset is what the solver ran; the command file is what View would build).
   std::optional<AdamsUnits> adm_units;
   for (const auto& f : sources.files) {
-    if (f.content.units)
+    if (f.content.units && (!adm_units || f.format == FileFormat::kAdmDataset))
       adm_units = f.content.units;
   }
   std::string time = units.time, length = units.length;
@@ -321,8 +332,8 @@ StateSpace merge(const Sources& sources, const std::string& source_path, const U
     source = "options";
     if (adm_units) {
       warn(diagnostics, adm_units->where,
-           fmt::format("the .adm says UNITS LENGTH={} TIME={}; the options given take precedence",
-                       adm_units->length, adm_units->time));
+           fmt::format("the {} say LENGTH={} TIME={}; the options given take precedence",
+                       adm_units->origin, adm_units->length, adm_units->time));
       if (time.empty())
         time = adm_units->time;
       if (length.empty())
@@ -331,8 +342,8 @@ StateSpace merge(const Sources& sources, const std::string& source_path, const U
   } else if (adm_units) {
     time = adm_units->time;
     length = adm_units->length;
-    source = fmt::format("adm UNITS (LENGTH={}, TIME={}, FORCE={}, MASS={})", adm_units->length,
-                         adm_units->time, adm_units->force, adm_units->mass);
+    source = fmt::format("{} (LENGTH={}, TIME={}, FORCE={}, MASS={})", adm_units->origin,
+                         adm_units->length, adm_units->time, adm_units->force, adm_units->mass);
   }
   if (source.empty()) {
     model.units.source = "default (the export states no units; s and m assumed)";
@@ -367,7 +378,7 @@ bool is_adams_model(const fs::path& path, const ReaderOptions& options) {
   std::error_code ec;
   if (fs::is_directory(path, ec))
     return false;
-  for (const char* ext : {".mat", ".m", ".adm"}) {
+  for (const char* ext : {".mat", ".m", ".adm", ".cmd", ".xml"}) {
     if (is_file(fs::path(path.string() + ext)))
       return true;
   }
@@ -403,7 +414,7 @@ StateSpace read_adams_model(const fs::path& path, const ReaderOptions& options,
   } else if (!is_adams_model(path, options)) {
     throw InputError({path.string()},
                      "no such file, and no bundle {base}.a/.b/.c/.d, "
-                     "{base}.mat, {base}.m or {base}.adm beside it");
+                     "{base}.mat, {base}.m, {base}.adm, {base}.cmd or {base}.xml beside it");
   }
   // Tables first, then the matrix file, the Controls script and the dataset.
   if (!single) {
@@ -420,13 +431,13 @@ StateSpace read_adams_model(const fs::path& path, const ReaderOptions& options,
   std::vector<fs::path> others;
   if (single)
     others.push_back(*single);
-  for (const char* ext : {".mat", ".m", ".adm"}) {
+  for (const char* ext : {".mat", ".m", ".adm", ".cmd", ".xml"}) {
     const fs::path candidate(base.string() + ext);
     if (is_file(candidate) && (!single || !fs::equivalent(candidate, *single)))
       others.push_back(candidate);
   }
-  // The Controls script names the PINPUT/POUTPUT elements the .adm choice depends on: read the
-  // others in two passes, datasets last.
+  // The Controls script names the PINPUT/POUTPUT elements the .adm (.cmd) choice depends on:
+  // read the others in two passes, datasets and command files last.
   std::vector<std::string> pinputs, poutputs;
   std::vector<fs::path> datasets;
   bool single_has_matrices = false;
@@ -434,7 +445,8 @@ StateSpace read_adams_model(const fs::path& path, const ReaderOptions& options,
     {
       const std::string bytes = read_file_bytes(file);
       const std::string_view text = prepare_text(bytes, file.string(), nullptr);
-      if (detect_format(text, file.string(), options) == FileFormat::kAdmDataset) {
+      const FileFormat format = detect_format(text, file.string(), options);
+      if (format == FileFormat::kAdmDataset || format == FileFormat::kAdamsViewCommands) {
         datasets.push_back(file);
         continue;
       }

@@ -5,11 +5,13 @@
 // A numeric table holds one matrix, so its name must match one of the table patterns
 // (ReaderOptions::table_patterns, `{base}.a` etc.), and the bundle of that base is read. A path
 // that names no file is a bundle base: `{base}.a/.b/.c/.d` (per the patterns), `{base}.mat`,
-// `{base}.m`, `{base}.adm`. Matrices come from one source only (two sources holding matrices is
-// an error naming both); names come, per kind, from the first source that has them: the matrix
-// file itself, then the Controls script (`ADAMS_inputs`/`ADAMS_outputs`), then the .adm
-// (PINPUT/POUTPUT VARIABLE names, PSTATE), then the defaults u1.., y1.., x1... A file given
-// alone also takes names from its siblings `{stem}.m` and `{stem}.adm` when it has none.
+// `{base}.m`, `{base}.adm`, `{base}.cmd`, `{base}.xml`. Matrices come from one source only (two
+// sources holding matrices is an error naming both); names come, per kind, from the first source
+// that has them: the matrix file itself, then the Controls script (`ADAMS_inputs`/`ADAMS_outputs`),
+// then the .adm (PINPUT/POUTPUT VARIABLE names, PSTATE), then the Adams View .cmd (the plant
+// elements' variable names), then the MotionSolve .xml (Reference_Variable labels), then the
+// defaults u1.., y1.., x1... A file given alone also takes names from its siblings `{stem}.m`,
+// `{stem}.adm` and `{stem}.cmd` when it has none.
 //
 // Matrices the export leaves out (§1: no plant input means no B and D, no plant output no C and
 // D) are reported as absent: an absent B (C) is only accepted when there are no inputs (outputs);
@@ -17,8 +19,8 @@
 // other dimension from the rest of the set. Then: names checked against the dimensions, model
 // validation (model/state_space.hpp: shapes, finiteness with the element named), warnings above
 // 5000 states or for |value| > 1e12, and units (model/unit_scaling.hpp): the user's options, else
-// the .adm UNITS statement, else the default (s, m) — the source of the units in force is
-// recorded in model.units.source.
+// the .adm UNITS statement, else the .cmd `defaults units`, else the default (s, m) — the source of
+// the units in force is recorded in model.units.source.
 #pragma once
 
 #include <filesystem>

@@ -2,8 +2,10 @@
 
 #include <algorithm>
 
+#include "io/adams_view_commands.hpp"
 #include "io/adm_dataset.hpp"
 #include "io/controls_script.hpp"
+#include "io/motionsolve_xml.hpp"
 #include "support/ascii.hpp"
 #include "support/errors.hpp"
 
@@ -47,6 +49,10 @@ const char* format_name(FileFormat format) {
       return "matlab-script";
     case FileFormat::kAdmDataset:
       return "adm-dataset";
+    case FileFormat::kAdamsViewCommands:
+      return "adams-view-commands";
+    case FileFormat::kMotionSolveXml:
+      return "motionsolve-xml";
     case FileFormat::kNumericTable:
       return "numeric-table";
     case FileFormat::kMatrixMarket:
@@ -72,12 +78,16 @@ FileFormat detect_format(std::string_view text, const std::string& file,
   }
   if (text.substr(0, 14) == "%%MatrixMarket")
     return FileFormat::kMatrixMarket;
+  if (is_xml_document(text))
+    return FileFormat::kMotionSolveXml;
   if (is_controls_script(text))
     return FileFormat::kControlsScript;
   if (holds_matrix_assignment(text))
     return FileFormat::kMatlabScript;
   if (is_adm_dataset(text))
     return FileFormat::kAdmDataset;
+  if (is_adams_view_commands(text))
+    return FileFormat::kAdamsViewCommands;
   return FileFormat::kNumericTable;
 }
 

@@ -4,9 +4,14 @@
 //   1. binary content or a MAT-file header          -> error (io/text_lines.hpp)
 //   2. a first record starting with `MATRIXx`        -> MATRIXx FSAVE; `MATSAVE` -> error;
 //      `ADAMSMAT2` / `ADAMSMAT`                      -> ADAMSMAT; lenient: `MATRIXX` in any case
+//   2b. a first non-blank character '<'              -> MotionSolve XML model (names only);
+//      rtmor's addition: no other format starts that way
 //   3. a first line `% Adams / MATLAB Interface`     -> Adams/Controls plant script
 //   4. text holding `IDENT = [`                      -> MATLAB assignment script
 //   5. a title line, then `!` comments and `KEYWORD/id` statements -> Adams dataset (.adm)
+//   5b. Adams View command words (`defaults units &`, `model create`, ...) -> Adams View
+//      command file (.cmd); rtmor's addition to the specification's list, which gives the
+//      layout (§6) but no detection rule
 //   6. anything else                                 -> numeric table
 // A MatrixMarket file (`%%MatrixMarket`) is recognized too, since rtmor writes those.
 #pragma once
@@ -24,6 +29,8 @@ enum class FileFormat {
   kControlsScript,
   kMatlabScript,
   kAdmDataset,
+  kAdamsViewCommands,
+  kMotionSolveXml,
   kNumericTable,
   kMatrixMarket,
 };

@@ -12,9 +12,11 @@
 
 namespace rtmor {
 
-// Units as an Adams `UNITS/` statement writes them (FORCE=NEWTON, LENGTH=MILLIMETER, ...).
+// Units as an Adams `UNITS/` statement (FORCE=NEWTON, LENGTH=MILLIMETER, ...) or an Adams View
+// `defaults units` command (length = mm, time = sec, ...) writes them.
 struct AdamsUnits {
   std::string force, mass, length, time;
+  std::string origin;  // the statement that gave them: "adm UNITS", "cmd defaults units"
   SourceLocation where;
 };
 

@@ -43,6 +43,7 @@ void check_factors(const std::vector<double>& factors, Index count, const char* 
 std::optional<double> seconds_per(const std::string& unit) {
   return lookup(unit, {{"s", 1.0},
                        {"second", 1.0},
+                       {"sec", 1.0},
                        {"ms", 1e-3},
                        {"millisecond", 1e-3},
                        {"us", 1e-6},

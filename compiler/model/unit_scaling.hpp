@@ -22,8 +22,8 @@
 
 namespace rtmor {
 
-// Seconds per `unit`: s, ms, us, min, h and the Adams spellings SECOND, MILLISECOND,
-// MICROSECOND, MINUTE, HOUR (any case). nullopt for anything else.
+// Seconds per `unit`: s, ms, us, min, h, the Adams spellings SECOND, MILLISECOND,
+// MICROSECOND, MINUTE, HOUR and the Adams View `sec` (any case). nullopt for anything else.
 std::optional<double> seconds_per(const std::string& unit);
 
 // Meters per `unit`: m, cm, mm, um, km, in, ft and the Adams spellings METER, CENTIMETER,

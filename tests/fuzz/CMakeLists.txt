@@ -4,7 +4,9 @@
 add_library(rtmor_fuzz_readers STATIC)
 target_include_directories(rtmor_fuzz_readers PUBLIC ${PROJECT_SOURCE_DIR}/compiler
                            ${PROJECT_SOURCE_DIR}/tests)
-target_link_libraries(rtmor_fuzz_readers PUBLIC Eigen3::Eigen fmt::fmt PRIVATE rtmor_warnings)
+find_package(EXPAT REQUIRED)
+target_link_libraries(rtmor_fuzz_readers PUBLIC Eigen3::Eigen fmt::fmt EXPAT::EXPAT
+                      PRIVATE rtmor_warnings)
 set(compiler ${PROJECT_SOURCE_DIR}/compiler)
 target_sources(rtmor_fuzz_readers PRIVATE
   ${compiler}/support/errors.cpp
@@ -12,9 +14,12 @@ target_sources(rtmor_fuzz_readers PRIVATE
   ${compiler}/io/reader_options.cpp ${compiler}/io/matrix_records.cpp
   ${compiler}/io/numeric_table.cpp ${compiler}/io/matlab_script.cpp
   ${compiler}/io/controls_script.cpp ${compiler}/io/adm_dataset.cpp
+  ${compiler}/io/plant_elements.cpp ${compiler}/io/adams_view_commands.cpp
+  ${compiler}/io/motionsolve_xml.cpp
   ${compiler}/io/matrixx_fsave.cpp ${compiler}/io/adamsmat.cpp)
 
-foreach(reader numeric_table matlab_script controls_script adm_dataset matrixx_fsave adamsmat)
+foreach(reader numeric_table matlab_script controls_script adm_dataset adams_view_commands
+               motionsolve_xml matrixx_fsave adamsmat)
   add_executable(fuzz_${reader} fuzz_${reader}.cpp)
   target_link_libraries(fuzz_${reader} PRIVATE rtmor_fuzz_readers rtmor_warnings)
   target_link_options(fuzz_${reader} PRIVATE -fsanitize=fuzzer)

@@ -8,7 +8,8 @@ set -euo pipefail
 cd "$(dirname "$0")/../.."
 seconds=${1:?usage: tests/fuzz/run.sh SECONDS [libFuzzer options...]}
 shift
-readers=(numeric_table matlab_script controls_script adm_dataset matrixx_fsave adamsmat)
+readers=(numeric_table matlab_script controls_script adm_dataset adams_view_commands motionsolve_xml
+  matrixx_fsave adamsmat)
 jobs=${RTMOR_FUZZ_BUILD_JOBS:-2}
 
 CXX=clang++-14 cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \

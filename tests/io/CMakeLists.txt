@@ -5,6 +5,8 @@ target_sources(rtmor_tests PRIVATE
   test_matlab_script.cpp
   test_controls_script.cpp
   test_adm_dataset.cpp
+  test_adams_view_commands.cpp
+  test_motionsolve_xml.cpp
   test_matrixx_fsave.cpp
   test_adamsmat.cpp
   test_bundle.cpp
