@@ -7,22 +7,38 @@
 // real loop (runtime HilLoop, wall-clock periods, best-effort) and prints the RMS and peak of
 // X1 - X2 as a Markdown table (docs/paper-validation.md). Overruns are counted, not acted on.
 //
+// PID gains: by default from pole placement at w = fraction / T (rt/pid_tuning.hpp, fraction
+// 0.2), so each rate gets its own gains; `--gains demo` uses the rig demo's fixed defaults
+// instead. The feedforward aims one period ahead unless `--no-preview`.
+//   --sweep       prints the step's tracking RMS for a range of fractions at every rate (the
+//                 measurement behind the default fraction)
+//   --figures DIR writes the Fig. 8 charts as SVG files into DIR (X1 and X2 against time, and
+//                 X1 - X2), without and with the PID, for the step and the run-up (none when
+//                 --runup-seconds is 0), at --figures-khz 1, 5 (default) or 10
+//
 // Excitations, on the washer (the model's input is the force on it):
 //   step:   40 N from t = 0.1 s, for --step-seconds (default 2);
 //   run-up: a drum unbalance m_u r = 0.1 kg m, the vertical component of its rotating force
 //           m_u r ω² sin φ, the drum speed ramping 0 -> 600 rpm at 60 rpm/s (10 s), for
 //           --runup-seconds (default 10).
 //
-// Usage: rtmor-paper-validation [--step-seconds S] [--runup-seconds S]
+// Usage: rtmor-paper-validation [--step-seconds S] [--runup-seconds S] [--gains pole|demo]
+//          [--fraction F] [--pid-limit A] [--no-preview] [--force-gain G] [--friction F0] [--sweep]
+//          [--figures DIR]
+//          [--figures-khz 1|5|10]
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <fstream>
 #include <string>
+#include <vector>
 
+#include "paper_validation/svg_chart.hpp"
 #include "rig_demo/demo_washer_model.hpp"
 #include "rig_demo/rig_config.hpp"
 #include "rtmor/rt/hil_loop.hpp"
+#include "rtmor/rt/pid_tuning.hpp"
 #include "rtmor/rt/simulated_rig.hpp"
 
 namespace {
@@ -68,16 +84,37 @@ struct Outcome {
   std::string first_trip;  // "cause@t" of the first trip, empty when none
 };
 
-// One run of the loop at RateHz with the controller and excitation given.
+struct Settings {
+  bool pole_placement = true;  // else the demo's fixed gains
+  double fraction = 0.2;       // w T of the pole placement
+  bool preview = true;
+  double force_gain = 1.0;
+  double friction_n = 15.0;   // the strut's F_0 (Eq. 5)
+  double pid_limit_a = 0.01;  // the PID's share of the command (the feedforward has the rest)
+};
+
+// The per-cycle X1 and X2 of a run, for the figures.
+struct Trace {
+  std::vector<double> time, x1, x2, error;
+};
+
+// One run of the loop at RateHz with the controller and excitation given; `trace` (may be
+// null) receives every cycle's X1 and X2.
 template <int RateHz>
 Outcome run_once(rt::ControllerMode controller, rt::Excitation excitation, const void* context,
-                 double seconds) {
+                 double seconds, const Settings& settings, Trace* trace = nullptr) {
   using Model = examples::WasherModel<RateHz>;
   examples::RigConfig config;  // the demo's defaults: rig, gains, limits (docs/runtime.md)
   config.duration_s = seconds;
   config.controller = controller;
+  if (settings.pole_placement) {
+    config.pid = rt::pid_gains_by_pole_placement(
+        config.simulated.shaker, rt::bandwidth_for_period(Model::kSamplePeriod, settings.fraction),
+        Model::kSamplePeriod, settings.pid_limit_a);
+  }
   Model model;
   model.reset();
+  config.simulated.strut.friction_n = settings.friction_n;
   rt::SimulatedRigParameters rig_parameters = config.simulated;
   rig_parameters.period_s = Model::kSamplePeriod;
   rt::SimulatedRig rig(rig_parameters);
@@ -89,8 +126,21 @@ Outcome run_once(rt::ControllerMode controller, rt::Excitation excitation, const
   loop.overrun.max_in_window = 0;
   loop.excitation = excitation;
   loop.excitation_context = context;
-  rt::HilLoop<Model> hil(model, rig, &rig, rig, loop, nullptr);
+  loop.feedforward_preview = settings.preview;
+  loop.force_feedforward_gain = settings.force_gain;
+  // The ring holds the whole run, so it is read after the loop, not by a writer thread.
+  rt::SpscRing<rt::CycleRecord> ring(trace != nullptr ? loop.releases + 16 : 2);
+  rt::HilLoop<Model> hil(model, rig, &rig, rig, loop, trace != nullptr ? &ring : nullptr);
   hil.run();
+  if (trace != nullptr) {
+    rt::CycleRecord r;
+    while (ring.try_pop(r)) {
+      trace->time.push_back(static_cast<double>(r.release_ns) * 1e-9);
+      trace->x1.push_back(r.shaker_displacement_m);
+      trace->x2.push_back(r.model_displacement_m);
+      trace->error.push_back(r.shaker_displacement_m - r.model_displacement_m);
+    }
+  }
   Outcome o;
   o.rms = hil.tracking().rms();
   o.peak = hil.tracking().peak;
@@ -107,13 +157,14 @@ Outcome run_once(rt::ControllerMode controller, rt::Excitation excitation, const
   return o;
 }
 
+const Step kStep;
+const RunUp kRunUp;
+
 template <int RateHz>
-void rows(double step_seconds, double runup_seconds) {
-  static const Step step;
-  static const RunUp runup;
+void rows(double step_seconds, double runup_seconds, const Settings& settings) {
   for (const auto controller : {rt::ControllerMode::none, rt::ControllerMode::pid}) {
-    const Outcome s = run_once<RateHz>(controller, &step_force, &step, step_seconds);
-    const Outcome r = run_once<RateHz>(controller, &runup_force, &runup, runup_seconds);
+    const Outcome s = run_once<RateHz>(controller, &step_force, &kStep, step_seconds, settings);
+    const Outcome r = run_once<RateHz>(controller, &runup_force, &kRunUp, runup_seconds, settings);
     std::printf("| %d | %s | %.3e | %.3e | %.3e | %.3e | %llu / %llu | %s / %s |\n", RateHz / 1000,
                 controller == rt::ControllerMode::pid ? "PID" : "none (ideal force)", s.rms, s.peak,
                 r.rms, r.peak, s.overruns, r.overruns,
@@ -123,25 +174,116 @@ void rows(double step_seconds, double runup_seconds) {
   }
 }
 
+// The step's tracking RMS with the PID for a range of pole-placement fractions.
+template <int RateHz>
+void sweep_row(double step_seconds, Settings settings, const std::vector<double>& fractions) {
+  std::printf("| %d |", RateHz / 1000);
+  for (double f : fractions) {
+    settings.fraction = f;
+    const Outcome o =
+        run_once<RateHz>(rt::ControllerMode::pid, &step_force, &kStep, step_seconds, settings);
+    std::printf(" %.2e%s%s%s |", o.rms, o.trips > 0 ? " (" : "", o.first_trip.c_str(),
+                o.trips > 0 ? ")" : "");
+    std::fflush(stdout);
+  }
+  std::printf("\n");
+}
+
+// X1, X2 and X1 - X2 of one run, as an SVG file.
+void write_figure(const std::string& path, const std::string& title, const Trace& trace) {
+  examples::Chart chart;
+  chart.title = title;
+  chart.time = trace.time;
+  chart.panels.push_back({"displacement (mm)",
+                          1e3,
+                          {{"X2, washer model", "#1f77b4", trace.x2},
+                           {"X1, shaker (strut end)", "#d62728", trace.x1}}});
+  chart.panels.push_back({"X1 - X2 (mm)", 1e3, {{"X1 - X2", "#2ca02c", trace.error}}});
+  std::ofstream(path) << examples::render_svg(chart);
+  std::printf("wrote %s\n", path.c_str());
+}
+
+template <int RateHz>
+void figures(const std::string& dir, double step_seconds, double runup_seconds,
+             const Settings& settings) {
+  const std::string khz = std::to_string(RateHz / 1000) + "khz";
+  for (const auto controller : {rt::ControllerMode::none, rt::ControllerMode::pid}) {
+    const bool pid = controller == rt::ControllerMode::pid;
+    const std::string tag = pid ? "pid" : "no-pid";
+    const std::string how = pid ? "with the PID (b)" : "without the PID, ideal force source (a)";
+    Trace step;
+    run_once<RateHz>(controller, &step_force, &kStep, step_seconds, settings, &step);
+    write_figure(dir + "/fig8-step-" + khz + "-" + tag + ".svg",
+                 "Fig. 8, 40 N step on the 1-DOF washer at " + std::to_string(RateHz / 1000) +
+                     " kHz, " + how,
+                 step);
+    if (runup_seconds <= 0)
+      continue;
+    Trace runup;
+    run_once<RateHz>(controller, &runup_force, &kRunUp, runup_seconds, settings, &runup);
+    write_figure(dir + "/fig8-runup-" + khz + "-" + tag + ".svg",
+                 "Unbalance run-up 0-600 rpm at " + std::to_string(RateHz / 1000) + " kHz, " + how,
+                 runup);
+  }
+}
+
 // The value of option `name` in argv, or `fallback`.
-double option(int argc, char** argv, const char* name, double fallback) {
+const char* option(int argc, char** argv, const char* name, const char* fallback) {
   for (int i = 1; i + 1 < argc; ++i)
     if (std::strcmp(argv[i], name) == 0)
-      return std::atof(argv[i + 1]);
+      return argv[i + 1];
   return fallback;
+}
+
+bool flag(int argc, char** argv, const char* name) {
+  for (int i = 1; i < argc; ++i)
+    if (std::strcmp(argv[i], name) == 0)
+      return true;
+  return false;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  const double step_seconds = option(argc, argv, "--step-seconds", 2.0);
-  const double runup_seconds = option(argc, argv, "--runup-seconds", 10.0);
+  const double step_seconds = std::atof(option(argc, argv, "--step-seconds", "2"));
+  const double runup_seconds = std::atof(option(argc, argv, "--runup-seconds", "10"));
+  Settings settings;
+  settings.pole_placement = std::strcmp(option(argc, argv, "--gains", "pole"), "demo") != 0;
+  settings.fraction = std::atof(option(argc, argv, "--fraction", "0.2"));
+  settings.preview = !flag(argc, argv, "--no-preview");
+  settings.force_gain = std::atof(option(argc, argv, "--force-gain", "1"));
+  settings.friction_n = std::atof(option(argc, argv, "--friction", "15"));
+  settings.pid_limit_a = std::atof(option(argc, argv, "--pid-limit", "0.01"));
+  if (flag(argc, argv, "--sweep")) {
+    const std::vector<double> fractions = {0.05, 0.1, 0.15, 0.2, 0.3, 0.4, 0.6};
+    std::printf("| kHz |");
+    for (double f : fractions)
+      std::printf(" w T = %.2f |", f);
+    std::printf("\n|---|");
+    for (std::size_t i = 0; i < fractions.size(); ++i)
+      std::printf("---|");
+    std::printf("\n");
+    sweep_row<1000>(step_seconds, settings, fractions);
+    sweep_row<5000>(step_seconds, settings, fractions);
+    sweep_row<10000>(step_seconds, settings, fractions);
+    return 0;
+  }
+  if (const char* dir = option(argc, argv, "--figures", nullptr)) {
+    const int khz = std::atoi(option(argc, argv, "--figures-khz", "5"));
+    if (khz == 1)
+      figures<1000>(dir, step_seconds, runup_seconds, settings);
+    else if (khz == 10)
+      figures<10000>(dir, step_seconds, runup_seconds, settings);
+    else
+      figures<5000>(dir, step_seconds, runup_seconds, settings);
+    return 0;
+  }
   std::printf(
       "| kHz | shaker command | step rms (m) | step peak (m) | run-up rms (m) | run-up peak (m) | "
       "overruns step / run-up | first trip step / run-up |\n"
       "|---|---|---|---|---|---|---|---|\n");
-  rows<1000>(step_seconds, runup_seconds);
-  rows<5000>(step_seconds, runup_seconds);
-  rows<10000>(step_seconds, runup_seconds);
+  rows<1000>(step_seconds, runup_seconds, settings);
+  rows<5000>(step_seconds, runup_seconds, settings);
+  rows<10000>(step_seconds, runup_seconds, settings);
   return 0;
 }

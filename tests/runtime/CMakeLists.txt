@@ -5,6 +5,7 @@ target_sources(rtmor_tests PRIVATE
   test_deadline_monitor.cpp
   test_simulated_rig.cpp
   test_pid.cpp
+  test_pid_tuning.cpp
   test_safety.cpp
   test_log.cpp
   test_udp.cpp

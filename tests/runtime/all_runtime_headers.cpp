@@ -13,6 +13,7 @@
 #include "rtmor/rt/model_contract.hpp"
 #include "rtmor/rt/periodic_timer.hpp"
 #include "rtmor/rt/pid.hpp"
+#include "rtmor/rt/pid_tuning.hpp"
 #include "rtmor/rt/realtime_setup.hpp"
 #include "rtmor/rt/rig_io.hpp"
 #include "rtmor/rt/safety.hpp"

@@ -8,10 +8,11 @@
 //   4. model input u = excitation(t_k) + force_sign F  (the last finite F if F is not finite)
 //   5. model output y = C x + D u; X2 = y[displacement_output]
 //   6. controller: `none` drives the shaker with its static inverse i = K_1 X2 / K_f (the
-//      paper's "without PID" case); `pid` adds the inverse-model feedforward (optional) and a
-//      PID on the error X2 - X1
+//      paper's "without PID" case); `pid` adds the inverse-model feedforward (optional; with
+//      preview it aims at X2 one period ahead, which needs step 8 first) and a PID on the
+//      error X2 - X1
 //   7. safety filter (limits, command rate; the ramp once tripped); write the command
-//   8. model update x = A x + B u
+//   8. model update x = A x + B u (before step 6 with the feedforward preview)
 //   9. deadline monitor (wake latency w_k - r_k, execution e_k - w_k, overrun e_k > r_k + T,
 //      overrun policy); the policy's stop becomes a safety trip (cause overrun_policy)
 //  10. push the cycle's record into the log ring (never blocks; drops are counted)
@@ -54,6 +55,10 @@ struct HilLoopConfig {
   std::uint64_t releases = 1000;  // periods to run (skipped ones included)
   ControllerMode controller = ControllerMode::pid;
   bool feedforward = true;
+  // Aim the feedforward at the model's displacement one period ahead (see work()); without it
+  // the shaker trails the model by about one period, an error of about |dX2/dt| T.
+  bool feedforward_preview = true;
+  double force_feedforward_gain = 1.0;
   PidGains pid;
   ShakerParameters shaker;  // the shaker model used by the inverse gain and the feedforward
   SafetyLimits limits;
@@ -178,16 +183,30 @@ class HilLoop {
         static_cast<double>(y_[static_cast<std::size_t>(config_.displacement_output)]);
 
     double request = 0.0;
+    bool updated = false;
     if (config_.controller == ControllerMode::none) {
       request = config_.shaker.stiffness_n_m * x2 / config_.shaker.force_constant_n_a;
     } else {
-      if (config_.feedforward)
-        request = feedforward_.step(x2, last_finite_force_);
+      if (config_.feedforward) {
+        double target = x2;
+        if (config_.feedforward_preview) {
+          // The current written now is held until the next sample, where X1 is compared with
+          // that sample's X2: aim the feedforward there. y_{k+1} = C x_{k+1} + D u_k (the
+          // input held too); the next cycle recomputes y with the measured input.
+          model_.update(u_.data());
+          updated = true;
+          model_.output(u_.data(), y_next_.data());
+          target =
+              static_cast<double>(y_next_[static_cast<std::size_t>(config_.displacement_output)]);
+        }
+        request = feedforward_.step(target, config_.force_feedforward_gain * last_finite_force_);
+      }
       request += pid_.step(x2 - x1);
     }
     const double command = safety_.filter_command(cycle, request);
     shaker_.write_current(command);
-    model_.update(u_.data());
+    if (!updated)
+      model_.update(u_.data());
 
     if (motion_ != nullptr && !safety_.tripped() && std::isfinite(x1)) {
       const double e = x1 - x2;
@@ -216,6 +235,7 @@ class HilLoop {
   TrackingStatistics tracking_;
   std::array<Scalar, static_cast<std::size_t>(Model::kInputs)> u_{};
   std::array<Scalar, static_cast<std::size_t>(Model::kOutputs)> y_{};
+  std::array<Scalar, static_cast<std::size_t>(Model::kOutputs)> y_next_{};
   double last_finite_force_ = 0.0;
   std::uint64_t cycles_ = 0;
 };
