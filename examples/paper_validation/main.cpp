@@ -30,6 +30,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <string>
 #include <vector>
@@ -199,7 +200,14 @@ void write_figure(const std::string& path, const std::string& title, const Trace
                           {{"X2, washer model", "#1f77b4", trace.x2},
                            {"X1, shaker (strut end)", "#d62728", trace.x1}}});
   chart.panels.push_back({"X1 - X2 (mm)", 1e3, {{"X1 - X2", "#2ca02c", trace.error}}});
-  std::ofstream(path) << examples::render_svg(chart);
+  const std::string svg = examples::render_svg(chart);
+  std::ofstream out(path, std::ios::binary);
+  out << svg;
+  out.close();
+  if (!out) {
+    std::fprintf(stderr, "rtmor-paper-validation: error: cannot write %s\n", path.c_str());
+    std::exit(1);
+  }
   std::printf("wrote %s\n", path.c_str());
 }
 
@@ -269,6 +277,8 @@ int main(int argc, char** argv) {
     return 0;
   }
   if (const char* dir = option(argc, argv, "--figures", nullptr)) {
+    std::error_code ec;
+    std::filesystem::create_directories(dir, ec);  // a failure shows when the file is written
     const int khz = std::atoi(option(argc, argv, "--figures-khz", "5"));
     if (khz == 1)
       figures<1000>(dir, step_seconds, runup_seconds, settings);

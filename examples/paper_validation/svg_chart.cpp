@@ -12,6 +12,30 @@ namespace {
 constexpr double kWidth = 900, kPanelHeight = 260, kLeft = 80, kRight = 20, kTop = 40, kGap = 50,
                  kBottom = 50;
 
+// `text` with the characters XML reserves replaced by entities.
+std::string escaped(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    switch (c) {
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
+    }
+  }
+  return out;
+}
+
 // Tick spacing of 1, 2 or 5 times a power of ten giving about five ticks over `range`.
 double tick_step(double range) {
   const double raw = range / 5;
@@ -67,7 +91,7 @@ std::string render_svg(const Chart& chart) {
       "font-family=\"sans-serif\" font-size=\"12\">\n"
       "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n"
       "<text x=\"{:.0f}\" y=\"22\" font-size=\"15\" text-anchor=\"middle\">{}</text>\n",
-      kWidth, height, kWidth / 2, chart.title);
+      kWidth, height, kWidth / 2, escaped(chart.title));
   for (std::size_t p = 0; p < chart.panels.size(); ++p) {
     const Panel& panel = chart.panels[p];
     const double top = kTop + static_cast<double>(p) * (kPanelHeight + kGap);
@@ -112,7 +136,7 @@ std::string render_svg(const Chart& chart) {
     svg += fmt::format(
         "<text transform=\"translate({:.0f},{:.0f}) rotate(-90)\" text-anchor=\"middle\">{}"
         "</text>\n",
-        22.0, top + kPanelHeight / 2, panel.y_label);
+        22.0, top + kPanelHeight / 2, escaped(panel.y_label));
     for (std::size_t k = 0; k < panel.series.size(); ++k) {
       const Series& s = panel.series[k];
       std::string points;
@@ -125,13 +149,13 @@ std::string render_svg(const Chart& chart) {
           "<polyline fill=\"none\" stroke=\"{}\" stroke-width=\"1.3\" points=\"{}\"/>\n"
           "<line x1=\"{:.0f}\" y1=\"{:.0f}\" x2=\"{:.0f}\" y2=\"{:.0f}\" stroke=\"{}\" "
           "stroke-width=\"2\"/><text x=\"{:.0f}\" y=\"{:.0f}\">{}</text>\n",
-          s.colour, points, kLeft + 10, top + 16 + 16.0 * static_cast<double>(k), kLeft + 34,
-          top + 16 + 16.0 * static_cast<double>(k), s.colour, kLeft + 40,
-          top + 20 + 16.0 * static_cast<double>(k), s.label);
+          escaped(s.colour), points, kLeft + 10, top + 16 + 16.0 * static_cast<double>(k),
+          kLeft + 34, top + 16 + 16.0 * static_cast<double>(k), s.colour, kLeft + 40,
+          top + 20 + 16.0 * static_cast<double>(k), escaped(s.label));
     }
   }
   svg += fmt::format("<text x=\"{:.0f}\" y=\"{:.0f}\" text-anchor=\"middle\">{}</text>\n</svg>\n",
-                     kLeft + plot_width / 2, height - 12, chart.x_label);
+                     kLeft + plot_width / 2, height - 12, escaped(chart.x_label));
   return svg;
 }
 

@@ -2,6 +2,7 @@
 // figures committed under docs/figures/: stacked panels sharing the time axis, each with its
 // own y axis, grid, tick labels and legend. Long series are thinned to at most `max_points`
 // per series by keeping each bucket's minimum and maximum, so peaks survive the thinning.
+// Text (title, labels) is escaped for XML.
 #pragma once
 
 #include <string>

@@ -12,3 +12,10 @@ add_test(NAME example_washer_rig_installed_package
                  -DCXX_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/washer_rig_test.cmake)
 set_tests_properties(example_washer_rig_installed_package PROPERTIES TIMEOUT 900)
+
+# The SVG chart writer of examples/paper_validation (docs/figures).
+target_sources(rtmor_tests PRIVATE test_svg_chart.cpp
+               ${PROJECT_SOURCE_DIR}/examples/paper_validation/svg_chart.cpp)
+target_include_directories(rtmor_tests PRIVATE ${PROJECT_SOURCE_DIR}/examples)
+find_package(EXPAT REQUIRED)
+target_link_libraries(rtmor_tests PRIVATE EXPAT::EXPAT)
