@@ -7,6 +7,7 @@
 #include <complex>
 #include <nlohmann/json.hpp>
 #include <numbers>
+#include <string>
 
 #include "verify/metric_report.hpp"
 #include "verify/plot_library.hpp"
@@ -16,10 +17,20 @@ namespace {
 
 using nlohmann::json;
 
-constexpr Index kMaxPlottedSamples = 4000;
+// A plot of 1000 points per series is as smooth as a screen shows, and keeps a report of a
+// 4-output model with 8 runs near 1 MB, small enough to commit beside the spec.
+constexpr Index kMaxPlottedSamples = 1000;
 
 json number(double v) {
   return std::isfinite(v) ? json(v) : json(nullptr);
+}
+
+// A plotted value: 7 significant digits (a plot cannot show more; the metrics are computed
+// from the full-precision samples), about half the characters of a round-trip double.
+json plotted(double v) {
+  if (!std::isfinite(v))
+    return json(nullptr);
+  return json(std::stod(fmt::format("{:.7g}", v)));
 }
 
 // Phase in degrees along the frequency grid, unwrapped so that a plot shows no ±360° jumps.
@@ -46,10 +57,10 @@ json bode_series(const std::vector<Eigen::MatrixXcd>& response, Index i, Index j
     g.push_back(m(i, j));
   json magnitude = json::array();
   for (const auto& z : g)
-    magnitude.push_back(std::abs(z) > 0 ? number(std::abs(z)) : json(nullptr));
+    magnitude.push_back(std::abs(z) > 0 ? plotted(std::abs(z)) : json(nullptr));
   json phase = json::array();
   for (double p : unwrapped_phase_deg(g))
-    phase.push_back(number(p));
+    phase.push_back(plotted(p));
   return {{"mag", magnitude}, {"phase", phase}};
 }
 
@@ -58,7 +69,7 @@ json column(const Matrix& y, Index c, Index stride) {
   if (y.size() == 0)
     return out;
   for (Index k = 0; k < y.rows(); k += stride)
-    out.push_back(number(y(k, c)));
+    out.push_back(plotted(y(k, c)));
   return out;
 }
 
@@ -102,7 +113,7 @@ json report_data(const ComparisonResult& r, const std::string& title) {
     const Index stride = std::max<Index>(1, (n + kMaxPlottedSamples - 1) / kMaxPlottedSamples);
     json t = json::array();
     for (Index k = 0; k < n; k += stride)
-      t.push_back(static_cast<double>(k) * run.input.dt);
+      t.push_back(plotted(static_cast<double>(k) * run.input.dt));
     json outputs = json::array();
     for (Index c = 0; c < run.full.cols(); ++c) {
       outputs.push_back({{"full", column(run.full, c, stride)},

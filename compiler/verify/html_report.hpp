@@ -8,8 +8,9 @@
 // click resets) and show values on hover.
 //
 // The page needs no network: the plotting library (verify/plot_library.hpp) and the data (as
-// JSON) are inlined. Time series longer than 4000 samples are plotted at every k-th sample
-// (stated under the plot); the metrics are always computed from every sample. The page sets
+// JSON) are inlined. Time series longer than 1000 samples are plotted at every k-th sample
+// (stated under the plot), and plotted values carry 7 significant digits; the metrics are
+// always computed from every sample at full precision. The page sets
 // `data-plots` on <body> to the number of plots it drew and `data-errors` to the text of any
 // script error, so a headless browser can check that it rendered.
 #pragma once
