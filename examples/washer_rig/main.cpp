@@ -24,6 +24,7 @@
 #include "rtmor/rt/binary_log.hpp"
 #include "rtmor/rt/csv_log.hpp"
 #include "rtmor/rt/hil_loop.hpp"
+#include "rtmor/rt/pid_tuning.hpp"
 #include "rtmor/rt/log_writer.hpp"
 #include "rtmor/rt/realtime_setup.hpp"
 #include "rtmor/rt/simulated_rig.hpp"
@@ -162,10 +163,12 @@ int run(const Options& o) {
   loop.releases = static_cast<std::uint64_t>(std::llround(o.duration_s / Reduced::kSamplePeriod));
   loop.controller = o.controller;
   loop.feedforward = true;
-  // The rig demo's gains (docs/runtime.md, rig YAML defaults): the PID acts on the shaker's
-  // tracking error, which does not depend on the washer model.
-  loop.pid = rt::PidGains{0.5, 50.0, 0.0, 0.0005, -0.05, 0.05};
   loop.shaker = rig_parameters.shaker;
+  // The PID acts on the shaker's tracking error, which does not depend on the washer model:
+  // gains by pole placement at w = 0.2 / T (rt/pid_tuning.hpp, docs/paper-validation.md), with
+  // 0.01 A of authority on top of the feedforward.
+  loop.pid = rt::pid_gains_by_pole_placement(
+      loop.shaker, rt::bandwidth_for_period(Reduced::kSamplePeriod), Reduced::kSamplePeriod, 0.01);
   loop.force_input = 0;  // the machine's one input: the left strut's tension
   loop.displacement_output = Machine::kLeftElongation;
   loop.force_sign = 1.0;  // the load cell reads the strut force, which is its tension

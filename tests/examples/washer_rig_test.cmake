@@ -58,11 +58,12 @@ expect("${trips} safety trips" trips EQUAL 0)
 expect("log produced ${produced} written ${written} dropped ${dropped}, cycles ${cycles}"
        produced EQUAL cycles AND written EQUAL cycles AND dropped EQUAL 0)
 expect("${end_stops} end-stop hits" end_stops EQUAL 0)
-# X1 - X2 over the first second (drum 0 -> 60 rpm, PID): measured rms 2.9e-8 m, peak 6.5e-8 m
-# (examples/washer_rig/README.md); the bounds leave a factor 3.5 and 4.6 for overruns on a
-# loaded machine, whose held commands widen the error. Without the PID it is 3.0e-5 m.
-expect("tracking rms ${rms} m not below 1e-7 m" rms LESS 1.0e-7)
-expect("tracking peak ${peak} m not below 3e-7 m" peak LESS 3.0e-7)
+# X1 - X2 over the first second (drum 0 -> 60 rpm, PID with pole-placement gains): measured
+# rms 1.6e-11 m, peak 6.2e-11 m (with the earlier fixed gains 2.9e-8 and 6.5e-8 m); the bounds
+# leave a factor of several hundred for overruns on a loaded or sanitized build, whose held
+# commands widen the error, and still fail for the fixed gains. Without the PID it is 3.0e-5 m.
+expect("tracking rms ${rms} m not below 1e-8 m" rms LESS 1.0e-8)
+expect("tracking peak ${peak} m not below 5e-8 m" peak LESS 5.0e-8)
 file(STRINGS ${WORK_DIR}/log.csv rows)
 list(LENGTH rows lines)
 math(EXPR records "${lines} - 1")
