@@ -55,9 +55,13 @@ struct HilLoopConfig {
   std::uint64_t releases = 1000;  // periods to run (skipped ones included)
   ControllerMode controller = ControllerMode::pid;
   bool feedforward = true;
-  // Aim the feedforward at the model's displacement one period ahead (see work()); without it
-  // the shaker trails the model by about one period, an error of about |dX2/dt| T.
+  // Aim the feedforward at the model's displacement one period ahead (see work()): the command
+  // is held until the next sample, where X1 is compared with that sample's X2. On the paper's
+  // rig it lowers the step's tracking RMS by 10-25 % (docs/paper-validation.md).
   bool feedforward_preview = true;
+  // Weight of the measured strut force in the feedforward (1: cancel it fully). The force is a
+  // period old; against a strut with steep friction a weight below 1 can help at low loop rates
+  // (docs/paper-validation.md, "Why 1 kHz stays at 1e-5 m").
   double force_feedforward_gain = 1.0;
   PidGains pid;
   ShakerParameters shaker;  // the shaker model used by the inverse gain and the feedforward
