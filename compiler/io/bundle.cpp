@@ -320,30 +320,31 @@ StateSpace merge(const Sources& sources, const std::string& source_path, const U
 
   // Units: the user's options, else the .adm UNITS, else the .cmd default units, else the
   // default (the dataset is what the solver ran; the command file is what View would build).
-  std::optional<AdamsUnits> adm_units;
+  std::optional<AdamsUnits> stated_units;
   for (const auto& f : sources.files) {
-    if (f.content.units && (!adm_units || f.format == FileFormat::kAdmDataset))
-      adm_units = f.content.units;
+    if (f.content.units && (!stated_units || f.format == FileFormat::kAdmDataset))
+      stated_units = f.content.units;
   }
   std::string time = units.time, length = units.length;
   std::string source;
   if (!time.empty() || !length.empty() || !units.input_factors.empty() ||
       !units.output_factors.empty()) {
     source = "options";
-    if (adm_units) {
-      warn(diagnostics, adm_units->where,
+    if (stated_units) {
+      warn(diagnostics, stated_units->where,
            fmt::format("the {} say LENGTH={} TIME={}; the options given take precedence",
-                       adm_units->origin, adm_units->length, adm_units->time));
+                       stated_units->origin, stated_units->length, stated_units->time));
       if (time.empty())
-        time = adm_units->time;
+        time = stated_units->time;
       if (length.empty())
-        length = adm_units->length;
+        length = stated_units->length;
     }
-  } else if (adm_units) {
-    time = adm_units->time;
-    length = adm_units->length;
-    source = fmt::format("{} (LENGTH={}, TIME={}, FORCE={}, MASS={})", adm_units->origin,
-                         adm_units->length, adm_units->time, adm_units->force, adm_units->mass);
+  } else if (stated_units) {
+    time = stated_units->time;
+    length = stated_units->length;
+    source = fmt::format("{} (LENGTH={}, TIME={}, FORCE={}, MASS={})", stated_units->origin,
+                         stated_units->length, stated_units->time, stated_units->force,
+                         stated_units->mass);
   }
   if (source.empty()) {
     model.units.source = "default (the export states no units; s and m assumed)";
