@@ -120,15 +120,59 @@ void name_array(Writer& w, const std::string& name, const std::string& size,
   w.line("  static constexpr const char* {}[{}] = {{{}}};", name, size, list);
 }
 
+// next = A x for a dense A. Above 16 states, and for clang at any size, as a loop over
+// columns (next += A(:, j) x[j]), which both compilers vectorize over the rows. Up to 16 states
+// GCC unrolls that row loop completely (its complete-peeling limit is 16 iterations) and then
+// vectorizes over the columns with strided loads, 3-4x slower, while clang still does well; so
+// for GCC the rows come in blocks of four with one accumulator each. Both forms compute the same
+// sums in the same order, so the results are bit for bit the same (docs/performance.md, "The
+// r = 16 cliff").
+void dense_state_update(Writer& w, Index n) {
+  const auto column_loop = [&w] {
+    w.line("    for (int i = 0; i < kStates; ++i) next[i] = Scalar(0);");
+    w.line("    for (int j = 0; j < kStates; ++j)");
+    w.line("      for (int i = 0; i < kStates; ++i) next[i] += kA[j * kStates + i] * x_[j];");
+  };
+  if (n > 16) {
+    column_loop();
+    return;
+  }
+  w.line("#if defined(__GNUC__) && !defined(__clang__)");
+  if (n >= 4) {
+    w.line("    for (int i = 0; i + 4 <= kStates; i += 4) {{");
+    w.line("      Scalar a0 = Scalar(0), a1 = Scalar(0), a2 = Scalar(0), a3 = Scalar(0);");
+    w.line("      for (int j = 0; j < kStates; ++j) {{");
+    w.line("        const Scalar* column = kA + j * kStates + i;");
+    w.line("        a0 += column[0] * x_[j];");
+    w.line("        a1 += column[1] * x_[j];");
+    w.line("        a2 += column[2] * x_[j];");
+    w.line("        a3 += column[3] * x_[j];");
+    w.line("      }}");
+    w.line("      next[i] = a0;");
+    w.line("      next[i + 1] = a1;");
+    w.line("      next[i + 2] = a2;");
+    w.line("      next[i + 3] = a3;");
+    w.line("    }}");
+  }
+  if (n % 4 != 0) {
+    w.line("    for (int i = {}; i < kStates; ++i) {{", n / 4 * 4);
+    w.line("      Scalar a = Scalar(0);");
+    w.line("      for (int j = 0; j < kStates; ++j) a += kA[j * kStates + i] * x_[j];");
+    w.line("      next[i] = a;");
+    w.line("    }}");
+  }
+  w.line("#else");
+  column_loop();
+  w.line("#endif");
+}
+
 // The state part of update(): next[i] = Σ_j A(i, j) x[j] for the form's structure.
 void state_update(Writer& w, const Realization& realization) {
   const Matrix& A = realization.model.A;
   const Index n = A.rows();
   switch (realization.form) {
     case RealizationForm::kDense:
-      w.line("    for (int i = 0; i < kStates; ++i) next[i] = Scalar(0);");
-      w.line("    for (int j = 0; j < kStates; ++j)");
-      w.line("      for (int i = 0; i < kStates; ++i) next[i] += kA[j * kStates + i] * x_[j];");
+      dense_state_update(w, n);
       return;
     case RealizationForm::kSchur:
       w.line("    for (int i = 0; i < kStates; ++i) next[i] = Scalar(0);");

@@ -26,10 +26,11 @@ struct Compiled {
 // runs `rtmor compile` on it (the CLI writes the header) and the pipeline in process (for the
 // reference).
 Compiled compile_spec(const test::TempDir& dir, const std::string& discretize,
-                      const std::string& emit) {
+                      const std::string& emit, const std::string& extra = "") {
   std::ofstream(dir / "spec.yaml") << "model: " << kShippedModel << "\n"
                                    << "discretize: " << discretize << "\n"
-                                   << "emit: " << emit << "\n";
+                                   << "emit: " << emit << "\n"
+                                   << extra;
   const auto cli = test::run_rtmor("compile '" + (dir / "spec.yaml").string() + "' -o '" +
                                    dir.path().string() + "'");
   REQUIRE_MESSAGE(cli.exit_code == 0, cli.err);
@@ -43,9 +44,9 @@ Compiled compile_spec(const test::TempDir& dir, const std::string& discretize,
 }
 
 void check_against_reference(const std::string& discretize, const std::string& emit,
-                             const std::string& qualified) {
+                             const std::string& qualified, const std::string& extra = "") {
   test::TempDir dir;
-  const Compiled c = compile_spec(dir, discretize, emit);
+  const Compiled c = compile_spec(dir, discretize, emit, extra);
   const StateSpace& model = c.output.realization.model;
   const StateUpdate update = state_update_of(c.output.realization);
   const PrecisionReport& report = c.output.precision;
@@ -87,6 +88,27 @@ TEST_CASE("generated modal float header builds with the contract flags and match
 TEST_CASE("generated dense double header matches the double recursion to round-off") {
   check_against_reference("{sample_time: 5.0e-4, method: tustin}",
                           "{name: ChainD, scalar: double, realization: dense}", "ChainD");
+}
+
+TEST_CASE("generated dense header of 3 states (GCC's row-block remainder) matches, clang too") {
+  // Up to 16 states the dense A x loop has a GCC form (rows in blocks of four) and a clang form
+  // (emit/cpp_header.cpp); 3 states exercise the rows left over after the blocks.
+  check_against_reference("{sample_time: 5.0e-4, method: zoh}",
+                          "{name: Chain3, scalar: double, realization: dense}", "Chain3",
+                          "reduce: {method: bfsr, order: 3}\n");
+  // The clang branch builds warning-free with the contract flags, when clang is installed
+  // (scripts/install-deps installs clang-14 for the fuzz targets).
+  if (test::run_command("command -v clang++-14").exit_code != 0)
+    return;
+  test::TempDir dir;
+  const Compiled c = compile_spec(dir, "{sample_time: 5.0e-4, method: zoh}",
+                                  "{name: Chain4, scalar: float, realization: dense}");
+  std::ofstream(dir / "use.cpp") << "#include \"" << c.header << "\"\n";
+  const auto clang = test::run_command(
+      "clang++-14 -std=c++17 -Wall -Wextra -Wpedantic -Wconversion -Wshadow -Wsign-conversion "
+      "-Werror -fno-exceptions -fno-rtti -fsyntax-only '" +
+      (dir / "use.cpp").string() + "'");
+  CHECK_MESSAGE(clang.exit_code == 0, clang.err);
 }
 
 TEST_CASE("generated schur header with a D term (foh) matches the reference") {
