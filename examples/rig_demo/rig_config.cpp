@@ -7,10 +7,12 @@
 #include <initializer_list>
 #include <limits>
 #include <map>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "rtmor/rt/pid_tuning.hpp"
 #include "support/errors.hpp"
 #include "support/file_io.hpp"
 
@@ -152,6 +154,7 @@ RigConfig parse_rig_config(const std::string& text, const std::string& file) {
       .on("timer_slack_ns",
           [&](V v, K k) { c.realtime.timer_slack_ns = r.integer(v, k, 0, 1000000); });
 
+  std::optional<SourceLocation> manual_gain_at;  // where kp, ki or kd was first given
   Section controller(file, "controller");
   controller
       .on("mode",
@@ -160,9 +163,28 @@ RigConfig parse_rig_config(const std::string& text, const std::string& file) {
                 v, k, {{"none", rt::ControllerMode::none}, {"pid", rt::ControllerMode::pid}});
           })
       .on("feedforward", [&](V v, K k) { c.feedforward = r.boolean(v, k); })
-      .on("kp", [&](V v, K k) { c.pid.kp = r.number(v, k, 0, kBig); })
-      .on("ki", [&](V v, K k) { c.pid.ki = r.number(v, k, 0, kBig); })
-      .on("kd", [&](V v, K k) { c.pid.kd = r.number(v, k, 0, kBig); })
+      .on("tuning",
+          [&](V v, K k) {
+            c.tuning = r.choice<PidTuning>(
+                v, k,
+                {{"manual", PidTuning::manual}, {"pole_placement", PidTuning::pole_placement}});
+          })
+      .on("bandwidth_fraction", [&](V v, K k) { c.bandwidth_fraction = r.number(v, k, 1e-3, 1.0); })
+      .on("kp",
+          [&](V v, K k) {
+            c.pid.kp = r.number(v, k, 0, kBig);
+            manual_gain_at = manual_gain_at.value_or(at(file, v.Mark()));
+          })
+      .on("ki",
+          [&](V v, K k) {
+            c.pid.ki = r.number(v, k, 0, kBig);
+            manual_gain_at = manual_gain_at.value_or(at(file, v.Mark()));
+          })
+      .on("kd",
+          [&](V v, K k) {
+            c.pid.kd = r.number(v, k, 0, kBig);
+            manual_gain_at = manual_gain_at.value_or(at(file, v.Mark()));
+          })
       .on("derivative_filter_s",
           [&](V v, K k) { c.pid.derivative_filter_s = r.number(v, k, 0, 10); })
       .on("output_limit_a", [&](V v, K k) {
@@ -278,6 +300,11 @@ RigConfig parse_rig_config(const std::string& text, const std::string& file) {
       .on("excitation", [&](V v, K) { excitation.read(v); })
       .on("log", [&](V v, K) { log.read(v); });
   top.read(root);
+  if (c.tuning == PidTuning::pole_placement && manual_gain_at) {
+    throw InputError(*manual_gain_at,
+                     "kp, ki and kd are computed with 'tuning: pole_placement'; remove them, or "
+                     "use 'tuning: manual'");
+  }
   return c;
 }
 
@@ -288,6 +315,11 @@ rt::HilLoopConfig make_loop_config(const RigConfig& config, double period_s) {
   loop.controller = config.controller;
   loop.feedforward = config.feedforward;
   loop.pid = config.pid;
+  if (config.tuning == PidTuning::pole_placement) {
+    loop.pid = rt::pid_gains_by_pole_placement(
+        config.simulated.shaker, rt::bandwidth_for_period(period_s, config.bandwidth_fraction),
+        period_s, config.pid.output_max);
+  }
   loop.shaker = config.simulated.shaker;
   loop.limits = config.limits;
   loop.overrun = config.overrun;

@@ -22,6 +22,9 @@
 namespace rtmor::examples {
 
 enum class Backend { simulated, udp };
+// How the PID gains are chosen: as written (kp, ki, kd), or by pole placement at
+// w = bandwidth_fraction / T from the shaker's values (rt/pid_tuning.hpp).
+enum class PidTuning { manual, pole_placement };
 enum class LogFormat { csv, binary };
 
 struct RigConfig {
@@ -34,6 +37,8 @@ struct RigConfig {
   rt::PidGains pid{/*kp=*/0.5,           /*ki=*/50.0,
                    /*kd=*/0.0,           /*derivative_filter_s=*/0.0005,
                    /*output_min=*/-0.05, /*output_max=*/0.05};
+  PidTuning tuning = PidTuning::manual;
+  double bandwidth_fraction = 0.2;
   rt::SafetyLimits limits;
   rt::OverrunPolicy overrun;
   Backend backend = Backend::simulated;
@@ -47,7 +52,8 @@ struct RigConfig {
 };
 
 // The loop configuration for `config` at the model's sample period (the excitation and the
-// faults are left for the caller to set).
+// faults are left for the caller to set). With PidTuning::pole_placement the gains are computed
+// here, for this period, with the derivative filter Tf = T and the configured output limit.
 rt::HilLoopConfig make_loop_config(const RigConfig& config, double period_s);
 
 // Reads the rig YAML at `path` over the defaults above; throws rtmor::InputError.

@@ -92,3 +92,38 @@ TEST_CASE("rig yaml: wrong types and ranges name the key and line") {
   CHECK(l4 == 1);
   CHECK(m4 == "'controller' must be a mapping of keys");
 }
+
+TEST_CASE("rig yaml: tuning: pole_placement computes the gains for the loop's period") {
+  const auto c = parse_rig_config(R"(controller:
+  tuning: pole_placement
+  bandwidth_fraction: 0.25
+  output_limit_a: 0.01
+)",
+                                  "rig.yaml");
+  CHECK(c.tuning == rtmor::examples::PidTuning::pole_placement);
+  const double period = 2e-4, w = 0.25 / period;  // 1250 rad/s
+  const auto loop = rtmor::examples::make_loop_config(c, period);
+  // Table 1: m_a = 0.45 kg, C_1 = 110 N s/m, K_1 = 35000 N/m, K_f = 10000 N/A.
+  CHECK(loop.pid.kp == doctest::Approx((3 * 0.45 * w * w - 35000) / 10000));
+  CHECK(loop.pid.ki == doctest::Approx(0.45 * w * w * w / 10000));
+  CHECK(loop.pid.kd == doctest::Approx((3 * 0.45 * w - 110) / 10000));
+  CHECK(loop.pid.derivative_filter_s == period);
+  CHECK(loop.pid.output_max == 0.01);
+  CHECK(loop.pid.output_min == -0.01);
+  // Manual gains keep what the file says.
+  const auto manual = rtmor::examples::make_loop_config(parse_rig_config("{}", "rig.yaml"), period);
+  CHECK(manual.pid.kp == 0.5);
+
+  // Gains written beside pole placement are a contradiction: refused at the first of them.
+  bool thrown = false;
+  try {
+    parse_rig_config("controller:\n  tuning: pole_placement\n  ki: 40\n  kp: 2\n", "rig.yaml");
+  } catch (const InputError& e) {
+    thrown = true;
+    CHECK(e.where().line == 3);
+    CHECK(std::string(e.what()).find("computed with 'tuning: pole_placement'") !=
+          std::string::npos);
+  }
+  CHECK(thrown);
+  CHECK_THROWS_AS(parse_rig_config("controller: {tuning: auto}\n", "rig.yaml"), InputError);
+}
