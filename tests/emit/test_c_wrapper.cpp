@@ -28,6 +28,15 @@ void compile_into(const fs::path& spec_file, const fs::path& dir) {
     std::ofstream(dir / name, std::ios::binary) << text;
 }
 
+// Writes a compile spec for the shipped 1-DOF washer at 5 kHz with the given `emit:` mapping.
+void write_washer_spec(const fs::path& spec_file, const std::string& emit) {
+  std::ofstream(spec_file) << fmt::format(
+      "model: {}/models/washer_1dof/washer_1dof\n"
+      "discretize: {{sample_time: 2.0e-4, method: zoh}}\n"
+      "emit: {}\n",
+      RTMOR_SOURCE_DIR, emit);
+}
+
 std::string quoted(const fs::path& p) {
   return "'" + p.string() + "'";
 }
@@ -47,11 +56,8 @@ TEST_CASE("C wrapper: a C99 program steps the model bit for bit like the C++ cla
   const test::TempDir temp;
   const fs::path& dir = temp.path();
   const fs::path spec_file = dir / "spec.yaml";
-  std::ofstream(spec_file) << fmt::format(
-      "model: {}/models/washer_1dof/washer_1dof\n"
-      "discretize: {{sample_time: 2.0e-4, method: zoh}}\n"
-      "emit: {{name: Washer1Dof, namespace: rig::washer, scalar: double, c_wrapper: true}}\n",
-      RTMOR_SOURCE_DIR);
+  write_washer_spec(spec_file,
+                    "{name: Washer1Dof, namespace: rig::washer, scalar: double, c_wrapper: true}");
   compile_into(spec_file, dir);
   REQUIRE(fs::exists(dir / "Washer1Dof_c.h"));
   REQUIRE(fs::exists(dir / "Washer1Dof_c.cpp"));
@@ -116,18 +122,10 @@ TEST_CASE("C wrapper: emit.c_wrapper must be a boolean, and is off by default") 
   const test::TempDir temp;
   const fs::path& dir = temp.path();
   const fs::path spec_file = dir / "spec.yaml";
-  std::ofstream(spec_file) << fmt::format(
-      "model: {}/models/washer_1dof/washer_1dof\n"
-      "discretize: {{sample_time: 2.0e-4, method: zoh}}\n"
-      "emit: {{name: W}}\n",
-      RTMOR_SOURCE_DIR);
+  write_washer_spec(spec_file, "{name: W}");
   CHECK_FALSE(load_compile_spec(spec_file).c_wrapper);
   CHECK(compile_model(load_compile_spec(spec_file)).files.size() == 1);
-  std::ofstream(spec_file) << fmt::format(
-      "model: {}/models/washer_1dof/washer_1dof\n"
-      "discretize: {{sample_time: 2.0e-4, method: zoh}}\n"
-      "emit: {{name: W, c_wrapper: yes please}}\n",
-      RTMOR_SOURCE_DIR);
+  write_washer_spec(spec_file, "{name: W, c_wrapper: yes please}");
   try {
     (void)load_compile_spec(spec_file);
     FAIL("expected an InputError");

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cmath>
+#include <cstdint>
 
 #include "rig_demo/demo_washer_model.hpp"
 #include "rig_demo/rig_config.hpp"
@@ -43,5 +44,20 @@ struct RigFixture {
     return c;
   }
 };
+
+// A 300-cycle loop at 1 kHz against a fake UDP I/O target (tests/runtime/fake_udp_target.hpp),
+// which echoes the current as the displacement: static inverse controller, the overrun policy
+// off (these are not latency tests), the displacement limit opened (the echo is not a physical
+// value) and a watchdog of `watchdog_cycles`.
+inline rt::HilLoopConfig udp_loop_config(RigFixture<1000>& f, std::uint32_t watchdog_cycles) {
+  rt::HilLoopConfig c = f.config;
+  c.releases = 300;
+  c.controller = rt::ControllerMode::none;
+  c.overrun.max_consecutive = 0;
+  c.overrun.max_in_window = 0;
+  c.limits.watchdog_cycles = watchdog_cycles;
+  c.limits.max_displacement_m = 1.0;
+  return c;
+}
 
 }  // namespace rtmor::test

@@ -112,17 +112,9 @@ TEST_CASE("udp backend in the HIL loop: isolated losses pass, a silent target tr
     settings.receive_timeout = 500'000;  // 0.5 ms of the 1 ms period
     UdpRigIo io(settings);
     rtmor::test::RigFixture<1000> f;
-    f.config.releases = 300;
-    f.config.controller = ControllerMode::none;
-    f.config.overrun.max_consecutive = 0;  // not a latency test
-    f.config.overrun.max_in_window = 0;
     // With losses only, a loaded machine may also delay the fake target's thread by several
-    // periods; a longer watchdog keeps that from tripping (the silent case keeps 5).
-    if (!silent)
-      f.config.limits.watchdog_cycles = 50;
-    // The fake target echoes the current (A) as the displacement: not a physical value, so
-    // the displacement limit is opened.
-    f.config.limits.max_displacement_m = 1.0;
+    // periods; a longer watchdog keeps that from tripping (the silent case keeps the default).
+    f.config = rtmor::test::udp_loop_config(f, silent ? f.config.limits.watchdog_cycles : 50);
     HilLoop<decltype(f.model)> loop(f.model, io, &io, io, f.config, nullptr);
     const HilRunResult result = loop.run();
     if (silent) {

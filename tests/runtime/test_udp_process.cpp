@@ -118,14 +118,8 @@ TEST_CASE("udp backend across processes: a HIL loop runs to its end over the soc
   settings.receive_timeout = 500'000;  // 0.5 ms of the 1 ms period
   UdpRigIo io(settings);
   rtmor::test::RigFixture<1000> f;
-  f.config.releases = 300;
-  f.config.controller = ControllerMode::none;
-  f.config.overrun.max_consecutive = 0;  // not a latency test
-  f.config.overrun.max_in_window = 0;
-  // A loaded machine may delay the other process by several periods.
-  f.config.limits.watchdog_cycles = 50;
-  // The fake target echoes the current (A) as the displacement: the limit is opened.
-  f.config.limits.max_displacement_m = 1.0;
+  // A loaded machine may delay the other process by several periods: a watchdog of 50.
+  f.config = rtmor::test::udp_loop_config(f, 50);
   HilLoop<decltype(f.model)> loop(f.model, io, &io, io, f.config, nullptr);
   const HilRunResult result = loop.run();
   CHECK(result.ran_to_end);
