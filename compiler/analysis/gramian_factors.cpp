@@ -1,9 +1,10 @@
 #include "analysis/gramian_factors.hpp"
 
+#include <Eigen/LU>
 #include <Eigen/QR>
+#include <algorithm>
 #include <cmath>
 #include <complex>
-#include <vector>
 
 #include "support/errors.hpp"
 
@@ -11,23 +12,24 @@ namespace rtmor {
 namespace {
 
 using Complex = std::complex<double>;
-using ComplexMatrix = Eigen::MatrixXcd;
-using ComplexVector = Eigen::VectorXcd;
 
-// The complex Schur form T_c = G^H T G of a real quasi-triangular T, with G block-diagonal
-// unitary (identity on 1x1 blocks, a 2x2 rotation on each 2x2 block).
-struct ComplexSchur {
-  ComplexMatrix T;
-  std::vector<Index> block_starts;  // k of each 2x2 block (rows k, k+1)
-  std::vector<Eigen::Matrix2cd> G;  // its rotation
-};
+// Matrices of at most 2x2 (a diagonal block of T and what belongs to it), and the Kronecker
+// systems of at most 4x4 of the block back substitution: fixed capacity, no heap.
+using Small = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 2, 2>;
+using Kron = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 4, 4>;
+using KronVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 4, 1>;
+
+[[noreturn]] void throw_unstable() {
+  throw NumericalError("Lyapunov equation: an eigenvalue of A is not stable");
+}
 
 // The unitary G = [v, w] whose first column v is an eigenvector of the 2x2 block [a b; c d]
 // (complex eigenvalues, so b·c < 0 and b != 0): then G^H M G = [λ *; 0 λ̄].
-Eigen::Matrix2cd split_block(double a, double b, double c, double d) {
-  const double mean = 0.5 * (a + d), half = 0.5 * (a - d);
+Eigen::Matrix2cd split_block(const Eigen::Matrix2d& M) {
+  const double a = M(0, 0), b = M(0, 1), c = M(1, 0), d = M(1, 1);
+  const double half = 0.5 * (a - d);
   const double im = std::sqrt(std::max(0.0, -(half * half + b * c)));
-  const Complex lambda(mean, im);
+  const Complex lambda(0.5 * (a + d), im);
   Eigen::Vector2cd v(b, lambda - a);
   v.normalize();
   Eigen::Matrix2cd G;
@@ -36,113 +38,288 @@ Eigen::Matrix2cd split_block(double a, double b, double c, double d) {
   return G;
 }
 
-ComplexSchur complex_schur(const Matrix& T) {
-  const Index n = T.rows();
-  ComplexSchur out{T.cast<Complex>(), {}, {}};
-  for (Index k = 0; k + 1 < n; ++k) {
-    if (T(k + 1, k) == 0.0)
+// Hammarling's two scalar steps on an upper triangular complex 2x2 S: U upper triangular
+// with S U U^H + U U^H S^H + W W^H = 0 (continuous) or S U U^H S^H - U U^H + W W^H = 0.
+Eigen::Matrix2cd complex_hammarling_2x2(const Eigen::Matrix2cd& S, Eigen::MatrixXcd W,
+                                        bool discrete) {
+  const Index q = W.cols();
+  // Rotate the columns of W so that its last row is (0, ..., 0, β).
+  for (Index j = 0; j + 1 < q; ++j) {
+    const Complex a = W(1, j), b = W(1, q - 1);
+    const double rho = std::hypot(std::abs(a), std::abs(b));
+    if (rho == 0.0)
       continue;
-    const Eigen::Matrix2cd G = split_block(T(k, k), T(k, k + 1), T(k + 1, k), T(k + 1, k + 1));
-    out.T.block(0, k, k + 2, 2) = out.T.block(0, k, k + 2, 2) * G;
-    out.T.block(k, k, 2, n - k) = G.adjoint() * out.T.block(k, k, 2, n - k);
-    out.T(k + 1, k) = 0.0;
-    out.block_starts.push_back(k);
-    out.G.push_back(G);
-    ++k;
-  }
-  return out;
-}
-
-// X <- G^H X on the rows of each 2x2 block (for B) or X <- G X (for factors).
-void rotate_rows(const ComplexSchur& cs, ComplexMatrix& X, bool adjoint) {
-  for (std::size_t b = 0; b < cs.block_starts.size(); ++b) {
-    const Index k = cs.block_starts[b];
-    const Eigen::Matrix2cd G = adjoint ? Eigen::Matrix2cd(cs.G[b].adjoint()) : cs.G[b];
-    X.middleRows(k, 2) = G * X.middleRows(k, 2);
-  }
-}
-
-// Hammarling's recursion: U upper triangular with  S P + P S^H + B B^H = 0  (continuous) or
-// S P S^H - P + B B^H = 0  (discrete), P = U U^H, for S upper triangular and stable. B is n x m
-// and is overwritten.
-ComplexMatrix hammarling(const ComplexMatrix& S, ComplexMatrix B, bool discrete) {
-  const Index n = S.rows(), m = B.cols();
-  ComplexMatrix U = ComplexMatrix::Zero(n, n);
-  if (m == 0)
-    return U;
-  ComplexVector u(n), rhs(n);
-  for (Index k = n - 1; k >= 0; --k) {
-    // Rotate columns so that row k of B is (0, ..., 0, β) with β >= 0: the Givens rotation
-    // G = [b a^*; -a b^*]/ρ maps (a, b) to (0, ρ).
-    for (Index j = 0; j + 1 < m; ++j) {
-      const Complex a = B(k, j), b = B(k, m - 1);
-      const double rho = std::hypot(std::abs(a), std::abs(b));
-      if (rho == 0.0)
-        continue;
-      const Complex g11 = b / rho, g21 = -a / rho, g12 = std::conj(a) / rho,
-                    g22 = std::conj(b) / rho;
-      for (Index i = 0; i <= k; ++i) {
-        const Complex x = B(i, j), y = B(i, m - 1);
-        B(i, j) = x * g11 + y * g21;
-        B(i, m - 1) = x * g12 + y * g22;
-      }
-      B(k, j) = 0.0;
+    const Complex g11 = b / rho, g21 = -a / rho, g12 = std::conj(a) / rho, g22 = std::conj(b) / rho;
+    for (Index i = 0; i < 2; ++i) {
+      const Complex x = W(i, j), y = W(i, q - 1);
+      W(i, j) = x * g11 + y * g21;
+      W(i, q - 1) = x * g12 + y * g22;
     }
-    const double beta = std::abs(B(k, m - 1));
-    if (beta > 0.0) {
-      const Complex phase = std::conj(B(k, m - 1)) / beta;
-      B.col(m - 1).head(k + 1) *= phase;
-    }
-    const Complex lambda = S(k, k);
+  }
+  const auto mu_of = [discrete](Complex lambda) {
     const double mu2 =
         discrete ? (1.0 - std::abs(lambda)) * (1.0 + std::abs(lambda)) : -2.0 * lambda.real();
-    if (!(mu2 > 0.0)) {
-      throw NumericalError("Lyapunov equation: an eigenvalue of A is not stable");
-    }
-    const double mu = std::sqrt(mu2);
-    const double tau = beta / mu;
-    U(k, k) = tau;
-    if (k == 0)
-      break;
-    const auto s = S.col(k).head(k);
-    auto c = B.col(m - 1).head(k);
-    const Complex lbar = std::conj(lambda);
-    // Right-hand side, then back substitution with column-oriented updates.
-    if (discrete) {
-      rhs.head(k) = -(mu * c + (lbar * tau) * s);
-    } else {
-      rhs.head(k) = -(mu * c + tau * s);
-    }
-    for (Index i = k - 1; i >= 0; --i) {
-      const Complex diag = discrete ? lbar * S(i, i) - 1.0 : S(i, i) + lbar;
-      const Complex ui = rhs(i) / diag;
-      u(i) = ui;
-      if (i > 0)
-        rhs.head(i) -= (discrete ? ui * lbar : ui) * S.col(i).head(i);
-    }
-    U.col(k).head(k) = u.head(k);
-    if (discrete) {
-      ComplexVector w = S.topLeftCorner(k, k).triangularView<Eigen::Upper>() * u.head(k);
-      w += tau * s;
-      c = mu * w - lambda * c;
-    } else {
-      c -= mu * u.head(k);
-    }
-  }
+    if (!(mu2 > 0.0))
+      throw_unstable();
+    return std::sqrt(mu2);
+  };
+  Eigen::Matrix2cd U = Eigen::Matrix2cd::Zero();
+  const Complex lambda = S(1, 1), lbar = std::conj(lambda);
+  const double mu = mu_of(lambda);
+  const Complex beta = W(1, q - 1);
+  U(1, 1) = beta / mu;
+  Complex c = W(0, q - 1);
+  const Complex rhs =
+      discrete ? -(mu * c + lbar * U(1, 1) * S(0, 1)) : -(mu * c + U(1, 1) * S(0, 1));
+  const Complex u = rhs / (discrete ? lbar * S(0, 0) - 1.0 : S(0, 0) + lbar);
+  U(0, 1) = u;
+  c = discrete ? mu * (S(0, 0) * u + U(1, 1) * S(0, 1)) - lambda * c : c - mu * u;
+  // The first row: the Gramian of the remaining 1x1 problem, from every remaining column.
+  double remaining = std::norm(c);
+  for (Index j = 0; j + 1 < q; ++j)
+    remaining += std::norm(W(0, j));
+  U(0, 0) = std::sqrt(remaining) / mu_of(S(0, 0));
   return U;
 }
 
-// A real square factor M with M M^T = Re(F F^H): F itself when it is real, otherwise the
-// transposed R of the QR factorization of [Re F, Im F]^T (lower triangular).
-Matrix real_factor(const ComplexMatrix& F, bool has_complex_blocks) {
-  const Index n = F.rows();
-  if (!has_complex_blocks)
-    return F.real();
-  Matrix stacked(2 * n, n);
-  stacked.topRows(n) = F.real().transpose();
-  stacked.bottomRows(n) = F.imag().transpose();
-  Eigen::HouseholderQR<Eigen::Ref<Matrix>> qr(stacked);
-  return qr.matrixQR().topRows(n).triangularView<Eigen::Upper>().toDenseMatrix().transpose();
+// The small Kronecker system of one block of the back substitution, for a d x s block X:
+//   continuous  T_ii X + X S^T = F,   discrete  T_ii X S^T - X = F.
+Small solve_block(const Small& Tii, const Small& S, const Small& F, bool discrete) {
+  const Index d = Tii.rows(), s = S.rows();
+  if (d == 1 && s == 1) {
+    const double diag = discrete ? Tii(0, 0) * S(0, 0) - 1.0 : Tii(0, 0) + S(0, 0);
+    Small X(1, 1);
+    X(0, 0) = F(0, 0) / diag;
+    return X;
+  }
+  // vec(T_ii X S^T) = (S ⊗ T_ii) vec X, vec(T_ii X) = (I ⊗ T_ii) vec X, vec(X S^T) = (S ⊗ I) vec X.
+  Kron K = Kron::Zero(d * s, d * s);
+  for (Index a = 0; a < s; ++a) {
+    for (Index b = 0; b < s; ++b) {
+      for (Index i = 0; i < d; ++i) {
+        for (Index j = 0; j < d; ++j) {
+          const double t = Tii(i, j), e = (i == j ? 1.0 : 0.0);
+          K(a * d + i, b * d + j) =
+              discrete ? S(a, b) * t - (a == b ? e : 0.0) : (a == b ? t : 0.0) + S(a, b) * e;
+        }
+      }
+    }
+  }
+  KronVector f(d * s);
+  for (Index a = 0; a < s; ++a)
+    f.segment(a * d, d) = F.col(a);
+  const KronVector x = K.fullPivLu().solve(f);
+  Small X(d, s);
+  for (Index a = 0; a < s; ++a)
+    X.col(a) = x.segment(a * d, d);
+  return X;
+}
+
+// The factor of one diagonal block: U22 upper triangular with  T22 P22 + P22 T22^T + β β^T = 0
+// (continuous) or  T22 P22 T22^T - P22 + β β^T = 0  (discrete), P22 = U22 U22^T, and
+// S = U22^{-1} T22 U22, R = U22^{-1} β, which satisfy  S + S^T + R R^T = 0, resp.
+// S S^T + R R^T = I. `degenerate` when β = 0 (then P22 = 0 and S, R are undefined).
+struct BlockFactor {
+  Small U, S, R;
+  bool degenerate = false;
+};
+
+BlockFactor factor_scalar_block(double lambda, double beta, bool discrete) {
+  const double mu2 = discrete ? (1.0 - lambda) * (1.0 + lambda) : -2.0 * lambda;
+  if (!(mu2 > 0.0))
+    throw_unstable();
+  const double mu = std::sqrt(mu2);
+  BlockFactor f;
+  f.U = Small::Constant(1, 1, beta / mu);
+  f.S = Small::Constant(1, 1, lambda);
+  // R = β/u22 = μ, also in the limit β -> 0: the recursion stays defined for an
+  // uncontrollable real mode.
+  f.R = Small::Constant(1, 1, mu);
+  return f;
+}
+
+BlockFactor factor_complex_block(const Eigen::Matrix2d& T22, const Small& beta, bool discrete) {
+  // Stability of the pair a ± ib: continuous Re λ = trace/2 < 0, discrete |λ|² = det < 1.
+  const double trace = T22.trace(), det = T22.determinant();
+  if (discrete ? !(det < 1.0) : !(trace < 0.0))
+    throw_unstable();
+  BlockFactor f;
+  const double scale = beta.norm();
+  if (scale == 0.0) {
+    f.degenerate = true;
+    f.U = Small::Zero(2, 2);
+    return f;
+  }
+  // The factor is homogeneous in β (U22(ρβ) = ρ U22(β)): work with β/‖β‖, so that R and S do
+  // not depend on the size of β, only on its direction.
+  const Small beta_hat = beta / scale;
+  const Eigen::Matrix2cd G = split_block(T22);
+  Eigen::Matrix2cd Tc = G.adjoint() * T22.cast<Complex>() * G;
+  Tc(1, 0) = 0.0;
+  const Eigen::MatrixXcd Wc = G.adjoint() * beta_hat.cast<Complex>();
+  const Eigen::Matrix2cd F = G * complex_hammarling_2x2(Tc, Wc, discrete);
+  // P22 = Re(F F^H) = X X^T with X = [Re F, Im F] (2x4); rotate the columns of X into
+  // [0, 0, U22] to get the real upper triangular factor.
+  Eigen::Matrix<double, 2, 4> X;
+  X << F.real(), F.imag();
+  const auto rotate_into = [&X](Index row, Index from, Index into) {
+    const double a = X(row, from), b = X(row, into), rho = std::hypot(a, b);
+    if (rho == 0.0)
+      return;
+    const double c = b / rho, s = a / rho;
+    for (Index i = 0; i < 2; ++i) {
+      const double x = X(i, from), y = X(i, into);
+      X(i, from) = c * x - s * y;
+      X(i, into) = s * x + c * y;
+    }
+  };
+  for (Index j = 0; j < 3; ++j)
+    rotate_into(1, j, 3);
+  for (Index j = 0; j < 2; ++j)
+    rotate_into(0, j, 2);
+  Small Uhat(2, 2);
+  Uhat << X(0, 2), X(0, 3), 0.0, X(1, 3);
+  if (Uhat(0, 0) == 0.0 || Uhat(1, 1) == 0.0) {
+    // A real 2x2 block with complex eigenvalues has no real invariant line, so P22 > 0 for any
+    // β != 0; an exactly singular factor means the block is far beyond working precision.
+    throw NumericalError(
+        "Lyapunov equation: the Gramian of a 2x2 block of the Schur form is numerically "
+        "singular");
+  }
+  const auto Ut = Uhat.triangularView<Eigen::Upper>();
+  f.U = scale * Uhat;
+  f.S = Ut.solve(Small(T22 * Uhat));
+  f.R = Ut.solve(beta_hat);
+  return f;
+}
+
+// Rotate the columns of the rows rows_begin .. rows_end-1 of B (from the last row up) so that
+// the bottom-right s x q block is upper triangular and the rest of those rows is zero; the
+// rotations act on rows 0 .. rows_end-1, which leaves B B^T unchanged there.
+void triangularize_bottom_rows(Matrix& B, Index rows_begin, Index rows_end) {
+  const Index m = B.cols();
+  Index target = m - 1;
+  for (Index row = rows_end - 1; row >= rows_begin && target >= 0; --row, --target) {
+    for (Index j = 0; j < target; ++j) {
+      const double a = B(row, j), b = B(row, target), rho = std::hypot(a, b);
+      if (rho == 0.0)
+        continue;
+      const double c = b / rho, s = a / rho;
+      double* x = B.col(j).data();
+      double* y = B.col(target).data();
+      for (Index i = 0; i < rows_end; ++i) {
+        const double xi = x[i], yi = y[i];
+        x[i] = c * xi - s * yi;
+        y[i] = s * xi + c * yi;
+      }
+      B(row, j) = 0.0;
+    }
+  }
+}
+
+// F(0:rows, :) -= T(0:rows, col_begin : col_begin + d) · Y, Y d x s: the column-oriented
+// update of the back substitution (one pass over each column of T).
+void subtract_columns_times(const Matrix& T, Index rows, Index col_begin, const Small& Y,
+                            Matrix& F) {
+  for (Index c = 0; c < Y.rows(); ++c) {
+    const double* t = T.col(col_begin + c).data();
+    for (Index j = 0; j < Y.cols(); ++j) {
+      const double y = Y(c, j);
+      double* f = F.col(j).data();
+      for (Index r = 0; r < rows; ++r)
+        f[r] -= t[r] * y;
+    }
+  }
+}
+
+// The size of the diagonal block of the quasi-triangular T that ends at row `end` - 1.
+Index block_size_ending_at(const Matrix& T, Index end) {
+  return end >= 2 && T(end - 1, end - 2) != 0.0 ? 2 : 1;
+}
+
+// Solves, for X of size k x s with T11 = T(0:k, 0:k) upper quasi-triangular,
+//   continuous  T11 X + X S^T = F,   discrete  T11 X S^T - X = F,
+// by back substitution over the diagonal blocks of T11. F (k x s, in the first s columns of
+// the work matrix) is overwritten.
+void solve_quasi_triangular_sylvester(const Matrix& T, Index k, const Small& S, bool discrete,
+                                      Matrix& F, Matrix& X) {
+  const Index s = S.rows();
+  for (Index end = k; end > 0;) {
+    const Index d = block_size_ending_at(T, end), begin = end - d;
+    const Small Xi = solve_block(T.block(begin, begin, d, d), S, F.block(begin, 0, d, s), discrete);
+    X.block(begin, 0, d, s) = Xi;
+    if (begin > 0)
+      subtract_columns_times(T, begin, begin, discrete ? Small(Xi * S.transpose()) : Xi, F);
+    end = begin;
+  }
+}
+
+// The orthogonal completion [X Y] (q x (s+q)) of the orthonormal rows [S R] (s x (s+q)).
+Small completion_of(const Small& S, const Small& R, Small& Y) {
+  const Index s = S.rows(), q = R.cols();
+  Kron M(s + q, s);
+  M.topRows(s) = S.transpose();
+  M.bottomRows(q) = R.transpose();
+  const Kron Q = Eigen::HouseholderQR<Kron>(M).householderQ();
+  const Kron completion = Q.rightCols(q).transpose();  // q x (s+q)
+  Y = completion.rightCols(q);
+  return completion.leftCols(s);
+}
+
+// Hammarling's recursion in real arithmetic on the quasi-triangular T: U upper triangular with
+// P = U U^T,  T P + P T^T + B B^T = 0  (continuous) or  T P T^T - P + B B^T = 0  (discrete).
+Matrix real_hammarling(const Matrix& T, Matrix B, bool discrete) {
+  const Index n = T.rows(), m = B.cols();
+  Matrix U = Matrix::Zero(n, n);
+  if (m == 0)
+    return U;
+  Matrix F(n, 2), X(n, 2), W(n, 2);
+  for (Index end = n; end > 0;) {
+    const Index s = block_size_ending_at(T, end), k = end - s, q = std::min(s, m);
+    triangularize_bottom_rows(B, k, end);
+    const Small beta = B.block(k, m - q, s, q);
+    const BlockFactor block = s == 1 ? factor_scalar_block(T(k, k), beta(0, 0), discrete)
+                                     : factor_complex_block(T.block<2, 2>(k, k), beta, discrete);
+    U.block(k, k, s, s) = block.U;
+    if (k == 0)
+      break;
+    auto c = B.block(0, m - q, k, q);
+    if (block.degenerate) {
+      // β = 0: P22 = 0 forces P12 = 0, so u12 = 0 and the remaining right-hand side is c.
+      end = k;
+      continue;
+    }
+    const auto t12 = T.block(0, k, k, s);
+    // The (1,2) block of the equation with P12 = u12 U22^T, multiplied by U22^{-T}:
+    //   continuous  T11 u12 + u12 S^T = -(t12 U22 + c R^T),
+    //   discrete    T11 u12 S^T - u12 = -(t12 U22 S^T + c R^T).
+    auto rhs = F.leftCols(s).topRows(k);
+    rhs.noalias() = -(c * block.R.transpose());
+    rhs.noalias() -= t12 * (discrete ? Small(block.U * block.S.transpose()) : block.U);
+    solve_quasi_triangular_sylvester(T, k, block.S, discrete, F, X);
+    const auto u12 = X.leftCols(s).topRows(k);
+    U.block(0, k, k, s) = u12;
+    // The (1,1) block leaves a Lyapunov equation for U11 with c replaced by
+    //   continuous  y = c - u12 R,
+    //   discrete    y = w X^T + c Y^T,  w = T11 u12 + t12 U22, [X Y] completing [S R].
+    if (discrete) {
+      auto w = W.leftCols(s).topRows(k);
+      w.noalias() = t12 * block.U;
+      for (Index col = 0; col < k; ++col) {
+        const Index rows = std::min(k, col + 2);  // T11 is quasi-triangular
+        for (Index j = 0; j < s; ++j)
+          w.col(j).head(rows) += X(col, j) * T.col(col).head(rows);
+      }
+      Small Yc;
+      const Small Xc = completion_of(block.S, block.R, Yc);
+      const Matrix y = w * Xc.transpose() + c * Yc.transpose();
+      c = y;
+    } else {
+      c -= u12 * block.R;
+    }
+    end = k;
+  }
+  return U;
 }
 
 // B with m > n columns has the same B B^T as the n x n factor R^T of B^T = QR.
@@ -158,27 +335,17 @@ Matrix compress_columns(const Matrix& B) {
 }  // namespace
 
 Matrix controllability_factor(const Matrix& T, const Matrix& B, bool discrete) {
-  const ComplexSchur cs = complex_schur(T);
-  ComplexMatrix Bc = compress_columns(B).cast<Complex>();
-  rotate_rows(cs, Bc, /*adjoint=*/true);
-  ComplexMatrix F = hammarling(cs.T, std::move(Bc), discrete);
-  rotate_rows(cs, F, /*adjoint=*/false);
-  return real_factor(F, !cs.block_starts.empty());
+  return real_hammarling(T, compress_columns(B), discrete);
 }
 
 Matrix observability_factor(const Matrix& T, const Matrix& C, bool discrete) {
-  const ComplexSchur cs = complex_schur(T);
-  // Q_c = G^H Q G solves T_c^H Q_c + Q_c T_c + C_c^H C_c = 0 with C_c = C G. With the reversal J,
-  // S' = J T_c^H J is upper triangular and J Q_c J solves the controllability-type equation
-  // with B' = J C_c^H.
-  ComplexMatrix Ct = compress_columns(C.transpose()).cast<Complex>();  // n x p', C^T C kept
-  rotate_rows(cs, Ct, /*adjoint=*/true);                               // (C G)^H = G^H C^T
-  const ComplexMatrix Sflip = cs.T.adjoint().reverse();
-  ComplexMatrix U = hammarling(Sflip, Ct.colwise().reverse(), discrete);
-  // Q_c = (J U J)(J U J)^H with J U J lower triangular; Q = G Q_c G^H.
-  ComplexMatrix F = U.reverse();
-  rotate_rows(cs, F, /*adjoint=*/false);
-  return real_factor(F, !cs.block_starts.empty()).transpose();
+  // Q solves T^T Q + Q T + C^T C = 0. With the reversal J, T' = J T^T J is again upper
+  // quasi-triangular and J Q J solves the controllability-type equation with B' = J C^T.
+  const Matrix Tflip = T.transpose().reverse();
+  const Matrix U =
+      real_hammarling(Tflip, compress_columns(C.transpose()).colwise().reverse(), discrete);
+  // Q = (J U J)(J U J)^T with J U J lower triangular, so R = (J U J)^T is upper triangular.
+  return U.reverse().transpose();
 }
 
 }  // namespace rtmor

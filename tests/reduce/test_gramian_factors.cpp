@@ -2,6 +2,7 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <unsupported/Eigen/MatrixFunctions>
 
 #include "analysis/additive_decomposition.hpp"
 #include "analysis/gramian_factors.hpp"
@@ -92,6 +93,96 @@ TEST_CASE(
       REQUIRE(h.hsv.size() == 9);
       CHECK((h.hsv - reference).norm() / reference(0) < 1e-11);
     }
+  }
+}
+
+TEST_CASE("real block recursion: 1, 2 and 4 input columns, complex pairs, n = 40") {
+  // The 2x2 diagonal blocks take three paths: one column (β is 2x1), two (β 2x2 triangular)
+  // and more than two (columns carried past the block). Two models: moderately damped pairs
+  // (ζ = 0.05), where the Kronecker solve of the n² = 1600 unknowns is accurate enough to be the
+  // reference, and lightly damped ones (ζ = 0.002), where it is not (its own residual is 1e-7
+  // for one of these seeds) and the check is the residual of the Lyapunov equation itself.
+  for (const bool discrete : {false, true}) {
+    for (const double zeta : {0.05, 0.002}) {
+      for (const Index m : {Index(1), Index(2), Index(4)}) {
+        CAPTURE(discrete);
+        CAPTURE(zeta);
+        CAPTURE(m);
+        std::mt19937 rng(static_cast<unsigned>(11 + m));
+        const Index n = 40;
+        Matrix A = Matrix::Zero(n, n);
+        for (Index k = 0; k < n; k += 2) {
+          const double omega = std::pow(10.0, 2.0 * static_cast<double>(k) / n);
+          A.block(k, k, 2, 2) << 0.0, 1.0, -omega * omega, -2.0 * zeta * omega;
+        }
+        // A similarity of condition number about 3: non-normal, but not so far from normal that
+        // the Kronecker reference loses its digits.
+        const Matrix V =
+            Matrix::Identity(n, n) + (0.5 / std::sqrt(double(n))) * random_matrix(n, n, rng);
+        A = V * A * V.inverse();
+        if (discrete)
+          A = (0.02 * A).exp();  // the zoh map: stable, |z| between 0.96 and 1 - 4e-5
+        const Matrix B = random_matrix(n, m, rng), C = random_matrix(3, n, rng);
+        const OrderedSchur schur = ordered_real_schur(A, discrete, 1e-12);
+        REQUIRE(schur.stable == n);
+        const Matrix& T = schur.T;
+        const Matrix Bt = schur.Z.transpose() * B, Ct = C * schur.Z;
+        const Matrix S = controllability_factor(T, Bt, discrete);
+        const Matrix R = observability_factor(T, Ct, discrete);
+        // Both factors are exactly upper triangular, as SLICOT SB03OU returns them.
+        CHECK(S.triangularView<Eigen::StrictlyLower>().toDenseMatrix().norm() == 0.0);
+        CHECK(R.triangularView<Eigen::StrictlyLower>().toDenseMatrix().norm() == 0.0);
+        const Matrix P = S * S.transpose(), Q = R.transpose() * R;
+        const Matrix BBt = Bt * Bt.transpose(), CtC = Ct.transpose() * Ct;
+        // Backward error: ‖residual‖ / (2‖T‖ ‖P‖ + ‖BBᵀ‖), resp. (‖T‖² + 1) ‖P‖ + ‖BBᵀ‖ for
+        // the discrete equation; scale-free, a small multiple of ε for a backward-stable solver.
+        const double t2 = discrete ? T.norm() * T.norm() + 1.0 : 2.0 * T.norm();
+        const Matrix rp = discrete ? Matrix(T * P * T.transpose() - P + BBt)
+                                   : Matrix(T * P + P * T.transpose() + BBt);
+        const Matrix rq = discrete ? Matrix(T.transpose() * Q * T - Q + CtC)
+                                   : Matrix(T.transpose() * Q + Q * T + CtC);
+        CHECK(rp.norm() / (t2 * P.norm() + BBt.norm()) < 1e-14);
+        CHECK(rq.norm() / (t2 * Q.norm() + CtC.norm()) < 1e-14);
+        if (zeta > 0.01) {
+          CHECK(relative_difference(P, kronecker_lyapunov(T, BBt, discrete)) < 1e-11);
+          CHECK(relative_difference(Q, kronecker_lyapunov(T.transpose(), CtC, discrete)) < 1e-11);
+        }
+      }
+    }
+  }
+}
+
+TEST_CASE("an uncontrollable complex pair (β = 0 in its 2x2 block) and a discrete pole at z = 0") {
+  // States 2, 3 form an undamped-free pair that B does not reach and that nothing couples into:
+  // its rows and columns of P are zero. State 4 is a discrete deadbeat pole (S = 0 in the step).
+  for (const bool discrete : {false, true}) {
+    CAPTURE(discrete);
+    Matrix A(5, 5);
+    if (discrete) {
+      A << 0.5, 0.3, 0.1, -0.2, 0.4,  //
+          -0.3, 0.5, 0.2, 0.1, 0.0,   //
+          0.0, 0.0, 0.2, 0.6, 0.1,    //
+          0.0, 0.0, -0.5, 0.2, 0.3,   //
+          0.0, 0.0, 0.0, 0.0, 0.0;
+    } else {
+      A << -1.0, 2.0, 0.5, 1.0, 0.3,   //
+          -3.0, -1.0, 0.2, -0.4, 1.0,  //
+          0.0, 0.0, -0.2, 5.0, 0.7,    //
+          0.0, 0.0, -4.0, -0.2, 0.1,   //
+          0.0, 0.0, 0.0, 0.0, -2.0;
+    }
+    Matrix B(5, 2);
+    B << 1.0, 0.5, -2.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0;
+    const Matrix S = controllability_factor(A, B, discrete);
+    const Matrix P = S * S.transpose();
+    CHECK(P.bottomRows(3).norm() == 0.0);
+    CHECK(relative_difference(P, kronecker_lyapunov(A, B * B.transpose(), discrete)) < 1e-14);
+    // The transposed problem: every state observable through C, including the deadbeat one.
+    const Matrix C = (Matrix(1, 5) << 0.0, 0.0, 1.0, -1.0, 2.0).finished();
+    const Matrix R = observability_factor(A, C, discrete);
+    CHECK(relative_difference(R.transpose() * R,
+                              kronecker_lyapunov(A.transpose(), C.transpose() * C, discrete)) <
+          1e-13);
   }
 }
 
