@@ -12,10 +12,10 @@ namespace rtmor {
 AdditiveDecomposition decompose_stable_unstable(const Matrix& A, const Matrix& B, const Matrix& C,
                                                 const Matrix& D, bool discrete, double margin) {
   const Index n = A.rows();
-  const OrderedSchur schur = ordered_real_schur(A, discrete, margin);
+  const SystemSchur schur = ordered_real_schur_of_system(A, B, C, discrete, margin);
   const Index ns = schur.stable, nu = n - ns;
-  const Matrix Bt = schur.Z.transpose() * B;
-  const Matrix Ct = C * schur.Z;
+  const Matrix& Bt = schur.ZtB;
+  const Matrix& Ct = schur.CZ;
 
   AdditiveDecomposition out;
   out.D = D;
