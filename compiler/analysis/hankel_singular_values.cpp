@@ -4,11 +4,12 @@
 #include "analysis/dense_svd.hpp"
 #include "analysis/equilibration.hpp"
 #include "analysis/gramian_factors.hpp"
+#include "analysis/upper_triangular_product.hpp"
 
 namespace rtmor {
 
 Vector hankel_singular_values(const Matrix& S, const Matrix& R) {
-  return dense_svd(R * S, /*vectors=*/false).sigma;
+  return dense_svd(upper_triangular_product(R, S), /*vectors=*/false).sigma;
 }
 
 HankelSingularValues hankel_singular_values(const StateSpace& model, double stability_margin) {

@@ -14,6 +14,7 @@
 #include "analysis/frequency_response.hpp"
 #include "analysis/gramian_factors.hpp"
 #include "analysis/hinf_norm.hpp"
+#include "analysis/upper_triangular_product.hpp"
 #include "support/errors.hpp"
 
 namespace rtmor {
@@ -152,7 +153,7 @@ ReductionResult reduce_balanced(const StateSpace& model, const ReductionOptions&
   // 3. Gramian factors and Hankel singular values of the stable part.
   const Matrix S = controllability_factor(parts.As, parts.Bs, discrete);
   const Matrix R = observability_factor(parts.As, parts.Cs, discrete);
-  const DenseSvd svd = dense_svd(R * S, /*vectors=*/true);
+  const DenseSvd svd = dense_svd(upper_triangular_product(R, S), /*vectors=*/true);
   result.hsv = svd.sigma;
 
   // 4. Order, clipped to the numerically minimal one.

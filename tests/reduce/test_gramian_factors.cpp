@@ -9,6 +9,7 @@
 #include "analysis/hankel_singular_values.hpp"
 #include "analysis/ordered_schur.hpp"
 #include "analysis/poles.hpp"
+#include "analysis/upper_triangular_product.hpp"
 #include "reduce/reduction_fixtures.hpp"
 #include "support/errors.hpp"
 
@@ -247,5 +248,19 @@ TEST_CASE("Schur form applied to B and C without Z: the same T, Zᵀ B and C Z a
     CHECK(relative_difference(without_z.CZ, g.C * with_z.Z) < 1e-13);
     for (Index k = 0; k < n; ++k)
       CHECK(std::abs(without_z.eigenvalues(k) - with_z.eigenvalues(k)) <= 1e-12);
+  }
+}
+
+TEST_CASE("upper_triangular_product equals the dense product of two triangles, across panels") {
+  std::mt19937 rng(5);
+  for (const Index n : {Index(1), Index(7), Index(63), Index(64), Index(65), Index(200)}) {
+    CAPTURE(n);
+    const Matrix R = random_matrix(n, n, rng).triangularView<Eigen::Upper>();
+    const Matrix S = random_matrix(n, n, rng).triangularView<Eigen::Upper>();
+    const Matrix M = upper_triangular_product(R, S);
+    CHECK(M.triangularView<Eigen::StrictlyLower>().toDenseMatrix().norm() == 0.0);
+    const Matrix reference = R * S;
+    CHECK((M - reference).cwiseAbs().maxCoeff() <=
+          double(n) * 1e-16 * (R.cwiseAbs() * S.cwiseAbs()).maxCoeff());
   }
 }
