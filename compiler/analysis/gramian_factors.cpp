@@ -108,7 +108,14 @@ Small solve_block(const Small& Tii, const Small& S, const Small& F, bool discret
   KronVector f(d * s);
   for (Index a = 0; a < s; ++a)
     f.segment(a * d, d) = F.col(a);
-  const KronVector x = K.fullPivLu().solve(f);
+  // Fixed-size complete pivoting (as LAPACK's DLASY2 does for the same systems): robust when a
+  // block pair is close to the stability boundary, and unrolled by Eigen for 2x2 and 4x4.
+  KronVector x(d * s);
+  if (d * s == 2) {
+    x = Eigen::Matrix2d(K).fullPivLu().solve(Eigen::Vector2d(f));
+  } else {
+    x = Eigen::Matrix4d(K).fullPivLu().solve(Eigen::Vector4d(f));
+  }
   Small X(d, s);
   for (Index a = 0; a < s; ++a)
     X.col(a) = x.segment(a * d, d);
@@ -217,19 +224,37 @@ void triangularize_bottom_rows(Matrix& B, Index rows_begin, Index rows_end) {
   }
 }
 
-// F(0:rows, :) -= T(0:rows, col_begin : col_begin + d) · Y, Y d x s: the column-oriented
-// update of the back substitution (one pass over each column of T).
+// F(0:rows, 0:s) -= T(0:rows, col_begin : col_begin + d) · Y, Y d x s (d, s <= 2): the
+// column-oriented update of the back substitution. One pass over the rows for all d·s terms,
+// so that each entry of T and of F is loaded once: the sweep is bound by memory traffic.
+template <int D, int S>
+void subtract_columns_times_fixed(const Matrix& T, Index rows, Index col_begin, const Small& Y,
+                                  Matrix& F) {
+  const double* t0 = T.col(col_begin).data();
+  const double* t1 = D == 2 ? T.col(col_begin + 1).data() : t0;
+  double* f0 = F.col(0).data();
+  double* f1 = S == 2 ? F.col(1).data() : f0;
+  const double y00 = Y(0, 0), y01 = S == 2 ? Y(0, S - 1) : 0.0;
+  const double y10 = D == 2 ? Y(D - 1, 0) : 0.0, y11 = D == 2 && S == 2 ? Y(D - 1, S - 1) : 0.0;
+  for (Index r = 0; r < rows; ++r) {
+    const double a = t0[r], b = D == 2 ? t1[r] : 0.0;
+    f0[r] -= a * y00 + (D == 2 ? b * y10 : 0.0);
+    if constexpr (S == 2)
+      f1[r] -= a * y01 + (D == 2 ? b * y11 : 0.0);
+  }
+}
+
 void subtract_columns_times(const Matrix& T, Index rows, Index col_begin, const Small& Y,
                             Matrix& F) {
-  for (Index c = 0; c < Y.rows(); ++c) {
-    const double* t = T.col(col_begin + c).data();
-    for (Index j = 0; j < Y.cols(); ++j) {
-      const double y = Y(c, j);
-      double* f = F.col(j).data();
-      for (Index r = 0; r < rows; ++r)
-        f[r] -= t[r] * y;
-    }
-  }
+  const bool d2 = Y.rows() == 2, s2 = Y.cols() == 2;
+  if (d2 && s2)
+    subtract_columns_times_fixed<2, 2>(T, rows, col_begin, Y, F);
+  else if (d2)
+    subtract_columns_times_fixed<2, 1>(T, rows, col_begin, Y, F);
+  else if (s2)
+    subtract_columns_times_fixed<1, 2>(T, rows, col_begin, Y, F);
+  else
+    subtract_columns_times_fixed<1, 1>(T, rows, col_begin, Y, F);
 }
 
 // The size of the diagonal block of the quasi-triangular T that ends at row `end` - 1.
@@ -322,6 +347,25 @@ Matrix real_hammarling(const Matrix& T, Matrix B, bool discrete) {
   return U;
 }
 
+// J M^T J for square M (J the reversal permutation), the transpose across the anti-diagonal:
+// out(i, j) = M(n-1-j, n-1-i). In tiles, because a plain transposed copy of a large matrix
+// touches a new cache line for every element.
+Matrix anti_transpose(const Matrix& M) {
+  const Index n = M.rows();
+  Matrix out(n, n);
+  constexpr Index kTile = 32;
+  for (Index j0 = 0; j0 < n; j0 += kTile) {
+    for (Index i0 = 0; i0 < n; i0 += kTile) {
+      const Index j1 = std::min(n, j0 + kTile), i1 = std::min(n, i0 + kTile);
+      for (Index j = j0; j < j1; ++j) {
+        for (Index i = i0; i < i1; ++i)
+          out(i, j) = M(n - 1 - j, n - 1 - i);
+      }
+    }
+  }
+  return out;
+}
+
 // B with m > n columns has the same B B^T as the n x n factor R^T of B^T = QR.
 Matrix compress_columns(const Matrix& B) {
   if (B.cols() <= B.rows())
@@ -341,11 +385,11 @@ Matrix controllability_factor(const Matrix& T, const Matrix& B, bool discrete) {
 Matrix observability_factor(const Matrix& T, const Matrix& C, bool discrete) {
   // Q solves T^T Q + Q T + C^T C = 0. With the reversal J, T' = J T^T J is again upper
   // quasi-triangular and J Q J solves the controllability-type equation with B' = J C^T.
-  const Matrix Tflip = T.transpose().reverse();
+  const Matrix Tflip = anti_transpose(T);
   const Matrix U =
       real_hammarling(Tflip, compress_columns(C.transpose()).colwise().reverse(), discrete);
   // Q = (J U J)(J U J)^T with J U J lower triangular, so R = (J U J)^T is upper triangular.
-  return U.reverse().transpose();
+  return anti_transpose(U);
 }
 
 }  // namespace rtmor

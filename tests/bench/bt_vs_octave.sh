@@ -33,6 +33,12 @@ function hsv_octave(folder, reps, outfile)
     tic; h = hsvd(sys); t(r) = toc;
   end
   f = fopen(outfile, 'w'); fprintf(f, '%.17g\n', h); fclose(f);
+  % The same model with every entry of A moved by one ulp (random sign, fixed seed): how far
+  % SLICOT's own HSVs move tells how accurately the data determine them in double precision.
+  randn('seed', 1);
+  Ap = A .* (1 + eps * sign(randn(size(A))));
+  hp = hsvd(ss(Ap, B, C, D));
+  f = fopen([outfile '.perturbed'], 'w'); fprintf(f, '%.17g\n', hp); fclose(f);
   printf('%.6f\n', median(t));
 end
 function M = read_mtx(file)   % MatrixMarket "array real general" (as rtmor writes it)
@@ -43,7 +49,17 @@ function M = read_mtx(file)   % MatrixMarket "array real general" (as rtmor writ
 end
 OCT
 
-printf '%-10s %6s %12s %12s %8s %14s\n' model n rtmor_s octave_s ratio max_rel_diff
+# max_rel_diff: rtmor vs Octave over σ >= 1e-10·σ_1 (the issue's measure); lead_rel_diff: the
+# same over σ >= 1e-6·σ_1; octave_ulp: Octave vs Octave on A moved by one ulp per entry, over
+# σ >= 1e-10·σ_1 (the data's own sensitivity, a floor for any two implementations).
+max_rel_diff() {  # FILE_A FILE_B THRESHOLD
+  paste "$1" "$2" | awk -v t="$3" '
+    NR == 1 { s1 = $2 }
+    { if ($2 >= t * s1) { d = ($1 - $2) / $2; if (d < 0) d = -d; if (d > m) m = d } }
+    END { printf "%.2e", m }'
+}
+printf '%-10s %6s %12s %12s %8s %14s %14s %12s\n' model n rtmor_s octave_s ratio max_rel_diff \
+  lead_rel_diff octave_ulp
 for kind in structure chain; do
   for n in "${sizes[@]}"; do
     model="$work/${kind}_$n"
@@ -52,11 +68,11 @@ for kind in structure chain; do
     t_rtmor=$("$bench" time "$model" "$reps" "$work/rtmor.txt")
     t_octave=$(cd "$work" && octave-cli --no-gui -q -W --eval \
       "source('hsv_octave.m'); hsv_octave('$model', $reps, '$work/octave.txt')" | tail -1)
-    diff=$(paste "$work/rtmor.txt" "$work/octave.txt" | awk '
-      NR == 1 { s1 = $2 }
-      { if ($2 >= 1e-10 * s1) { d = ($1 - $2) / $2; if (d < 0) d = -d; if (d > m) m = d } }
-      END { printf "%.2e", m }')
+    diff=$(max_rel_diff "$work/rtmor.txt" "$work/octave.txt" 1e-10)
+    lead=$(max_rel_diff "$work/rtmor.txt" "$work/octave.txt" 1e-6)
+    ulp=$(max_rel_diff "$work/octave.txt.perturbed" "$work/octave.txt" 1e-10)
     ratio=$(awk -v a="$t_octave" -v b="$t_rtmor" 'BEGIN { printf "%.2f", a / b }')
-    printf '%-10s %6d %12s %12s %8s %14s\n' "$kind" "$n" "$t_rtmor" "$t_octave" "$ratio" "$diff"
+    printf '%-10s %6d %12s %12s %8s %14s %14s %12s\n' "$kind" "$n" "$t_rtmor" "$t_octave" "$ratio" \
+      "$diff" "$lead" "$ulp"
   done
 done
