@@ -18,7 +18,7 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 
 reps_for() {  # fewer repetitions at large n: Octave needs a while there
-  if [ "$1" -le 200 ]; then echo 5; elif [ "$1" -le 500 ]; then echo 3; else echo 1; fi
+  if [ "$1" -le 200 ]; then echo 11; elif [ "$1" -le 500 ]; then echo 5; elif [ "$1" -le 1000 ]; then echo 3; else echo 1; fi
 }
 
 cat >"$work/hsv_octave.m" <<'OCT'
