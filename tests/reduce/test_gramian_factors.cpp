@@ -97,12 +97,13 @@ TEST_CASE(
   }
 }
 
-TEST_CASE("real block recursion: 1, 2 and 4 input columns, complex pairs, n = 40") {
+TEST_CASE("real block recursion: 1, 2 and 4 input columns, complex pairs, n = 24") {
   // The 2x2 diagonal blocks take three paths: one column (β is 2x1), two (β 2x2 triangular)
   // and more than two (columns carried past the block). Two models: moderately damped pairs
-  // (ζ = 0.05), where the Kronecker solve of the n² = 1600 unknowns is accurate enough to be the
-  // reference, and lightly damped ones (ζ = 0.002), where it is not (its own residual is 1e-7
-  // for one of these seeds) and the check is the residual of the Lyapunov equation itself.
+  // (ζ = 0.05), where the Kronecker solve of the n² = 576 unknowns is accurate enough to be the
+  // reference, and lightly damped ones (ζ = 0.002), where it need not be (at n = 40 its own
+  // residual was 1e-7 for one seed) and the check is the residual of the Lyapunov equation
+  // itself. n = 24 keeps the twelve full-pivoting Kronecker solves to seconds under ASan.
   for (const bool discrete : {false, true}) {
     for (const double zeta : {0.05, 0.002}) {
       for (const Index m : {Index(1), Index(2), Index(4)}) {
@@ -110,7 +111,7 @@ TEST_CASE("real block recursion: 1, 2 and 4 input columns, complex pairs, n = 40
         CAPTURE(zeta);
         CAPTURE(m);
         std::mt19937 rng(static_cast<unsigned>(11 + m));
-        const Index n = 40;
+        const Index n = 24;
         Matrix A = Matrix::Zero(n, n);
         for (Index k = 0; k < n; k += 2) {
           const double omega = std::pow(10.0, 2.0 * static_cast<double>(k) / n);
@@ -145,8 +146,14 @@ TEST_CASE("real block recursion: 1, 2 and 4 input columns, complex pairs, n = 40
         CHECK(rp.norm() / (t2 * P.norm() + BBt.norm()) < 1e-14);
         CHECK(rq.norm() / (t2 * Q.norm() + CtC.norm()) < 1e-14);
         if (zeta > 0.01) {
-          CHECK(relative_difference(P, kronecker_lyapunov(T, BBt, discrete)) < 1e-11);
-          CHECK(relative_difference(Q, kronecker_lyapunov(T.transpose(), CtC, discrete)) < 1e-11);
+          // Two backward-stable solutions (backward errors 1e-19 to 1e-17 for both, measured)
+          // differ by the equation's conditioning times that. The discrete poles at
+          // |z| ≈ 1 - 1e-3 make the Stein equation the worse conditioned: its two solutions
+          // differ by up to 3.5e-11 (m = 2), hence 1e-10 there and 1e-11 for the continuous one.
+          const double tolerance = discrete ? 1e-10 : 1e-11;
+          CHECK(relative_difference(P, kronecker_lyapunov(T, BBt, discrete)) < tolerance);
+          CHECK(relative_difference(Q, kronecker_lyapunov(T.transpose(), CtC, discrete)) <
+                tolerance);
         }
       }
     }
