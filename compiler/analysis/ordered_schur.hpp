@@ -19,10 +19,10 @@
 //   multishift QR with aggressive early deflation (DLAQR0), and DTRSEN (Bai-Demmel swapping of
 //   adjacent diagonal blocks) to move the selected eigenvalues to the top. The Hessenberg
 //   reflectors are applied to B and C (DORMHR), and DLAQR0 accumulates its rotations into the
-//   m + p rows of [Bᵀ; C] instead of into an n x n Z, which saves the O(n³) accumulation of the
-//   Schur basis (a quarter to a third of DGEES's time). The reordering's rotations are
-//   accumulated from the identity and applied to [Bᵀ; C] afterwards. ordered_real_schur is the
-//   same computation with B = I.
+//   m + p rows of [Bᵀ; C] instead of into an n x n Z, which saves the O(n³) accumulation of
+//   the Schur basis (about a quarter of DGEES's time at n = 1000-2000). The reordering's
+//   rotations are accumulated from the identity and applied to [Bᵀ; C] afterwards.
+//   ordered_real_schur is the same computation with B = I.
 //
 // References
 //   E. Anderson et al., LAPACK Users' Guide, 3rd ed., SIAM 1999, sections 2.4.4 and 4.8.
