@@ -166,6 +166,28 @@ void dense_state_update(Writer& w, Index n) {
   w.line("#endif");
 }
 
+// next += B u. Above 16 states, and for clang at any size, as a loop over inputs
+// (next += B(:, j) u[j]), vectorized over the states. Up to 16 states GCC unrolls the state loop
+// completely and vectorizes over the inputs instead, 2.5x slower at 16 states (docs/performance.md,
+// issue 6), while the state-outer loop is vectorized over the states; clang is the other way
+// round. Each state's sum over the inputs keeps its order, so both forms give the same bits.
+void input_update(Writer& w, Index n) {
+  const auto input_loop = [&w] {
+    w.line("    for (int j = 0; j < kInputs; ++j)");
+    w.line("      for (int i = 0; i < kStates; ++i) next[i] += kB[j * kStates + i] * u[j];");
+  };
+  if (n > 16) {
+    input_loop();
+    return;
+  }
+  w.line("#if defined(__GNUC__) && !defined(__clang__)");
+  w.line("    for (int i = 0; i < kStates; ++i)");
+  w.line("      for (int j = 0; j < kInputs; ++j) next[i] += kB[j * kStates + i] * u[j];");
+  w.line("#else");
+  input_loop();
+  w.line("#endif");
+}
+
 // The state part of update(): next[i] = Σ_j A(i, j) x[j] for the form's structure.
 void state_update(Writer& w, const Realization& realization) {
   const Matrix& A = realization.model.A;
@@ -271,8 +293,7 @@ std::string emit_cpp_header(const Realization& realization, const EmitOptions& o
   w.line("  void update(const Scalar* u) noexcept {{");
   w.line("    Scalar next[kStates];");
   state_update(w, realization);
-  w.line("    for (int j = 0; j < kInputs; ++j)");
-  w.line("      for (int i = 0; i < kStates; ++i) next[i] += kB[j * kStates + i] * u[j];");
+  input_update(w, n);
   w.line("    for (int i = 0; i < kStates; ++i) x_[i] = next[i];");
   w.line("  }}");
   w.line("  // output(u, y), then update(u).");

@@ -5,6 +5,7 @@
 #include <fstream>
 
 #include "emit/generated_code.hpp"
+#include "io/model_folder.hpp"
 #include "pipeline/compile.hpp"
 #include "realize/simulate.hpp"
 #include "support/run_command.hpp"
@@ -26,8 +27,9 @@ struct Compiled {
 // runs `rtmor compile` on it (the CLI writes the header) and the pipeline in process (for the
 // reference).
 Compiled compile_spec(const test::TempDir& dir, const std::string& discretize,
-                      const std::string& emit, const std::string& extra = "") {
-  std::ofstream(dir / "spec.yaml") << "model: " << kShippedModel << "\n"
+                      const std::string& emit, const std::string& extra = "",
+                      const std::string& model_path = kShippedModel) {
+  std::ofstream(dir / "spec.yaml") << "model: " << model_path << "\n"
                                    << "discretize: " << discretize << "\n"
                                    << "emit: " << emit << "\n"
                                    << extra;
@@ -44,9 +46,10 @@ Compiled compile_spec(const test::TempDir& dir, const std::string& discretize,
 }
 
 void check_against_reference(const std::string& discretize, const std::string& emit,
-                             const std::string& qualified, const std::string& extra = "") {
+                             const std::string& qualified, const std::string& extra = "",
+                             const std::string& model_path = kShippedModel) {
   test::TempDir dir;
-  const Compiled c = compile_spec(dir, discretize, emit, extra);
+  const Compiled c = compile_spec(dir, discretize, emit, extra, model_path);
   const StateSpace& model = c.output.realization.model;
   const StateUpdate update = state_update_of(c.output.realization);
   const PrecisionReport& report = c.output.precision;
@@ -103,6 +106,51 @@ TEST_CASE("generated dense header of 3 states (GCC's row-block remainder) matche
   test::TempDir dir;
   const Compiled c = compile_spec(dir, "{sample_time: 5.0e-4, method: zoh}",
                                   "{name: Chain4, scalar: float, realization: dense}");
+  std::ofstream(dir / "use.cpp") << "#include \"" << c.header << "\"\n";
+  const auto clang = test::run_command(
+      "clang++-14 -std=c++17 -Wall -Wextra -Wpedantic -Wconversion -Wshadow -Wsign-conversion "
+      "-Werror -fno-exceptions -fno-rtti -fsyntax-only '" +
+      (dir / "use.cpp").string() + "'");
+  CHECK_MESSAGE(clang.exit_code == 0, clang.err);
+}
+
+TEST_CASE("generated modal header of 6 states and 3 inputs (GCC's state-outer B u) matches") {
+  // Up to 16 states the B u loop has a GCC form (states outer) and a clang form (inputs outer)
+  // (emit/cpp_header.cpp); with one input, as in the shipped chain, both are the same loop.
+  // Three lightly damped modes, three inputs, two outputs.
+  test::TempDir model_dir;
+  Matrix A = Matrix::Zero(6, 6);
+  const double omega[3] = {6.0, 40.0, 250.0};
+  for (Index k = 0; k < 3; ++k)
+    A.block(2 * k, 2 * k, 2, 2) << 0.0, 1.0, -omega[k] * omega[k], -0.04 * omega[k];
+  Matrix B(6, 3), C(2, 6);
+  B << 0.0, 0.0, 0.0, 1.0, -0.5, 0.25, 0.0, 0.0, 0.0, 0.3, 2.0, -1.0, 0.0, 0.0, 0.0, -0.7, 0.1, 1.5;
+  C << 1.0, 0.0, 0.5, 0.0, -0.2, 0.0, 0.0, 0.1, 0.0, 1.0, 0.0, 0.3;
+  StateSpace g;
+  g.A = A;
+  g.B = B;
+  g.C = C;
+  g.D = Matrix::Zero(2, 3);
+  g.input_names = {"u1", "u2", "u3"};
+  g.output_names = {"y1", "y2"};
+  g.state_names = {"x1", "x2", "x3", "x4", "x5", "x6"};
+  write_model_folder(g, model_dir.path() / "three_inputs");
+  const std::string folder = (model_dir.path() / "three_inputs").string();
+  check_against_reference("{sample_time: 2.0e-4, method: zoh}",
+                          "{name: Modal3In, scalar: float, realization: modal}", "Modal3In", "",
+                          folder);
+  check_against_reference("{sample_time: 2.0e-4, method: zoh}",
+                          "{name: Modal3InD, scalar: double, realization: modal}", "Modal3InD", "",
+                          folder);
+  // The clang branch builds warning-free with the contract flags, when clang is installed.
+  if (test::run_command("command -v clang++-14").exit_code != 0)
+    return;
+  test::TempDir dir;
+  const Compiled c =
+      compile_spec(dir, "{sample_time: 2.0e-4, method: zoh}",
+                   "{name: Modal3In, scalar: float, realization: modal}", "", folder);
+  REQUIRE(c.output.files.begin()->second.find("for (int j = 0; j < kInputs; ++j) next[i]") !=
+          std::string::npos);
   std::ofstream(dir / "use.cpp") << "#include \"" << c.header << "\"\n";
   const auto clang = test::run_command(
       "clang++-14 -std=c++17 -Wall -Wextra -Wpedantic -Wconversion -Wshadow -Wsign-conversion "
