@@ -202,44 +202,107 @@ void state_update(Writer& w, const Realization& realization) {
       w.line(
           "      for (int i = 0; i <= kLastRow[j]; ++i) next[i] += kA[j * kStates + i] * x_[j];");
       return;
-    case RealizationForm::kModal: {
-      Index state = 0, coefficient = 0;
-      for (const Index size : realization.block_sizes) {
-        // Increment form x + (A - I) x (realize/simulate.hpp): kA holds λ - 1 for a 1x1 block,
-        // σ - 1 then ω for a 2x2 block [[σ, ω], [-ω, σ]], so that the digits of a pole close to
-        // z = 1 are kept.
-        if (size == 1) {
-          w.line("    next[{0}] = x_[{0}] + kA[{1}] * x_[{0}];", state, coefficient);
-          coefficient += 1;
-        } else {
-          w.line("    next[{0}] = x_[{0}] + (kA[{2}] * x_[{0}] + kA[{3}] * x_[{1}]);", state,
-                 state + 1, coefficient, coefficient + 1);
-          w.line("    next[{1}] = x_[{1}] + (-kA[{3}] * x_[{0}] + kA[{2}] * x_[{1}]);", state,
-                 state + 1, coefficient, coefficient + 1);
-          coefficient += 2;
-        }
-        state += size;
-      }
-      if (state != n)
-        throw std::logic_error("modal blocks do not cover the states");
-      return;
-    }
+    case RealizationForm::kModal:
+      throw std::logic_error("the modal update is emitted by modal_update");
   }
 }
 
-std::vector<double> state_coefficients(const Realization& realization) {
-  const Matrix& A = realization.model.A;
-  if (realization.form != RealizationForm::kModal)
-    return column_major(A);
-  std::vector<double> values;
-  Index state = 0;
-  for (const Index size : realization.block_sizes) {
-    values.push_back(A(state, state) - 1.0);
-    if (size == 2)
-      values.push_back(A(state, state + 1));
-    state += size;
+// update() of the modal form in its split layout (realize/realization.hpp): one loop over the
+// complex pairs t, whose real part is x_[t] and imaginary part x_[kPairs + t], and one over the
+// real poles. Each state is updated in place from its own block only, in increment form
+// x + ((A - I) x + B u) (realize/simulate.hpp), with the input terms summed in the same pass.
+// The loops run over contiguous arrays (σ - 1, ω, λ - 1 and the columns of B), so that both
+// GCC and clang vectorize them over t at any size; the interleaved blocks with a separate B u
+// pass that came before were 2-3x slower per step (docs/performance.md, issue 6). u is copied
+// first: as a `const Scalar*` it could alias x_ for all the compiler knows, which would forbid
+// vectorizing the in-place loop.
+void modal_update(Writer& w, Index n, Index m, Index pairs) {
+  w.line("    Scalar v[kInputs];");
+  w.line("    for (int j = 0; j < kInputs; ++j) v[j] = u[j];");
+  if (pairs > 0) {
+    w.line("    for (int t = 0; t < kPairs; ++t) {{");
+    w.line("      const Scalar re = x_[t], im = x_[kPairs + t];");
+    if (m == 1) {
+      w.line("      const Scalar b_re = kB[t] * v[0], b_im = kB[kPairs + t] * v[0];");
+    } else {
+      w.line("      Scalar b_re = kB[t] * v[0], b_im = kB[kPairs + t] * v[0];");
+      w.line("      for (int j = 1; j < kInputs; ++j) {{");
+      w.line("        b_re += kB[j * kStates + t] * v[j];");
+      w.line("        b_im += kB[j * kStates + kPairs + t] * v[j];");
+      w.line("      }}");
+    }
+    w.line("      x_[t] = re + ((kSigma[t] * re + kOmega[t] * im) + b_re);");
+    w.line("      x_[kPairs + t] = im + ((kSigma[t] * im - kOmega[t] * re) + b_im);");
+    w.line("    }}");
   }
-  return values;
+  if (2 * pairs < n) {
+    w.line("    for (int s = 2 * kPairs; s < kStates; ++s) {{");
+    if (m == 1) {
+      w.line("      const Scalar b = kB[s] * v[0];");
+    } else {
+      w.line("      Scalar b = kB[s] * v[0];");
+      w.line("      for (int j = 1; j < kInputs; ++j) b += kB[j * kStates + s] * v[j];");
+    }
+    w.line("      x_[s] = x_[s] + (kLambda[s - 2 * kPairs] * x_[s] + b);");
+    w.line("    }}");
+  }
+}
+
+// The coefficient arrays of the modal update: σ_t - 1 and ω_t per pair, λ_s - 1 per real pole,
+// formed in double before the rounding to Scalar (as realize/simulate does) so that the digits
+// of a pole close to z = 1 are kept.
+void modal_coefficients(Writer& w, const Realization& realization) {
+  const Matrix& A = realization.model.A;
+  const Index n = A.rows(), pairs = realization.complex_pairs;
+  if (pairs > 0) {
+    std::vector<double> sigma, omega;
+    for (Index t = 0; t < pairs; ++t) {
+      sigma.push_back(A(t, t) - 1.0);
+      omega.push_back(A(t, pairs + t));
+    }
+    w.line("  // Pair t: sigma_t - 1 and omega_t of its block [[sigma, omega], [-omega, sigma]].");
+    w.array("kSigma", sigma);
+    w.array("kOmega", omega);
+  }
+  if (2 * pairs < n) {
+    std::vector<double> lambda;
+    for (Index s = 2 * pairs; s < n; ++s)
+      lambda.push_back(A(s, s) - 1.0);
+    w.line("  // Real pole s: lambda_s - 1.");
+    w.array("kLambda", lambda);
+  }
+}
+
+// output(): y = C x + D u with four partial sums over the states (realize/simulate.hpp), each a
+// loop over the outputs that compilers vectorize. A single sum over the states makes each
+// output one chain of n dependent additions, which bounded the whole step at larger n.
+void output_function(Writer& w, Index n, bool has_d) {
+  static_assert(kOutputPartialSums == 4, "the combination below is written for four sums");
+  w.line("  // y[k] = C x[k] + D u[k]; u has kInputs values, y kOutputs. C x is summed in four");
+  w.line("  // parts, over the states j = q (mod 4) for q = 0..3.");
+  w.line("  void output(const Scalar* u, Scalar* y) const noexcept {{");
+  w.line("    Scalar part[4][kOutputs] = {{}};");
+  if (n >= 4) {
+    w.line("    for (int j = 0; j + 4 <= kStates; j += 4)");
+    w.line("      for (int q = 0; q < 4; ++q)");
+    w.line("        for (int i = 0; i < kOutputs; ++i)");
+    w.line("          part[q][i] += kC[(j + q) * kOutputs + i] * x_[j + q];");
+  }
+  if (n % 4 != 0) {
+    const Index first = n / 4 * 4;
+    w.line("    for (int j = {}; j < kStates; ++j)", first);
+    w.line("      for (int i = 0; i < kOutputs; ++i)");
+    w.line("        part[j - {}][i] += kC[j * kOutputs + i] * x_[j];", first);
+  }
+  w.line("    for (int i = 0; i < kOutputs; ++i)");
+  w.line("      y[i] = (part[0][i] + part[1][i]) + (part[2][i] + part[3][i]);");
+  if (has_d) {
+    w.line("    for (int j = 0; j < kInputs; ++j)");
+    w.line("      for (int i = 0; i < kOutputs; ++i) y[i] += kD[j * kOutputs + i] * u[j];");
+  } else {
+    w.line("    (void)u;  // D = 0");
+  }
+  w.line("  }}");
 }
 
 }  // namespace
@@ -277,24 +340,23 @@ std::string emit_cpp_header(const Realization& realization, const EmitOptions& o
   w.line("  void reset() noexcept {{");
   w.line("    for (int i = 0; i < kStates; ++i) x_[i] = Scalar(0);");
   w.line("  }}");
-  w.line("  // y[k] = C x[k] + D u[k]; u has kInputs values, y kOutputs.");
-  w.line("  void output(const Scalar* u, Scalar* y) const noexcept {{");
-  w.line("    for (int i = 0; i < kOutputs; ++i) y[i] = Scalar(0);");
-  w.line("    for (int j = 0; j < kStates; ++j)");
-  w.line("      for (int i = 0; i < kOutputs; ++i) y[i] += kC[j * kOutputs + i] * x_[j];");
-  if (has_d) {
-    w.line("    for (int j = 0; j < kInputs; ++j)");
-    w.line("      for (int i = 0; i < kOutputs; ++i) y[i] += kD[j * kOutputs + i] * u[j];");
+  output_function(w, n, has_d);
+  const bool modal = realization.form == RealizationForm::kModal;
+  if (modal) {
+    w.line("  // x[k+1] = A x[k] + B u[k]. Pair t: real part x_[t], imaginary part");
+    w.line("  // x_[kPairs + t]; the real poles from x_[2 kPairs] on.");
   } else {
-    w.line("    (void)u;  // D = 0");
+    w.line("  // x[k+1] = A x[k] + B u[k].");
   }
-  w.line("  }}");
-  w.line("  // x[k+1] = A x[k] + B u[k].");
   w.line("  void update(const Scalar* u) noexcept {{");
-  w.line("    Scalar next[kStates];");
-  state_update(w, realization);
-  input_update(w, n);
-  w.line("    for (int i = 0; i < kStates; ++i) x_[i] = next[i];");
+  if (modal) {
+    modal_update(w, n, m, realization.complex_pairs);
+  } else {
+    w.line("    Scalar next[kStates];");
+    state_update(w, realization);
+    input_update(w, n);
+    w.line("    for (int i = 0; i < kStates; ++i) x_[i] = next[i];");
+  }
   w.line("  }}");
   w.line("  // output(u, y), then update(u).");
   w.line("  void step(const Scalar* u, Scalar* y) noexcept {{");
@@ -304,7 +366,12 @@ std::string emit_cpp_header(const Realization& realization, const EmitOptions& o
   w.line("  const Scalar* state() const noexcept {{ return x_; }}");
   w.blank();
   w.line(" private:");
-  w.array("kA", state_coefficients(realization));
+  if (modal) {
+    w.line("  static constexpr int kPairs = {};", realization.complex_pairs);
+    modal_coefficients(w, realization);
+  } else {
+    w.array("kA", column_major(model.A));
+  }
   if (realization.form == RealizationForm::kSchur) {
     std::string rows;
     for (Index j = 0; j < n; ++j) {

@@ -17,18 +17,19 @@
 //     void step(const Scalar* u, Scalar* y) noexcept;              // output, then update
 //     const Scalar* state() const noexcept;
 //    private:
-//     static constexpr Scalar kA[], kB[], kC[], kD[];              // coefficients
-//     Scalar x_[kStates];
-//   };
+//     static constexpr Scalar kA[], kB[], kC[], kD[];              // coefficients (modal:
+//     Scalar x_[kStates];                                          // kSigma, kOmega, kLambda
+//   };                                                             // instead of kA)
 //
 // No heap, exceptions, virtual calls, I/O or static objects with constructors. The arithmetic
-// is the one realize/simulate.hpp describes: every sum starts at 0 and runs over the nonzero
-// coefficients of a row in ascending column order, first the state part, then the input part.
-// Structure is exploited per form: dense loops over full row-major arrays; modal is unrolled
-// block by block in increment form x + (A - I) x (a 1×1 block stores λ - 1, a 2×2 block σ - 1
-// and ω: two multiply-adds and one add per state; realize/simulate.hpp says why);
-// schur runs each row from its first nonzero (the subdiagonal of a 2×2 block, else the
-// diagonal). A D of zeros is left out entirely.
+// is the one realize/simulate.hpp describes, operation for operation: each output as four
+// partial sums over the states, combined pairwise, then the D terms; each state update a sum
+// over the nonzero coefficients of A's row in ascending column order, then the input terms.
+// Structure is exploited per form: dense loops over full column-major arrays; modal runs in the
+// split layout of realize/realization.hpp, one vectorizable loop over the complex pairs and one
+// over the real poles, in increment form x + ((A - I) x + B u) (σ - 1 and ω per pair, λ - 1 per
+// real pole: two multiply-adds and two adds per state; realize/simulate.hpp says why); schur
+// runs each column down to its last nonzero row. A D of zeros is left out entirely.
 //
 // Output is deterministic: no timestamp, no absolute path, literals from emit/number_format.hpp.
 #pragma once

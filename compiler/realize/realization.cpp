@@ -102,18 +102,21 @@ Realization realize(const StateSpace& model, RealizationForm form, double max_co
     return a.damping < b.damping;
   });
 
+  // The split layout of realization.hpp: pair t at columns t (Re) and K + t (Im), real pole s
+  // at column 2K + s, each group in the frequency order above.
+  const Index pairs = static_cast<Index>(std::count_if(
+      blocks.begin(), blocks.end(), [](const ModalBlock& b) { return b.pole.imag() != 0.0; }));
   Matrix V = Matrix::Zero(n, n);
   Matrix A = Matrix::Zero(n, n);
-  Index column = 0;
+  Index pair = 0, real_pole = 2 * pairs;
   for (const auto& block : blocks) {
     if (block.pole.imag() == 0.0) {
       Vector v = block.vector.real();
       v.normalize();
       fix_sign(v);
-      V.col(column) = v;
-      A(column, column) = block.pole.real();
-      out.block_sizes.push_back(1);
-      column += 1;
+      V.col(real_pole) = v;
+      A(real_pole, real_pole) = block.pole.real();
+      real_pole += 1;
       continue;
     }
     // v e^{jθ} with θ = ½ atan2(-2 vr·vi, |vr|² - |vi|²) has orthogonal real and imaginary parts
@@ -128,17 +131,18 @@ Realization realize(const StateSpace& model, RealizationForm form, double max_co
     fix_sign(wr);
     if (wr.dot(before) < 0.0)
       wi = -wi;  // v -> -v flips both parts
-    V.col(column) = wr;
-    V.col(column + 1) = wi;
+    const Index re = pair, im = pairs + pair;
+    V.col(re) = wr;
+    V.col(im) = wi;
     // A [wr wi] = [wr wi] [[σ, ω], [-ω, σ]] for the eigenpair (σ + jω, wr + j wi).
     const double sigma = block.pole.real(), omega = block.pole.imag();
-    A(column, column) = sigma;
-    A(column, column + 1) = omega;
-    A(column + 1, column) = -omega;
-    A(column + 1, column + 1) = sigma;
-    out.block_sizes.push_back(2);
-    column += 2;
+    A(re, re) = sigma;
+    A(re, im) = omega;
+    A(im, re) = -omega;
+    A(im, im) = sigma;
+    pair += 1;
   }
+  out.complex_pairs = pairs;
 
   out.basis_condition = condition_number(V);
   if (!(out.basis_condition <= max_condition)) {

@@ -7,11 +7,22 @@
 // by up to κ(X)·δ, κ(X) the condition number of A's eigenvector basis (Bauer–Fike). The forms:
 //
 //   dense   the model's own coordinates; A full.
-//   modal   real modal block-diagonal form: one 1×1 block λ per real pole and one 2×2 block
-//           [[σ, ω], [-ω, σ]] per complex pair σ ± jω, ordered by the frequency of the
-//           continuous-time equivalent (|ln z|/T), ties by damping. Rounding the 2 entries of a
-//           block moves its poles by one rounding unit relative, independent of the others.
-//           Costs 2n multiply-adds per step for A instead of n².
+//   modal   real modal form: one 1×1 block λ per real pole and one 2×2 block
+//           [[σ, ω], [-ω, σ]] per complex pair σ ± jω, each kind ordered by the frequency of
+//           the continuous-time equivalent (|ln z|/T), ties by damping. Rounding the 2 entries of
+//           a block moves its poles by one rounding unit relative, independent of the others.
+//           Costs 2n multiply-adds per step for A instead of n². The states are laid out split,
+//           not block by block: with K pairs, state t < K is the real part of pair t, state
+//           K + t its imaginary part, and the real poles follow from 2K on,
+//
+//               A = [ Σ   Ω   0 ]      Σ = diag(σ_t), Ω = diag(ω_t), Λ = diag(λ_s),
+//                   [ -Ω  Σ   0 ]
+//                   [ 0   0   Λ ]
+//
+//           a permutation of the block-diagonal form (the same poles, the same conditioning),
+//           chosen so that the generated update is one loop over t on contiguous arrays, which
+//           compilers vectorize (docs/performance.md, issue 6: 2-3x faster per step than the
+//           interleaved blocks).
 //   schur   the fallback of modal: the real Schur form Qᵀ A Q (Q orthogonal, so no loss of
 //           conditioning; A quasi-upper-triangular, its diagonal blocks holding the poles).
 //
@@ -41,10 +52,10 @@ enum class RealizationForm { kDense, kModal, kSchur };
 struct Realization {
   RealizationForm requested = RealizationForm::kDense;
   RealizationForm form = RealizationForm::kDense;  // what was built (kSchur when modal fell back)
-  StateSpace model;                // the model in the new coordinates (same names for u, y)
-  std::vector<Index> block_sizes;  // modal: 1 or 2 per block, in state order; else empty
-  double basis_condition = 1.0;    // κ₂ of the similarity used (1 for dense and schur)
-  std::string notes;               // what the user should know (e.g. the fallback and why)
+  StateSpace model;              // the model in the new coordinates (same names for u, y)
+  Index complex_pairs = 0;       // modal: K, the number of 2×2 blocks (layout above); else 0
+  double basis_condition = 1.0;  // κ₂ of the similarity used (1 for dense and schur)
+  std::string notes;             // what the user should know (e.g. the fallback and why)
 };
 
 // How the generated code updates the state of this realization: the modal form in increment
@@ -57,7 +68,7 @@ inline StateUpdate state_update_of(const Realization& realization) {
 inline constexpr double kDefaultMaxBasisCondition = 1e6;
 
 // Realizes a discrete (or continuous) model in the requested form. For kModal, the 2×2 blocks
-// are set from the eigenvalues themselves (so A is exactly block diagonal, with no round-off
+// are set from the eigenvalues themselves (so A has exactly the structure above, with no round-off
 // fill outside the blocks); B = V⁻¹B is computed by an LU solve and C = CV.
 // Each complex eigenvector v is rotated by the phase that makes Re v ⊥ Im v with |Re v| >= |Im v|
 // (the best-conditioned real pair of that plane) and scaled to unit norm; signs are fixed so the

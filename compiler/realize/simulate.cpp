@@ -22,11 +22,12 @@ Matrix simulate(const StateSpace& model, const Matrix& inputs, StateUpdate updat
     for (Index j = 0; j < m; ++j)
       u[at(j)] = static_cast<Scalar>(inputs(j, k));
     for (Index i = 0; i < p; ++i) {
-      Scalar acc = 0;
+      Scalar partial[kOutputPartialSums] = {};
       for (Index j = 0; j < n; ++j) {
         if (C(i, j) != Scalar(0))
-          acc += C(i, j) * x[at(j)];
+          partial[j % kOutputPartialSums] += C(i, j) * x[at(j)];
       }
+      Scalar acc = (partial[0] + partial[1]) + (partial[2] + partial[3]);
       for (Index j = 0; j < m; ++j) {
         if (D(i, j) != Scalar(0))
           acc += D(i, j) * u[at(j)];
@@ -39,8 +40,15 @@ Matrix simulate(const StateSpace& model, const Matrix& inputs, StateUpdate updat
         if (A(i, j) != Scalar(0))
           acc += A(i, j) * x[at(j)];
       }
-      if (increment)
-        acc = x[at(i)] + acc;
+      if (increment) {
+        Scalar input = 0;
+        for (Index j = 0; j < m; ++j) {
+          if (B(i, j) != Scalar(0))
+            input += B(i, j) * u[at(j)];
+        }
+        next[at(i)] = x[at(i)] + (acc + input);
+        continue;
+      }
       for (Index j = 0; j < m; ++j) {
         if (B(i, j) != Scalar(0))
           acc += B(i, j) * u[at(j)];

@@ -3,8 +3,9 @@
 // arithmetic lower bound: multiply-adds per step divided by the multiply-add throughput of this
 // core, measured by a kernel of independent a·x + b updates compiled with the same flags.
 //
-// Usage: rtmor_bench_step [--steps N]          the table (best of 7 repeats per entry)
-//        rtmor_bench_step --one NAME --steps N  runs one model N steps (for callgrind)
+// Usage: rtmor_bench_step [--steps N] [--inline]  the table (best of 7 repeats per entry)
+//        rtmor_bench_step --one NAME --steps N    runs one model N steps (for callgrind)
+// --inline lets the compiler inline the step into the timing loop (see step_once).
 // NAME is e.g. Modal32F, Dense64D, Eigen16F.
 #include <Eigen/Core>
 #include <chrono>
@@ -36,8 +37,9 @@ const Scalar* input_buffer() {
   return buffer;
 }
 
-template <typename Scalar, int R>
+template <typename ScalarType, int R>
 struct EigenModel {
+  using Scalar = ScalarType;
   using Vec = Eigen::Matrix<Scalar, R, 1>;
   Eigen::Matrix<Scalar, R, R> A;
   Eigen::Matrix<Scalar, R, kInputs> B;
@@ -59,17 +61,56 @@ struct EigenModel {
   }
 };
 
+// Every output of every step is consumed, as the rig consumes them: a sum over y[0] alone let
+// the compiler drop the other outputs' multiply-adds from the inlined step (measured: r = 8 ran
+// in 10 ns with y[0] alone, 15 ns with all four). One running sum per output keeps the
+// consumer off the step's critical path.
+struct OutputSums {
+  double sum[kOutputs] = {};
+  template <typename Scalar>
+  void add(const Scalar* y) noexcept {
+    for (int i = 0; i < kOutputs; ++i)
+      sum[i] += static_cast<double>(y[i]);
+  }
+  double total() const noexcept {
+    double t = 0.0;
+    for (double s : sum)
+      t += s;
+    return t;
+  }
+};
+
+// One step through a call the compiler may not inline, as a rig makes it: once per period, from
+// a loop that reads sensors and writes the command in between, so that consecutive steps never
+// overlap. Inlined into the tight loop below, the compiler may keep the state in registers
+// across steps and the core may overlap one step's output sums with the next step's update,
+// which a rig never sees (`--inline` measures that for comparison).
+template <typename Model>
+[[gnu::noinline]] void step_once(Model& model, const typename Model::Scalar* u,
+                                 typename Model::Scalar* y) noexcept {
+  model.step(u, y);
+}
+
+bool g_inline = false;
+
 template <typename Model>
 double run_steps(Model& model, long steps) {
-  using Scalar = std::remove_reference_t<decltype(*model.state())>;
-  const Scalar* inputs = input_buffer<std::remove_const_t<Scalar>>();
-  std::remove_const_t<Scalar> y[kOutputs];
-  double sum = 0.0;
-  for (long k = 0; k < steps; ++k) {
-    model.step(inputs + (k % kInputBuffer) * kInputs, y);
-    sum += static_cast<double>(y[0]);
+  using Scalar = typename Model::Scalar;
+  const Scalar* inputs = input_buffer<Scalar>();
+  Scalar y[kOutputs];
+  OutputSums sums;
+  if (g_inline) {
+    for (long k = 0; k < steps; ++k) {
+      model.step(inputs + (k % kInputBuffer) * kInputs, y);
+      sums.add(y);
+    }
+  } else {
+    for (long k = 0; k < steps; ++k) {
+      step_once(model, inputs + (k % kInputBuffer) * kInputs, y);
+      sums.add(y);
+    }
   }
-  return sum;
+  return sums.total();
 }
 
 template <typename Model>
@@ -139,21 +180,7 @@ void table_rows(const double* a, const double* b, const double* c, long steps, d
   auto eigen = std::make_unique<EigenModel<Scalar, R>>(a, b, c);
   const double t_dense = ns_per_step(*dense, steps);
   const double t_modal = ns_per_step(*modal, steps);
-  double t_eigen = 1e300;
-  for (int repeat = 0; repeat < 7; ++repeat) {
-    const Scalar* inputs = input_buffer<Scalar>();
-    Scalar y[kOutputs];
-    double sum = 0.0;
-    const auto start = std::chrono::steady_clock::now();
-    for (long k = 0; k < steps; ++k) {
-      eigen->step(inputs + (k % kInputBuffer) * kInputs, y);
-      sum += static_cast<double>(y[0]);
-    }
-    const std::chrono::duration<double, std::nano> elapsed =
-        std::chrono::steady_clock::now() - start;
-    g_sink = g_sink + sum;
-    t_eigen = std::min(t_eigen, elapsed.count() / static_cast<double>(steps));
-  }
+  const double t_eigen = ns_per_step(*eigen, steps);
   const double bound = static_cast<double>(modal_multiply_adds<R>()) / rate;
   const double best = std::min(t_dense, t_modal);
   std::printf("| %2d | %-6s | %8.1f | %8.1f | %8.1f | %8.1f | %5.2f | %5.2f | %5.2f |\n", R, scalar,
@@ -170,14 +197,7 @@ int run_one(long steps) {
 template <typename Scalar, int R>
 int run_one_eigen(const double* a, const double* b, const double* c, long steps) {
   auto model = std::make_unique<EigenModel<Scalar, R>>(a, b, c);
-  const Scalar* inputs = input_buffer<Scalar>();
-  Scalar y[kOutputs];
-  double sum = 0.0;
-  for (long k = 0; k < steps; ++k) {
-    model->step(inputs + (k % kInputBuffer) * kInputs, y);
-    sum += static_cast<double>(y[0]);
-  }
-  g_sink = g_sink + sum;
+  g_sink = g_sink + run_steps(*model, steps);
   return 0;
 }
 
@@ -200,11 +220,17 @@ int run_one_eigen(const double* a, const double* b, const double* c, long steps)
 int main(int argc, char** argv) {
   long steps = 200000;
   std::string name;
-  for (int i = 1; i + 1 < argc; i += 2) {
-    if (std::strcmp(argv[i], "--steps") == 0)
-      steps = std::atol(argv[i + 1]);
-    else if (std::strcmp(argv[i], "--one") == 0)
-      name = argv[i + 1];
+  for (int i = 1; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--inline") == 0) {
+      g_inline = true;
+    } else if (i + 1 < argc && std::strcmp(argv[i], "--steps") == 0) {
+      steps = std::atol(argv[++i]);
+    } else if (i + 1 < argc && std::strcmp(argv[i], "--one") == 0) {
+      name = argv[++i];
+    } else {
+      std::fprintf(stderr, "usage: rtmor_bench_step [--steps N] [--inline] [--one NAME]\n");
+      return 2;
+    }
   }
   if (!name.empty()) {
     RTMOR_BENCH_ONE(8)
@@ -217,8 +243,9 @@ int main(int argc, char** argv) {
   const double rate_f = multiply_adds_per_ns<float>(), rate_d = multiply_adds_per_ns<double>();
   std::printf("multiply-add throughput (this build's ISA): float %.2f /ns, double %.2f /ns\n",
               rate_f, rate_d);
-  std::printf("%ld steps per entry, best of 7; bound = modal multiply-adds / throughput\n\n",
-              steps);
+  std::printf(
+      "%ld steps per entry, best of 7, step %s; bound = modal multiply-adds / throughput\n\n",
+      steps, g_inline ? "inlined into the loop" : "called, not inlined");
   std::printf(
       "|  r | scalar | dense ns | modal ns | Eigen ns | bound ns | dense/modal | "
       "dense/Eigen | best/bound |\n");

@@ -65,6 +65,15 @@ void check_against_reference(const std::string& discretize, const std::string& e
     REQUIRE(run.outputs.rows() == model.outputs());
     const Matrix exact = simulate<long double>(model, *inputs);
     const double printed = inputs == &step ? report.step_deviation : report.chirp_deviation;
+#if defined(__x86_64__) && !defined(__FMA__)
+    // Baseline x86-64 (the contract's flags set no -march) has no FMA instruction to contract
+    // a·b + c into, so the same operations in the same order must give the same bits: the
+    // header and realize/simulate agree operation for operation.
+    const Matrix same_order = c.spec.scalar == ScalarType::kDouble
+                                  ? simulate<double>(model, *inputs, update)
+                                  : simulate<float>(model, *inputs, update);
+    CHECK((run.outputs.array() == same_order.array()).all());
+#endif
     if (c.spec.scalar == ScalarType::kDouble) {
       // Same operations in the same order as simulate<double>: equal to round-off (an FMA
       // contraction by the compiler may change the last bits).
@@ -114,18 +123,21 @@ TEST_CASE("generated dense header of 3 states (GCC's row-block remainder) matche
   CHECK_MESSAGE(clang.exit_code == 0, clang.err);
 }
 
-TEST_CASE("generated modal header of 6 states and 3 inputs (GCC's state-outer B u) matches") {
-  // Up to 16 states the B u loop has a GCC form (states outer) and a clang form (inputs outer)
-  // (emit/cpp_header.cpp); with one input, as in the shipped chain, both are the same loop.
-  // Three lightly damped modes, three inputs, two outputs.
+TEST_CASE("generated modal header with 3 inputs and a real pole matches, clang too") {
+  // Three lightly damped modes and a first-order lag: the modal update's pair loop and its
+  // real-pole loop, both with the sum over several inputs (the shipped chain has one input and
+  // no real pole), and 7 states, so that output() has a remainder after its blocks of four.
+  // The double header is discretized by foh, which gives a D term.
   test::TempDir model_dir;
-  Matrix A = Matrix::Zero(6, 6);
+  Matrix A = Matrix::Zero(7, 7);
   const double omega[3] = {6.0, 40.0, 250.0};
   for (Index k = 0; k < 3; ++k)
     A.block(2 * k, 2 * k, 2, 2) << 0.0, 1.0, -omega[k] * omega[k], -0.04 * omega[k];
-  Matrix B(6, 3), C(2, 6);
-  B << 0.0, 0.0, 0.0, 1.0, -0.5, 0.25, 0.0, 0.0, 0.0, 0.3, 2.0, -1.0, 0.0, 0.0, 0.0, -0.7, 0.1, 1.5;
-  C << 1.0, 0.0, 0.5, 0.0, -0.2, 0.0, 0.0, 0.1, 0.0, 1.0, 0.0, 0.3;
+  A(6, 6) = -30.0;
+  Matrix B(7, 3), C(2, 7);
+  B << 0.0, 0.0, 0.0, 1.0, -0.5, 0.25, 0.0, 0.0, 0.0, 0.3, 2.0, -1.0, 0.0, 0.0, 0.0, -0.7, 0.1,
+      1.5, 20.0, 5.0, -10.0;
+  C << 1.0, 0.0, 0.5, 0.0, -0.2, 0.0, 0.1, 0.0, 0.1, 0.0, 1.0, 0.0, 0.3, -0.05;
   StateSpace g;
   g.A = A;
   g.B = B;
@@ -133,24 +145,31 @@ TEST_CASE("generated modal header of 6 states and 3 inputs (GCC's state-outer B 
   g.D = Matrix::Zero(2, 3);
   g.input_names = {"u1", "u2", "u3"};
   g.output_names = {"y1", "y2"};
-  g.state_names = {"x1", "x2", "x3", "x4", "x5", "x6"};
+  g.state_names = {"x1", "x2", "x3", "x4", "x5", "x6", "lag"};
   write_model_folder(g, model_dir.path() / "three_inputs");
   const std::string folder = (model_dir.path() / "three_inputs").string();
   check_against_reference("{sample_time: 2.0e-4, method: zoh}",
                           "{name: Modal3In, scalar: float, realization: modal}", "Modal3In", "",
                           folder);
-  check_against_reference("{sample_time: 2.0e-4, method: zoh}",
+  check_against_reference("{sample_time: 2.0e-4, method: foh}",
                           "{name: Modal3InD, scalar: double, realization: modal}", "Modal3InD", "",
                           folder);
-  // The clang branch builds warning-free with the contract flags, when clang is installed.
-  if (test::run_command("command -v clang++-14").exit_code != 0)
-    return;
   test::TempDir dir;
   const Compiled c =
-      compile_spec(dir, "{sample_time: 2.0e-4, method: zoh}",
+      compile_spec(dir, "{sample_time: 2.0e-4, method: foh}",
                    "{name: Modal3In, scalar: float, realization: modal}", "", folder);
-  REQUIRE(c.output.files.begin()->second.find("for (int j = 0; j < kInputs; ++j) next[i]") !=
-          std::string::npos);
+  const std::string& h = c.output.files.begin()->second;
+  REQUIRE(c.output.realization.complex_pairs == 3);
+  for (const char* needle :
+       {"static constexpr int kPairs = 3;", "static constexpr Scalar kLambda[1]",
+        "for (int j = 1; j < kInputs; ++j) b += kB[j * kStates + s] * v[j];",
+        "part[j - 4][i] += kC[j * kOutputs + i] * x_[j];", "kD[j * kOutputs + i] * u[j]"}) {
+    CHECK_MESSAGE(h.find(needle) != std::string::npos, needle);
+  }
+  // Warning-free under clang too, with the contract flags, when clang is installed
+  // (scripts/install-deps installs clang-14 for the fuzz targets).
+  if (test::run_command("command -v clang++-14").exit_code != 0)
+    return;
   std::ofstream(dir / "use.cpp") << "#include \"" << c.header << "\"\n";
   const auto clang = test::run_command(
       "clang++-14 -std=c++17 -Wall -Wextra -Wpedantic -Wconversion -Wshadow -Wsign-conversion "
@@ -189,13 +208,19 @@ TEST_CASE("generated header carries the contract and the provenance") {
        {RTMOR_SOURCE_DIR, "new ", "malloc", "throw", "virtual", "printf", "#include"}) {
     CHECK_MESSAGE(h.find(banned) == std::string::npos, banned);
   }
-  // The modal update multiplies no zeros: 2 products per state, 4 per 2x2 block.
+  // The modal form (two pairs) in the split layout: no kA, σ - 1 and ω of the two pairs, no
+  // real poles; the in-place pair update multiplies no zeros (4 products of states per pair).
+  CHECK(h.find("kA[") == std::string::npos);
+  CHECK(h.find("static constexpr int kPairs = 2;") != std::string::npos);
+  CHECK(h.find("static constexpr Scalar kSigma[2]") != std::string::npos);
+  CHECK(h.find("static constexpr Scalar kOmega[2]") != std::string::npos);
+  CHECK(h.find("kLambda") == std::string::npos);
   std::size_t products = 0;
-  for (std::size_t at = h.find("next["); at != std::string::npos; at = h.find("next[", at + 1)) {
-    const std::size_t end = h.find('\n', at);
-    const std::string line = h.substr(at, end - at);
-    if (line.find("= ") != std::string::npos && line.find("kA[") != std::string::npos)
-      products += static_cast<std::size_t>(std::count(line.begin(), line.end(), '*'));
+  for (const char* update : {"      x_[t] = ", "      x_[kPairs + t] = "}) {
+    const std::size_t at = h.find(update);
+    REQUIRE(at != std::string::npos);
+    const std::string line = h.substr(at, h.find('\n', at) - at);
+    products += static_cast<std::size_t>(std::count(line.begin(), line.end(), '*'));
   }
-  CHECK(products == 8);
+  CHECK(products == 4);
 }

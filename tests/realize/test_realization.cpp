@@ -40,36 +40,71 @@ void check_same_transfer_function(const StateSpace& a, const StateSpace& b) {
 
 }  // namespace
 
-TEST_CASE("modal realization of the mass chain is block diagonal, ordered, and equivalent") {
+TEST_CASE("modal realization of the mass chain is in the split layout, ordered, and equivalent") {
   test::MassChain chain;
   chain.masses = 6;
   const StateSpace d = discretize_zoh(chain.model(), 1e-4);
   const Realization r = realize(d, RealizationForm::kModal);
   REQUIRE(r.form == RealizationForm::kModal);
-  REQUIRE(r.block_sizes.size() == 6);
-  Index start = 0;
+  const Index pairs = 6;
+  REQUIRE(r.complex_pairs == pairs);
+  // Exactly [[Σ, Ω], [-Ω, Σ]] (realize/realization.hpp): nothing outside the four diagonals.
+  Matrix outside = r.model.A;
   double previous = 0.0;
-  for (const Index size : r.block_sizes) {
-    CHECK(size == 2);
-    const double sigma = r.model.A(start, start), omega = r.model.A(start, start + 1);
-    CHECK(r.model.A(start + 1, start) == -omega);
-    CHECK(r.model.A(start + 1, start + 1) == sigma);
+  for (Index t = 0; t < pairs; ++t) {
+    const Index re = t, im = pairs + t;
+    const double sigma = r.model.A(re, re), omega = r.model.A(re, im);
+    CHECK(omega > 0.0);
+    CHECK(r.model.A(im, re) == -omega);
+    CHECK(r.model.A(im, im) == sigma);
+    outside(re, re) = outside(re, im) = outside(im, re) = outside(im, im) = 0.0;
     // Frequency of the continuous equivalent, ascending, equal to the closed form.
     const double f = std::abs(std::log(std::complex<double>(sigma, omega))) / d.sample_time;
     CHECK(f > previous);
     previous = f;
     // |λ| = ω_j exactly for stiffness-proportional damping (λ = -ζω ± jω√(1-ζ²)).
-    const int j = static_cast<int>(start / 2) + 1;
-    CHECK(f == doctest::Approx(chain.omega(j)).epsilon(1e-9));
-    // Nothing outside the block.
-    Matrix outside = r.model.A.middleRows(start, size);
-    outside.middleCols(start, size).setZero();
-    CHECK(outside.isZero(0.0));
-    start += size;
+    CHECK(f == doctest::Approx(chain.omega(static_cast<int>(t) + 1)).epsilon(1e-9));
   }
+  CHECK(outside.isZero(0.0));
   check_same_transfer_function(d, r.model);
   CHECK(r.basis_condition >= 1.0);
   CHECK(r.basis_condition < 1e4);
+}
+
+TEST_CASE("modal realization puts real poles after the pairs, each kind by frequency") {
+  // Two real poles (0.5 and 0.9, listed slow-first by |ln z|: 0.9 then 0.5) around one complex
+  // pair: the pair's parts take states 0 and 1, the real poles 2 and 3, in frequency order.
+  StateSpace d;
+  d.sample_time = 1e-3;
+  d.A = Matrix::Zero(4, 4);
+  d.A(0, 0) = 0.5;
+  d.A(1, 1) = 0.8;
+  d.A(1, 2) = 0.3;
+  d.A(2, 1) = -0.3;
+  d.A(2, 2) = 0.8;
+  d.A(3, 3) = 0.9;
+  Matrix mix(4, 4);
+  mix << 1.0, 0.2, -0.1, 0.3, 0.1, 1.0, 0.2, -0.2, 0.0, 0.3, 1.0, 0.1, 0.2, -0.1, 0.1, 1.0;
+  d.A = mix * d.A * mix.inverse();
+  d.B = Matrix::Ones(4, 1);
+  d.C = Matrix::Ones(1, 4);
+  d.C(0, 2) = -2.0;
+  d.D = Matrix::Zero(1, 1);
+  d.input_names = {"u"};
+  d.output_names = {"y"};
+  d.state_names = default_names("x", 4);
+  const Realization r = realize(d, RealizationForm::kModal);
+  REQUIRE(r.form == RealizationForm::kModal);
+  REQUIRE(r.complex_pairs == 1);
+  CHECK(r.model.A(0, 0) == doctest::Approx(0.8).epsilon(1e-12));
+  CHECK(std::abs(r.model.A(0, 1)) == doctest::Approx(0.3).epsilon(1e-12));
+  CHECK(r.model.A(2, 2) == doctest::Approx(0.9).epsilon(1e-12));
+  CHECK(r.model.A(3, 3) == doctest::Approx(0.5).epsilon(1e-12));
+  Matrix outside = r.model.A;
+  outside.topLeftCorner(2, 2).setZero();
+  outside(2, 2) = outside(3, 3) = 0.0;
+  CHECK(outside.isZero(0.0));
+  check_same_transfer_function(d, r.model);
 }
 
 TEST_CASE("a rigid-body Jordan block makes the modal basis singular and falls back to schur") {
