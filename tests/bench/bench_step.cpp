@@ -4,6 +4,7 @@
 // core, measured by a kernel of independent a·x + b updates compiled with the same flags.
 //
 // Usage: rtmor_bench_step [--steps N] [--inline]  the table (best of 7 repeats per entry)
+//        rtmor_bench_step --parts [--steps N]     the modal step's output and update alone
 //        rtmor_bench_step --one NAME --steps N    runs one model N steps (for callgrind)
 // --inline lets the compiler inline the step into the timing loop (see step_once).
 // NAME is e.g. Modal32F, Dense64D, Eigen16F.
@@ -84,46 +85,74 @@ struct OutputSums {
 // a loop that reads sensors and writes the command in between, so that consecutive steps never
 // overlap. Inlined into the tight loop below, the compiler may keep the state in registers
 // across steps and the core may overlap one step's output sums with the next step's update,
-// which a rig never sees (`--inline` measures that for comparison).
-template <typename Model>
-[[gnu::noinline]] void step_once(Model& model, const typename Model::Scalar* u,
+// which a rig never sees (`--inline` measures that for comparison). The other parts time the
+// step's halves alone and the call with no model at all (`--parts`).
+enum class Part { kStep, kOutput, kUpdate, kEmptyCall };
+
+template <Part part, typename Model>
+[[gnu::noinline]] void call_once(Model& model, const typename Model::Scalar* u,
                                  typename Model::Scalar* y) noexcept {
-  model.step(u, y);
+  if constexpr (part == Part::kStep) {
+    model.step(u, y);
+  } else if constexpr (part == Part::kOutput) {
+    model.output(u, y);
+  } else if constexpr (part == Part::kUpdate) {
+    model.update(u);
+  } else {
+    static_assert(kInputs == kOutputs);
+    for (int i = 0; i < kOutputs; ++i)
+      y[i] = u[i];
+  }
 }
 
 bool g_inline = false;
 
-template <typename Model>
+template <typename Model, Part part = Part::kStep>
 double run_steps(Model& model, long steps) {
   using Scalar = typename Model::Scalar;
   const Scalar* inputs = input_buffer<Scalar>();
-  Scalar y[kOutputs];
+  Scalar y[kOutputs] = {};
   OutputSums sums;
-  if (g_inline) {
+  if (g_inline && part == Part::kStep) {
     for (long k = 0; k < steps; ++k) {
       model.step(inputs + (k % kInputBuffer) * kInputs, y);
       sums.add(y);
     }
   } else {
     for (long k = 0; k < steps; ++k) {
-      step_once(model, inputs + (k % kInputBuffer) * kInputs, y);
+      call_once<part>(model, inputs + (k % kInputBuffer) * kInputs, y);
       sums.add(y);
     }
   }
   return sums.total();
 }
 
-template <typename Model>
+template <typename Model, Part part = Part::kStep>
 double ns_per_step(Model& model, long steps) {
   double best = 1e300;
   for (int repeat = 0; repeat < 7; ++repeat) {
     const auto start = std::chrono::steady_clock::now();
-    g_sink = g_sink + run_steps(model, steps);
+    g_sink = g_sink + run_steps<Model, part>(model, steps);
     const std::chrono::duration<double, std::nano> elapsed =
         std::chrono::steady_clock::now() - start;
     best = std::min(best, elapsed.count() / static_cast<double>(steps));
   }
   return best;
+}
+
+// `--parts`: where a modal step's time goes. Each part is timed through its own call, best of 7;
+// the parts overlap in the core, so they do not add up to the step.
+template <int R, typename Modal>
+void parts_row(long steps, double rate, const char* scalar) {
+  auto modal = std::make_unique<Modal>();
+  const double t_step = ns_per_step<Modal, Part::kStep>(*modal, steps);
+  const double t_output = ns_per_step<Modal, Part::kOutput>(*modal, steps);
+  const double t_update = ns_per_step<Modal, Part::kUpdate>(*modal, steps);
+  const double t_empty = ns_per_step<Modal, Part::kEmptyCall>(*modal, steps);
+  const double output_bound = static_cast<double>(R * kOutputs) / rate;
+  const double update_bound = static_cast<double>(2L * R + R * kInputs) / rate;
+  std::printf("| %2d | %-6s | %6.1f | %6.1f | %6.1f | %6.1f | %6.1f | %6.1f |\n", R, scalar, t_step,
+              t_output, output_bound, t_update, update_bound, t_empty);
 }
 
 // Multiply-adds per nanosecond of this core with the build's instruction set: 12 independent
@@ -220,15 +249,19 @@ int run_one_eigen(const double* a, const double* b, const double* c, long steps)
 int main(int argc, char** argv) {
   long steps = 200000;
   std::string name;
+  bool parts = false;
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--inline") == 0) {
       g_inline = true;
+    } else if (std::strcmp(argv[i], "--parts") == 0) {
+      parts = true;
     } else if (i + 1 < argc && std::strcmp(argv[i], "--steps") == 0) {
       steps = std::atol(argv[++i]);
     } else if (i + 1 < argc && std::strcmp(argv[i], "--one") == 0) {
       name = argv[++i];
     } else {
-      std::fprintf(stderr, "usage: rtmor_bench_step [--steps N] [--inline] [--one NAME]\n");
+      std::fprintf(stderr,
+                   "usage: rtmor_bench_step [--steps N] [--inline | --parts] [--one NAME]\n");
       return 2;
     }
   }
@@ -243,6 +276,22 @@ int main(int argc, char** argv) {
   const double rate_f = multiply_adds_per_ns<float>(), rate_d = multiply_adds_per_ns<double>();
   std::printf("multiply-add throughput (this build's ISA): float %.2f /ns, double %.2f /ns\n",
               rate_f, rate_d);
+  if (parts) {
+    std::printf("%ld calls per entry, best of 7; the modal step and its parts, ns\n\n", steps);
+    std::printf(
+        "|  r | scalar | step | output | output bound | update | update bound | empty call "
+        "|\n");
+    std::printf("|---|---|---|---|---|---|---|---|\n");
+    parts_row<8, bench::Modal8F>(steps, rate_f, "float");
+    parts_row<8, bench::Modal8D>(steps, rate_d, "double");
+    parts_row<16, bench::Modal16F>(steps, rate_f, "float");
+    parts_row<16, bench::Modal16D>(steps, rate_d, "double");
+    parts_row<32, bench::Modal32F>(steps, rate_f, "float");
+    parts_row<32, bench::Modal32D>(steps, rate_d, "double");
+    parts_row<64, bench::Modal64F>(steps, rate_f, "float");
+    parts_row<64, bench::Modal64D>(steps, rate_d, "double");
+    return 0;
+  }
   std::printf(
       "%ld steps per entry, best of 7, step %s; bound = modal multiply-adds / throughput\n\n",
       steps, g_inline ? "inlined into the loop" : "called, not inlined");

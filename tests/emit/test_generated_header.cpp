@@ -123,7 +123,7 @@ TEST_CASE("generated dense header of 3 states (GCC's row-block remainder) matche
   CHECK_MESSAGE(clang.exit_code == 0, clang.err);
 }
 
-TEST_CASE("generated modal header with 3 inputs and a real pole matches, clang too") {
+TEST_CASE("generated modal and dense headers with 3 inputs and a real pole match, clang too") {
   // Three lightly damped modes and a first-order lag: the modal update's pair loop and its
   // real-pole loop, both with the sum over several inputs (the shipped chain has one input and
   // no real pole), and 7 states, so that output() has a remainder after its blocks of four.
@@ -153,6 +153,11 @@ TEST_CASE("generated modal header with 3 inputs and a real pole matches, clang t
                           folder);
   check_against_reference("{sample_time: 2.0e-4, method: foh}",
                           "{name: Modal3InD, scalar: double, realization: modal}", "Modal3InD", "",
+                          folder);
+  // The dense form of the same model: up to 16 states its B u loop has a GCC form (states
+  // outer) and a clang form (inputs outer), which differ only with more than one input.
+  check_against_reference("{sample_time: 2.0e-4, method: zoh}",
+                          "{name: Dense3In, scalar: float, realization: dense}", "Dense3In", "",
                           folder);
   test::TempDir dir;
   const Compiled c =
