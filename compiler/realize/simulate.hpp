@@ -25,10 +25,12 @@
 // with the coefficients of A - I rounded to Scalar: a lightly damped pole of a fast loop sits
 // within 1e-4 of z = 1, and storing σ - 1 instead of σ keeps the digits that carry its damping
 // (float rounds σ = 0.99990 to within 6e-8, a 0.06 % error of 1 - σ; σ - 1 = -1.0e-4 rounds to
-// within 6e-12). s_i and b_i are each summed from 0 in ascending column order; adding their sum
-// to x_i last rounds once at the scale of x (adding the input terms to x one by one, as before
-// issue 6's rework, rounded m + 1 times there) and keeps the input terms, which do not depend on
-// the state, off the step-to-step dependency chain.
+// within 6e-12). s_i and b_i are each summed from 0 in ascending column order, and their sum is
+// added to x_i last: that rounds once at the scale of x, where adding the input terms to x one
+// by one (before issue 6's rework) rounded m + 1 times; under a constant input, where
+// s ≈ -b, the two cancel before x is touched (float step deviation 20-39x smaller,
+// docs/performance.md); and the input terms, which do not depend on the state, leave the
+// step-to-step dependency chain.
 #pragma once
 
 #include "model/state_space.hpp"
