@@ -213,7 +213,7 @@ void state_update(Writer& w, const Realization& realization) {
 // x + ((A - I) x + B u) (realize/simulate.hpp), with the input terms summed in the same pass.
 // The loops run over contiguous arrays (σ - 1, ω, λ - 1 and the columns of B), so that both
 // GCC and clang vectorize them over t at any size; the interleaved blocks with a separate B u
-// pass that came before took 1.4-2.5x as long per step with GCC 12, 1.5-3.2x with clang 14
+// pass that came before took 1.5-2.7x as long per step with GCC 12, 1.4-3.2x with clang 14
 // (docs/performance.md, issue 6). u is copied first: as a `const Scalar*` it could alias x_
 // for all the compiler knows, which would forbid vectorizing the in-place loop.
 void modal_update(Writer& w, Index n, Index m, Index pairs) {
