@@ -123,7 +123,7 @@ TEST_CASE("generated dense header of 3 states (GCC's row-block remainder) matche
   CHECK_MESSAGE(clang.exit_code == 0, clang.err);
 }
 
-TEST_CASE("generated modal and dense headers with 3 inputs and a real pole match, clang too") {
+TEST_CASE("generated headers with several inputs and real poles (modal, dense) match, clang too") {
   // Three lightly damped modes and a first-order lag: the modal update's pair loop and its
   // real-pole loop, both with the sum over several inputs (the shipped chain has one input and
   // no real pole), and 7 states, so that output() has a remainder after its blocks of four.
@@ -170,6 +170,35 @@ TEST_CASE("generated modal and dense headers with 3 inputs and a real pole match
         "for (int j = 1; j < kInputs; ++j) b += kB[j * kStates + s] * v[j];",
         "part[j - 4][i] += kC[j * kOutputs + i] * x_[j];", "kD[j * kOutputs + i] * u[j]"}) {
     CHECK_MESSAGE(h.find(needle) != std::string::npos, needle);
+  }
+  // Real poles only (an overdamped pair and a lag): no pair loop, no kSigma or kOmega.
+  test::TempDir lag_dir;
+  StateSpace lags;
+  lags.A = Matrix::Zero(3, 3);
+  lags.A << 0.0, 1.0, 0.0, -200.0, -60.0, 0.0, 0.0, 0.0, -5.0;
+  lags.B = Matrix(3, 2);
+  lags.B << 0.0, 0.0, 1.0, -0.5, 2.0, 1.0;
+  lags.C = Matrix(1, 3);
+  lags.C << 1.0, 0.2, -0.3;
+  lags.D = Matrix::Zero(1, 2);
+  lags.input_names = {"a", "b"};
+  lags.output_names = {"y"};
+  lags.state_names = {"p", "v", "lag"};
+  write_model_folder(lags, lag_dir.path() / "lags");
+  const std::string lag_folder = (lag_dir.path() / "lags").string();
+  check_against_reference("{sample_time: 1.0e-3, method: zoh}",
+                          "{name: Lags, scalar: float, realization: modal}", "Lags", "",
+                          lag_folder);
+  {
+    test::TempDir lag_out;
+    const Compiled lag =
+        compile_spec(lag_out, "{sample_time: 1.0e-3, method: zoh}",
+                     "{name: Lags, scalar: float, realization: modal}", "", lag_folder);
+    const std::string& text = lag.output.files.begin()->second;
+    CHECK(lag.output.realization.complex_pairs == 0);
+    CHECK(text.find("static constexpr int kPairs = 0;") != std::string::npos);
+    CHECK(text.find("static constexpr Scalar kLambda[3]") != std::string::npos);
+    CHECK(text.find("kSigma") == std::string::npos);
   }
   // Warning-free under clang too, with the contract flags, when clang is installed
   // (scripts/install-deps installs clang-14 for the fuzz targets).
