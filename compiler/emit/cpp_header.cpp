@@ -120,6 +120,27 @@ void name_array(Writer& w, const std::string& name, const std::string& size,
   w.line("  static constexpr const char* {}[{}] = {{{}}};", name, size, list);
 }
 
+// GCC 12 completely unrolls loops of at most 16 iterations before it vectorizes, and for the
+// dense A x and B u loops that picks the wrong axis (docs/performance.md, issue 6). Up to that
+// many states such a loop therefore gets a second, GCC-only form: `gcc_form` under
+// `#if defined(__GNUC__) && !defined(__clang__)`, `portable_form` otherwise and above the limit.
+// Both forms must compute the same sums in the same order, so the bits do not depend on the
+// compiler.
+constexpr Index kGccCompletePeelLimit = 16;
+
+template <typename GccForm, typename PortableForm>
+void loop_for_compiler(Writer& w, Index n, GccForm gcc_form, PortableForm portable_form) {
+  if (n > kGccCompletePeelLimit) {
+    portable_form();
+    return;
+  }
+  w.line("#if defined(__GNUC__) && !defined(__clang__)");
+  gcc_form();
+  w.line("#else");
+  portable_form();
+  w.line("#endif");
+}
+
 // next = A x for a dense A. Above 16 states, and for clang at any size, as a loop over
 // columns (next += A(:, j) x[j]), which both compilers vectorize over the rows. Up to 16 states
 // GCC unrolls that row loop completely (its complete-peeling limit is 16 iterations) and then
@@ -128,42 +149,37 @@ void name_array(Writer& w, const std::string& name, const std::string& size,
 // sums in the same order, so the results are bit for bit the same (docs/performance.md, "The
 // r = 16 cliff").
 void dense_state_update(Writer& w, Index n) {
+  const auto row_blocks = [&w, n] {
+    if (n >= 4) {
+      w.line("    for (int i = 0; i + 4 <= kStates; i += 4) {{");
+      w.line("      Scalar a0 = Scalar(0), a1 = Scalar(0), a2 = Scalar(0), a3 = Scalar(0);");
+      w.line("      for (int j = 0; j < kStates; ++j) {{");
+      w.line("        const Scalar* column = kA + j * kStates + i;");
+      w.line("        a0 += column[0] * x_[j];");
+      w.line("        a1 += column[1] * x_[j];");
+      w.line("        a2 += column[2] * x_[j];");
+      w.line("        a3 += column[3] * x_[j];");
+      w.line("      }}");
+      w.line("      next[i] = a0;");
+      w.line("      next[i + 1] = a1;");
+      w.line("      next[i + 2] = a2;");
+      w.line("      next[i + 3] = a3;");
+      w.line("    }}");
+    }
+    if (n % 4 != 0) {
+      w.line("    for (int i = {}; i < kStates; ++i) {{", n / 4 * 4);
+      w.line("      Scalar a = Scalar(0);");
+      w.line("      for (int j = 0; j < kStates; ++j) a += kA[j * kStates + i] * x_[j];");
+      w.line("      next[i] = a;");
+      w.line("    }}");
+    }
+  };
   const auto column_loop = [&w] {
     w.line("    for (int i = 0; i < kStates; ++i) next[i] = Scalar(0);");
     w.line("    for (int j = 0; j < kStates; ++j)");
     w.line("      for (int i = 0; i < kStates; ++i) next[i] += kA[j * kStates + i] * x_[j];");
   };
-  if (n > 16) {
-    column_loop();
-    return;
-  }
-  w.line("#if defined(__GNUC__) && !defined(__clang__)");
-  if (n >= 4) {
-    w.line("    for (int i = 0; i + 4 <= kStates; i += 4) {{");
-    w.line("      Scalar a0 = Scalar(0), a1 = Scalar(0), a2 = Scalar(0), a3 = Scalar(0);");
-    w.line("      for (int j = 0; j < kStates; ++j) {{");
-    w.line("        const Scalar* column = kA + j * kStates + i;");
-    w.line("        a0 += column[0] * x_[j];");
-    w.line("        a1 += column[1] * x_[j];");
-    w.line("        a2 += column[2] * x_[j];");
-    w.line("        a3 += column[3] * x_[j];");
-    w.line("      }}");
-    w.line("      next[i] = a0;");
-    w.line("      next[i + 1] = a1;");
-    w.line("      next[i + 2] = a2;");
-    w.line("      next[i + 3] = a3;");
-    w.line("    }}");
-  }
-  if (n % 4 != 0) {
-    w.line("    for (int i = {}; i < kStates; ++i) {{", n / 4 * 4);
-    w.line("      Scalar a = Scalar(0);");
-    w.line("      for (int j = 0; j < kStates; ++j) a += kA[j * kStates + i] * x_[j];");
-    w.line("      next[i] = a;");
-    w.line("    }}");
-  }
-  w.line("#else");
-  column_loop();
-  w.line("#endif");
+  loop_for_compiler(w, n, row_blocks, column_loop);
 }
 
 // next += B u. Above 16 states, and for clang at any size, as a loop over inputs
@@ -172,20 +188,15 @@ void dense_state_update(Writer& w, Index n) {
 // issue 6), while the state-outer loop is vectorized over the states; clang is the other way
 // round. Each state's sum over the inputs keeps its order, so both forms give the same bits.
 void input_update(Writer& w, Index n) {
-  const auto input_loop = [&w] {
+  const auto state_outer = [&w] {
+    w.line("    for (int i = 0; i < kStates; ++i)");
+    w.line("      for (int j = 0; j < kInputs; ++j) next[i] += kB[j * kStates + i] * u[j];");
+  };
+  const auto input_outer = [&w] {
     w.line("    for (int j = 0; j < kInputs; ++j)");
     w.line("      for (int i = 0; i < kStates; ++i) next[i] += kB[j * kStates + i] * u[j];");
   };
-  if (n > 16) {
-    input_loop();
-    return;
-  }
-  w.line("#if defined(__GNUC__) && !defined(__clang__)");
-  w.line("    for (int i = 0; i < kStates; ++i)");
-  w.line("      for (int j = 0; j < kInputs; ++j) next[i] += kB[j * kStates + i] * u[j];");
-  w.line("#else");
-  input_loop();
-  w.line("#endif");
+  loop_for_compiler(w, n, state_outer, input_outer);
 }
 
 // The state part of update(): next[i] = Σ_j A(i, j) x[j] for the form's structure.

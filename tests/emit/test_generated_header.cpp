@@ -88,6 +88,17 @@ void check_against_reference(const std::string& discretize, const std::string& e
   }
 }
 
+// The header in `dir` compiles warning-free under clang-14 with the contract's flags (the
+// callers skip this when clang is not installed).
+void check_clang_accepts(const test::TempDir& dir, const std::string& header) {
+  std::ofstream(dir / "use.cpp") << "#include \"" << header << "\"\n";
+  const auto clang = test::run_command(
+      "clang++-14 -std=c++17 -Wall -Wextra -Wpedantic -Wconversion -Wshadow -Wsign-conversion "
+      "-Werror -fno-exceptions -fno-rtti -fsyntax-only '" +
+      (dir / "use.cpp").string() + "'");
+  CHECK_MESSAGE(clang.exit_code == 0, clang.err);
+}
+
 }  // namespace
 
 TEST_CASE("generated modal float header builds with the contract flags and matches the bound") {
@@ -115,12 +126,7 @@ TEST_CASE("generated dense header of 3 states (GCC's row-block remainder) matche
   test::TempDir dir;
   const Compiled c = compile_spec(dir, "{sample_time: 5.0e-4, method: zoh}",
                                   "{name: Chain4, scalar: float, realization: dense}");
-  std::ofstream(dir / "use.cpp") << "#include \"" << c.header << "\"\n";
-  const auto clang = test::run_command(
-      "clang++-14 -std=c++17 -Wall -Wextra -Wpedantic -Wconversion -Wshadow -Wsign-conversion "
-      "-Werror -fno-exceptions -fno-rtti -fsyntax-only '" +
-      (dir / "use.cpp").string() + "'");
-  CHECK_MESSAGE(clang.exit_code == 0, clang.err);
+  check_clang_accepts(dir, c.header);
 }
 
 TEST_CASE("generated headers with several inputs and real poles (modal, dense) match, clang too") {
@@ -204,12 +210,7 @@ TEST_CASE("generated headers with several inputs and real poles (modal, dense) m
   // (scripts/install-deps installs clang-14 for the fuzz targets).
   if (test::run_command("command -v clang++-14").exit_code != 0)
     return;
-  std::ofstream(dir / "use.cpp") << "#include \"" << c.header << "\"\n";
-  const auto clang = test::run_command(
-      "clang++-14 -std=c++17 -Wall -Wextra -Wpedantic -Wconversion -Wshadow -Wsign-conversion "
-      "-Werror -fno-exceptions -fno-rtti -fsyntax-only '" +
-      (dir / "use.cpp").string() + "'");
-  CHECK_MESSAGE(clang.exit_code == 0, clang.err);
+  check_clang_accepts(dir, c.header);
 }
 
 TEST_CASE("generated schur header with a D term (foh) matches the reference") {
