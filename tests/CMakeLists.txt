@@ -12,6 +12,7 @@ target_compile_definitions(rtmor_tests PRIVATE
 add_dependencies(rtmor_tests rtmor)
 
 add_subdirectory(unit)
+add_subdirectory(analysis)
 add_subdirectory(cli)
 add_subdirectory(io)
 add_subdirectory(models)

@@ -6,18 +6,16 @@
 #include <cmath>
 #include <complex>
 
+#include "analysis/small_sylvester.hpp"
 #include "support/errors.hpp"
 
 namespace rtmor {
 namespace {
 
 using Complex = std::complex<double>;
-
-// Matrices of at most 2x2 (a diagonal block of T and what belongs to it), and the Kronecker
-// systems of at most 4x4 of the block back substitution: fixed capacity, no heap.
-using Small = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 2, 2>;
-using Kron = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 4, 4>;
-using KronVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 4, 1>;
+using schur_block::Kron;
+using schur_block::KronVector;
+using schur_block::Small;
 
 [[noreturn]] void throw_unstable() {
   throw NumericalError("Lyapunov equation: an eigenvalue of A is not stable");
@@ -80,46 +78,6 @@ Eigen::Matrix2cd complex_hammarling_2x2(const Eigen::Matrix2cd& S, Eigen::Matrix
     remaining += std::norm(W(0, j));
   U(0, 0) = std::sqrt(remaining) / mu_of(S(0, 0));
   return U;
-}
-
-// The small Kronecker system of one block of the back substitution, for a d x s block X:
-//   continuous  T_ii X + X S^T = F,   discrete  T_ii X S^T - X = F.
-Small solve_block(const Small& Tii, const Small& S, const Small& F, bool discrete) {
-  const Index d = Tii.rows(), s = S.rows();
-  if (d == 1 && s == 1) {
-    const double diag = discrete ? Tii(0, 0) * S(0, 0) - 1.0 : Tii(0, 0) + S(0, 0);
-    Small X(1, 1);
-    X(0, 0) = F(0, 0) / diag;
-    return X;
-  }
-  // vec(T_ii X S^T) = (S ⊗ T_ii) vec X, vec(T_ii X) = (I ⊗ T_ii) vec X, vec(X S^T) = (S ⊗ I) vec X.
-  Kron K = Kron::Zero(d * s, d * s);
-  for (Index a = 0; a < s; ++a) {
-    for (Index b = 0; b < s; ++b) {
-      for (Index i = 0; i < d; ++i) {
-        for (Index j = 0; j < d; ++j) {
-          const double t = Tii(i, j), e = (i == j ? 1.0 : 0.0);
-          K(a * d + i, b * d + j) =
-              discrete ? S(a, b) * t - (a == b ? e : 0.0) : (a == b ? t : 0.0) + S(a, b) * e;
-        }
-      }
-    }
-  }
-  KronVector f(d * s);
-  for (Index a = 0; a < s; ++a)
-    f.segment(a * d, d) = F.col(a);
-  // Fixed-size complete pivoting (as LAPACK's DLASY2 does for the same systems): robust when a
-  // block pair is close to the stability boundary, and unrolled by Eigen for 2x2 and 4x4.
-  KronVector x(d * s);
-  if (d * s == 2) {
-    x = Eigen::Matrix2d(K).fullPivLu().solve(Eigen::Vector2d(f));
-  } else {
-    x = Eigen::Matrix4d(K).fullPivLu().solve(Eigen::Vector4d(f));
-  }
-  Small X(d, s);
-  for (Index a = 0; a < s; ++a)
-    X.col(a) = x.segment(a * d, d);
-  return X;
 }
 
 // The factor of one diagonal block: U22 upper triangular with  T22 P22 + P22 T22^T + β β^T = 0
@@ -271,7 +229,7 @@ void solve_quasi_triangular_sylvester(const Matrix& T, Index k, const Small& S, 
   const Index s = S.rows();
   for (Index end = k; end > 0;) {
     const Index d = block_size_ending_at(T, end), begin = end - d;
-    const Small Xi = solve_block(T.block(begin, begin, d, d), S, F.block(begin, 0, d, s), discrete);
+    const Small Xi = schur_block::solve_sylvester(T.block(begin, begin, d, d), S, F.block(begin, 0, d, s), discrete);
     X.block(begin, 0, d, s) = Xi;
     if (begin > 0)
       subtract_columns_times(T, begin, begin, discrete ? Small(Xi * S.transpose()) : Xi, F);

@@ -3,6 +3,7 @@ target_sources(rtmor PRIVATE
   main.cpp
   load_options.cpp
   reduction_path.cpp
+  reduction_report.cpp
   adi_options.cpp
   command_info.cpp
   command_convert.cpp

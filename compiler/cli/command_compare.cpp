@@ -128,8 +128,10 @@ Command add_compare_command(CLI::App& parent) {
               reduction.stable_order = stages.reduction->order - stages.reduction->kept_unstable;
               reduction.error_bound = stages.reduction->error_bound;
             }
-            ComparisonResult result =
-                compare_models(stages.full, stages.reduced, stages.discrete, reduction, verify);
+            // The full model's responses are still dense computations, so compare densifies the
+            // model here; the reduction itself ran on the path its cost chose.
+            ComparisonResult result = compare_models(to_dense(stages.full), stages.reduced,
+                                                     stages.discrete, reduction, verify);
             fmt::print(
                 "compare      {}: full {} states, reduced {}, discrete period {} s, {} "
                 "run(s), band {}-{} Hz\n",

@@ -1,21 +1,20 @@
 // `rtmor hsv MODEL [--json] [--stability-margin A] [--dense | --sparse | --sparse-above N]
 //  [ADI options]`: the Hankel singular values of the stable part of a model, and how many
-// marginal/unstable states were set aside. Large models (cli/reduction_path.hpp) take the sparse
-// low-rank path, which never densifies the model and resolves the leading HSVs only.
+// marginal/unstable states were set aside, by the reduction driver's first steps
+// (reduce/balanced_truncation.hpp): the same path choice and the same separation as reduce.
 #include <fmt/format.h>
 
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
 
-#include "analysis/hankel_singular_values.hpp"
-#include "analysis/poles.hpp"
 #include "cli/adi_options.hpp"
 #include "cli/command.hpp"
 #include "cli/load_options.hpp"
 #include "cli/reduction_path.hpp"
+#include "cli/reduction_report.hpp"
 #include "io/load_model.hpp"
-#include "reduce/sparse_balanced_truncation.hpp"
+#include "reduce/balanced_truncation.hpp"
 
 namespace rtmor::cli {
 namespace {
@@ -29,57 +28,44 @@ struct HsvOptions {
   AdiCliOptions adi;
 };
 
-nlohmann::ordered_json hsv_json(const Vector& hsv, Index unstable_states, const ChosenPath& path) {
-  nlohmann::ordered_json out;
-  out["hsv"] = std::vector<double>(hsv.data(), hsv.data() + hsv.size());
-  out["unstable_states"] = unstable_states;
-  out["path"] = path.name();
-  return out;
-}
-
 void print_hsv_table(const Vector& hsv) {
   fmt::print("{:>6} {:>24}\n", "#", "hankel singular value");
   for (Index i = 0; i < hsv.size(); ++i)
     fmt::print("{:>6} {:>24.17g}\n", i + 1, hsv(i));
 }
 
-void run_dense(const HsvOptions& o, const SparseStateSpace& sparse, const ChosenPath& path) {
-  const StateSpace model = to_dense(sparse);
-  const HankelSingularValues h = hankel_singular_values(model, o.stability_margin);
-  if (o.json) {
-    std::cout << hsv_json(h.hsv, h.unstable_states, path).dump(2) << "\n";
-    return;
-  }
-  fmt::print("model            {}\n", o.model);
-  fmt::print("path             {}\n", path.description());
-  fmt::print("stable states    {}\n", h.hsv.size());
-  fmt::print("unstable states  {} (marginal or unstable, margin {:g})\n", h.unstable_states,
-             o.stability_margin);
-  print_hsv_table(h.hsv);
+void print_json(const HsvResult& h, const AdiCliOptions& adi) {
+  nlohmann::ordered_json out;
+  out["hsv"] = std::vector<double>(h.hsv.data(), h.hsv.data() + h.hsv.size());
+  out["unstable_states"] = h.unstable_states;
+  out["path"] = h.path.name();
+  out["path_reason"] = h.path.reason;
+  out["separation"] = separation_json(h.separation);
+  out["notes"] = notes_json(h.notes);
+  if (h.adi)
+    out["adi"] = adi_json(*h.adi, adi);
+  std::cout << out.dump(2) << "\n";
 }
 
-void run_sparse(const HsvOptions& o, const SparseStateSpace& model, const ChosenPath& path) {
-  SparseHankelResult h = sparse_hankel_singular_values(model, make_adi_options(o.adi));
-  // Exact zeros are the rank deficiency of Zo^T E Zc, not Hankel singular values (the sparse
-  // reduction drops them alike).
-  Index nonzero = 0;
-  while (nonzero < h.hsv.size() && h.hsv(nonzero) > 0.0)
-    ++nonzero;
-  h.hsv.conservativeResize(nonzero);
-  if (o.json) {
-    nlohmann::ordered_json out = hsv_json(h.hsv, 0, path);
-    out["adi"] = adi_json(h.gramians, o.adi);
-    std::cout << out.dump(2) << "\n";
-    return;
-  }
+void print_text(const HsvResult& h, const HsvOptions& o, Index states) {
   fmt::print("model            {}\n", o.model);
-  fmt::print("path             {}\n", path.description());
-  fmt::print("states           {}\n", model.states());
-  fmt::print("resolved hsv     {} (those below about {:g}*sigma_1, the ADI tolerance, are not)\n",
-             h.hsv.size(), o.adi.tolerance);
-  fmt::print("unstable states  0 (the sparse path needs an asymptotically stable model)\n");
-  fmt::print("adi              {}\n", adi_text(h.gramians));
-  fmt::print("factorizations   {}\n", h.gramians.factorizations);
+  fmt::print("path             {}\n", h.path.description());
+  fmt::print("states           {}\n", states);
+  if (h.all_resolved) {
+    fmt::print("stable states    {}\n", h.hsv.size());
+  } else {
+    fmt::print(
+        "resolved hsv     {} (those below about {:g}*sigma_1, the ADI tolerance, are not)\n",
+        h.hsv.size(), o.adi.tolerance);
+  }
+  fmt::print("unstable states  {} (marginal or unstable, margin {:g})\n", h.unstable_states,
+             o.stability_margin);
+  if (h.unstable_states > 0)
+    fmt::print("separation       {}\n", separation_text(h.separation));
+  if (h.adi) {
+    fmt::print("adi              {}\n", adi_text(*h.adi));
+    fmt::print("factorizations   {}\n", h.adi->factorizations);
+  }
   print_hsv_table(h.hsv);
 }
 
@@ -94,22 +80,30 @@ Command add_hsv_command(CLI::App& parent) {
   app->add_flag("--json", options->json,
                 "Print {\"hsv\": [...], \"unstable_states\": k, \"path\": ...}");
   app->add_option("--stability-margin", options->stability_margin,
-                  "Dense path: poles with |Re p| <= margin*max(1,|p|) count as marginal")
-      ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+                  "Poles with |Re p| <= margin*max(1,|p|) count as marginal")
+      ->capture_default_str();
   add_path_options(app, options->path);
   add_adi_options(app, options->adi);
   add_load_options(app, options->load);
   return {app, [options] {
+            ReductionOptions reduction;
+            reduction.stability_margin = options->stability_margin;
+            apply_path_options(options->path, reduction);
+            reduction.adi = make_adi_options(options->adi);
+            ReductionOptionSources sources;
+            sources.stability_margin = {"--stability-margin"};
+            sources.adi_tolerance = {"--adi-tol"};
+            sources.adi_max_iterations = {"--adi-max-iterations"};
+            check_reduction_options(reduction, sources, /*needs_order=*/false);
             Diagnostics diagnostics;
             const SparseStateSpace model =
                 load_sparse_model(options->model, options->load, &diagnostics);
             print_diagnostics(diagnostics);
-            const ChosenPath path = choose_path(options->path, model);
-            if (path.sparse) {
-              run_sparse(*options, model, path);
+            const HsvResult h = balanced_hsv(model, reduction, sources);
+            if (options->json) {
+              print_json(h, options->adi);
             } else {
-              run_dense(*options, model, path);
+              print_text(h, *options, model.states());
             }
             return 0;
           }};

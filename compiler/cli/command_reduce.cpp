@@ -1,9 +1,8 @@
 // `rtmor reduce MODEL (--order N | --hsv-tol T | --error-budget E) [--method sr|bfsr|spa]
 //  [--stability-margin A] [--dense | --sparse | --sparse-above N] [ADI options] -o OUTDIR
-//  [--json]`: balanced truncation. Small models take the dense path, the stable part reduced
-// and the marginal and unstable part kept exactly (reduce/balanced_truncation.hpp); large ones
-// the sparse low-rank path (reduce/sparse_balanced_truncation.hpp, cli/reduction_path.hpp),
-// which never densifies the model. Writes the reduced model as a MatrixMarket folder with the
+//  [--json]`: balanced truncation by the library's one driver (reduce/balanced_truncation.hpp):
+// the path chosen by cost (reduce/reduction_path.hpp), the stable part reduced and the marginal
+// and unstable part kept exactly. Writes the reduced model as a MatrixMarket folder with the
 // input and output names of MODEL.
 #include <fmt/format.h>
 
@@ -12,17 +11,14 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
-#include "analysis/dc_gain.hpp"
-#include "analysis/dense_svd.hpp"
-#include "analysis/hinf_norm.hpp"
 #include "cli/adi_options.hpp"
 #include "cli/command.hpp"
 #include "cli/load_options.hpp"
 #include "cli/reduction_path.hpp"
+#include "cli/reduction_report.hpp"
 #include "io/load_model.hpp"
 #include "io/model_folder.hpp"
 #include "reduce/balanced_truncation.hpp"
-#include "reduce/sparse_balanced_truncation.hpp"
 #include "support/errors.hpp"
 
 namespace rtmor::cli {
@@ -39,18 +35,6 @@ struct ReduceCliOptions {
   AdiCliOptions adi;
 };
 
-// What either path found, for printing.
-struct ReduceReport {
-  Index full_states = 0;
-  TruncationMethod method = TruncationMethod::kBalancingFree;
-  ReductionResult result;
-  std::optional<HinfNorm> norm;        // of the full model (dense path, small stable models)
-  std::optional<Index> minimal_order;  // not known on the sparse path (HSVs unresolved below
-                                       // the ADI accuracy)
-  ChosenPath path;
-  std::optional<LowRankGramians> adi;  // sparse path only
-};
-
 template <typename T>
 nlohmann::ordered_json optional_json(const std::optional<T>& value) {
   return value ? nlohmann::ordered_json(*value) : nlohmann::ordered_json(nullptr);
@@ -58,107 +42,75 @@ nlohmann::ordered_json optional_json(const std::optional<T>& value) {
 
 ReductionOptions reduction_options(const ReduceCliOptions& o) {
   ReductionOptions options;
-  options.method = parse_truncation_method(o.method);
+  options.method = *truncation_method_named(o.method);  // CLI11 checked the spelling
   options.order = o.order;
   options.hsv_tolerance = o.hsv_tol;
   options.error_budget = o.error_budget;
   options.stability_margin = o.stability_margin;
+  apply_path_options(o.path, options);
+  options.adi = make_adi_options(o.adi);
   return options;
 }
 
-ReduceReport reduce_dense(const ReduceCliOptions& o, const SparseStateSpace& sparse) {
-  const StateSpace model = to_dense(sparse);
-  const ReductionOptions options = reduction_options(o);
-  ReduceReport report;
-  report.full_states = model.states();
-  report.method = options.method;
-  report.result = reduce_balanced(model, options);
-  report.minimal_order = report.result.minimal_order;
-  // ‖G‖∞ of the full model, the scale for the error figures (an error budget of "1 % of ‖G‖∞");
-  // only for a stable model (infinite otherwise) and within the same size limit as hinf_error.
-  if (model.states() <= options.hinf_error_max_states) {
-    const HinfNorm h = hinf_norm(model);
-    if (std::isfinite(h.value))
-      report.norm = h;
-  }
-  return report;
+ReductionOptionSources cli_sources() {
+  ReductionOptionSources s;
+  s.selection = {"--order/--hsv-tol/--error-budget"};
+  s.order = {"--order"};
+  s.hsv_tolerance = {"--hsv-tol"};
+  s.error_budget = {"--error-budget"};
+  s.stability_margin = {"--stability-margin"};
+  s.method = {"--method"};
+  s.adi_tolerance = {"--adi-tol"};
+  s.adi_max_iterations = {"--adi-max-iterations"};
+  return s;
 }
 
-// σ_max(G(0) − Gr(0)), G(0) = D − C A⁻¹ B from one sparse LU; none when either has a pole at 0.
-std::optional<double> dc_gain_error(const SparseStateSpace& model, const StateSpace& reduced) {
-  const std::optional<Matrix> full = dc_gain(model), small = dc_gain(reduced);
-  if (!full || !small)
-    return std::nullopt;
-  const Matrix difference = *full - *small;
-  return difference.size() == 0 ? 0.0 : dense_svd(difference, false).sigma(0);
-}
-
-ReduceReport reduce_sparse(const ReduceCliOptions& o, const SparseStateSpace& model,
-                           const ChosenPath& path) {
-  const ReductionOptions options = reduction_options(o);
-  // Checked before ADI runs, which may take minutes on a large model.
-  if (options.method == TruncationMethod::kSingularPerturbation) {
-    throw InputError({o.model}, fmt::format("--method spa (singular perturbation) needs the dense "
-                                            "path, and this model took the sparse low-rank "
-                                            "path ({}); pass --dense, or use --method sr or bfsr",
-                                            path.reason));
-  }
-  ReduceReport report;
-  report.full_states = model.states();
-  report.method = options.method;
-  LowRankGramians adi;
-  report.result = reduce_balanced_sparse(model, options, make_adi_options(o.adi), &adi);
-  report.adi = std::move(adi);
-  report.result.dc_gain_error = dc_gain_error(model, report.result.reduced);
-  if (!report.result.notes.empty() && report.result.notes.back() != ' ')
-    report.result.notes += ' ';
-  report.result.notes +=
-      "hinf_error and hinf_norm are not computed on the sparse path (they need the dense "
-      "n-state model); dc_gain_error takes the full model's G(0) from one sparse LU of A; "
-      "minimal_order is not known (HSVs below the ADI accuracy are not resolved).";
-  return report;
-}
-
-void print_json(const ReduceReport& r, const AdiCliOptions& adi) {
-  const ReductionResult& result = r.result;
+void print_json(const ReductionResult& result, Index full_states, TruncationMethod method,
+                const AdiCliOptions& adi) {
   nlohmann::ordered_json out;
   out["order"] = result.order;
+  out["full_order"] = full_states;
   out["kept_unstable"] = result.kept_unstable;
-  out["method"] = to_string(r.method);
+  out["method"] = std::string(to_string(method));
   out["hsv"] = std::vector<double>(result.hsv.data(), result.hsv.data() + result.hsv.size());
   out["error_bound"] = result.error_bound;
   out["hinf_error"] = optional_json(result.hinf_error);
   out["dc_gain_error"] = optional_json(result.dc_gain_error);
-  out["hinf_norm"] = optional_json(r.norm ? std::optional<double>(r.norm->value) : std::nullopt);
-  out["hinf_norm_hz"] =
-      optional_json(r.norm ? std::optional<double>(r.norm->frequency / (2 * M_PI)) : std::nullopt);
-  out["minimal_order"] = optional_json(r.minimal_order);
-  out["notes"] = result.notes;
-  out["path"] = r.path.name();
-  if (r.adi)
-    out["adi"] = adi_json(*r.adi, adi);
+  out["hinf_norm"] = optional_json(result.hinf_norm ? std::optional<double>(result.hinf_norm->value)
+                                                    : std::nullopt);
+  out["hinf_norm_hz"] = optional_json(
+      result.hinf_norm ? std::optional<double>(result.hinf_norm->frequency / (2 * M_PI))
+                       : std::nullopt);
+  out["minimal_order"] = optional_json(result.minimal_order);
+  out["notes"] = notes_json(result.notes);
+  out["path"] = result.path.name();
+  out["path_reason"] = result.path.reason;
+  out["separation"] = separation_json(result.separation);
+  if (result.adi)
+    out["adi"] = adi_json(*result.adi, adi);
   std::cout << out.dump(2) << "\n";
 }
 
-void print_text(const ReduceReport& r, const std::string& written) {
-  const ReductionResult& result = r.result;
-  fmt::print("reduced {} -> {} states ({} kept marginal/unstable), method {}\n", r.full_states,
-             result.order, result.kept_unstable, to_string(r.method));
-  fmt::print("path           {}\n", r.path.description());
-  if (r.adi) {
-    fmt::print("adi            {}\n", adi_text(*r.adi));
-    fmt::print("factorizations {}\n", r.adi->factorizations);
+void print_text(const ReductionResult& result, Index full_states, TruncationMethod method,
+                const std::string& written) {
+  fmt::print("reduced {} -> {} states ({} kept marginal/unstable), method {}\n", full_states,
+             result.order, result.kept_unstable, to_string(method));
+  fmt::print("path           {}\n", result.path.description());
+  if (result.adi) {
+    fmt::print("adi            {}\n", adi_text(*result.adi));
+    fmt::print("factorizations {}\n", result.adi->factorizations);
   }
+  if (result.kept_unstable > 0)
+    fmt::print("separation     {}\n", separation_text(result.separation));
   fmt::print("error bound    2*sum(discarded sigma) = {:.6e}\n", result.error_bound);
   if (result.hinf_error)
     fmt::print("hinf error     {:.6e}\n", *result.hinf_error);
   if (result.dc_gain_error)
     fmt::print("dc gain error  {:.6e}\n", *result.dc_gain_error);
-  if (r.norm)
-    fmt::print("hinf norm      {:.6e} of the full model, at {:.6g} Hz\n", r.norm->value,
-               r.norm->frequency / (2 * M_PI));
-  if (!result.notes.empty())
-    fmt::print("notes\n  {}\n", result.notes);
+  if (result.hinf_norm)
+    fmt::print("hinf norm      {:.6e} of the full model, at {:.6g} Hz\n", result.hinf_norm->value,
+               result.hinf_norm->frequency / (2 * M_PI));
+  print_notes(result.notes);
   fmt::print("written        {}\n", written);
 }
 
@@ -169,46 +121,41 @@ Command add_reduce_command(CLI::App& parent) {
   CLI::App* app = parent.add_subcommand(
       "reduce", "Balanced truncation of the stable part; marginal/unstable part kept exactly");
   app->add_option("model", o->model, "Model: a MatrixMarket folder or an Adams export")->required();
-  auto* order = app->add_option("--order", o->order, "Total order (counts kept unstable states)")
-                    ->check(CLI::NonNegativeNumber);
-  auto* tol = app->add_option("--hsv-tol", o->hsv_tol, "Keep sigma_i > T*sigma_1")
-                  ->check(CLI::NonNegativeNumber);
+  auto* order = app->add_option("--order", o->order, "Total order (counts kept unstable states)");
+  auto* tol = app->add_option("--hsv-tol", o->hsv_tol, "Keep sigma_i > T*sigma_1");
   auto* budget = app->add_option("--error-budget", o->error_budget,
-                                 "Smallest order with 2*sum(discarded sigma) <= E")
-                     ->check(CLI::NonNegativeNumber);
+                                 "Smallest order with 2*sum(discarded sigma) <= E");
   order->excludes(tol)->excludes(budget);
   tol->excludes(budget);
-  app->add_option("--method", o->method, "sr, bfsr (balancing-free) or spa (dense path only)")
+  app->add_option("--method", o->method,
+                  fmt::format("{} (spa: dense path only)", kTruncationMethodNames))
       ->capture_default_str()
       ->check(CLI::IsMember({"sr", "bfsr", "spa"}));
   app->add_option("--stability-margin", o->stability_margin,
-                  "Dense path: poles with |Re p| <= margin*max(1,|p|) count as marginal")
-      ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+                  "Poles with |Re p| <= margin*max(1,|p|) count as marginal")
+      ->capture_default_str();
   app->add_option("-o,--output", o->out, "Output folder (MatrixMarket)")->required();
   app->add_flag("--json", o->json, "Print one JSON object instead of text");
   add_path_options(app, o->path);
   add_adi_options(app, o->adi);
   add_load_options(app, o->load);
-  app->callback([app, order, tol, budget] {
+  app->callback([order, tol, budget] {
     if (order->count() + tol->count() + budget->count() != 1) {
       throw CLI::ValidationError("one of --order, --hsv-tol, --error-budget is required");
     }
-    (void)app;
   });
   return {app, [o] {
+            const ReductionOptions options = reduction_options(*o);
+            check_reduction_options(options, cli_sources());  // before the model is read
             Diagnostics diagnostics;
             const SparseStateSpace model = load_sparse_model(o->model, o->load, &diagnostics);
             print_diagnostics(diagnostics);
-            const ChosenPath path = choose_path(o->path, model);
-            ReduceReport report =
-                path.sparse ? reduce_sparse(*o, model, path) : reduce_dense(*o, model);
-            report.path = path;
-            write_model_folder(report.result.reduced, o->out);
+            const ReductionResult result = reduce_balanced(model, options, cli_sources());
+            write_model_folder(result.reduced, o->out);
             if (o->json) {
-              print_json(report, o->adi);
+              print_json(result, model.states(), options.method, o->adi);
             } else {
-              print_text(report, o->out);
+              print_text(result, model.states(), options.method, o->out);
             }
             return 0;
           }};

@@ -46,21 +46,6 @@ void rescale_folder(Model& model, const UnitOptions& units) {
                     ", length " + (units.length.empty() ? "m" : units.length));
 }
 
-SparseStateSpace to_sparse(const StateSpace& dense) {
-  SparseStateSpace model;
-  model.A = dense.A.sparseView();
-  model.B = dense.B;
-  model.C = dense.C;
-  model.D = dense.D;
-  model.sample_time = dense.sample_time;
-  model.state_names = dense.state_names;
-  model.input_names = dense.input_names;
-  model.output_names = dense.output_names;
-  model.units = dense.units;
-  model.provenance = dense.provenance;
-  return model;
-}
-
 }  // namespace
 
 StateSpace load_model(const fs::path& path, const LoadOptions& options, Diagnostics* diagnostics) {

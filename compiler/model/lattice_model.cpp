@@ -32,8 +32,8 @@ LatticeMatrices lattice_matrices(const LatticeParameters& p) {
   check(p.nx >= 1 && p.ny >= 1, fmt::format("lattice size {} x {}: both must be >= 1", p.nx, p.ny));
   check(p.mass > 0.0 && p.mass_gradient > -1.0,
         "masses must be positive (mass > 0, gradient > -1)");
-  check(p.stiffness >= 0.0 && p.ground_stiffness > 0.0,
-        "stiffness must be >= 0 and ground stiffness > 0 (K positive definite)");
+  check(p.stiffness >= 0.0 && p.ground_stiffness >= 0.0,
+        "stiffness and ground stiffness must be >= 0");
   check(p.alpha >= 0.0 && p.beta >= 0.0, "Rayleigh damping alpha and beta must be >= 0");
   const Index nodes = p.nx * p.ny;
   check(p.inputs >= 1 && p.inputs <= nodes && p.outputs >= 1 && p.outputs <= nodes,

@@ -2,9 +2,11 @@
 // springs, as a damped structural (second-order) model or as a heat-type (first-order) model.
 //
 // Lattice: nx x ny nodes, node (i, j) has index i + nx·j. Springs of stiffness k join horizontal
-// and vertical neighbours, and every node has a spring k0 > 0 to ground, so the stiffness
-// matrix K = k·L + k0·I (L: graph Laplacian of the grid) is symmetric positive definite with
-// eigenvalues in [k0, k0 + 8k]. Node masses grow linearly along x, m_i = m·(1 + g·i/(nx−1)),
+// and vertical neighbours, and every node has a spring k0 to ground, so the stiffness matrix
+// K = k·L + k0·I (L: graph Laplacian of the grid) has eigenvalues in [k0, k0 + 8k]. With k0 > 0
+// it is positive definite; with k0 = 0 the lattice floats free: K·1 = 0, the translation is a
+// rigid-body mode (a double pole at s = 0 in a Jordan block of size 2, since D·1 = β K·1 + α M·1
+// vanishes only when α = 0; with α > 0 the poles are 0 and −α). Node masses grow linearly along x, m_i = m·(1 + g·i/(nx−1)),
 // giving the diagonal mass matrix M (so E ≠ I whenever m ≠ 1 or g ≠ 0).
 //
 //   structural (n = 2·nx·ny):  E = [I 0; 0 M],  A = [0 I; −K −D],  x = (q, q'),
@@ -16,8 +18,8 @@
 // indices; outputs: displacement (temperature) at `outputs` nodes, spread with a half offset.
 // With the defaults the natural frequencies lie in [10, 283] rad/s and ζ in [4.5 %, 14 %]
 // (smallest at ω = sqrt(α/β)); smaller α, β give the lightly damped case ADI finds hard.
-// The pencils are asymptotically stable for α, β >= 0 not both zero (structural) and always
-// (heat).
+// The pencils are asymptotically stable for k0 > 0 and α, β >= 0 not both zero (structural) and
+// for k0 > 0 (heat).
 #pragma once
 
 #include "model/state_space.hpp"
@@ -32,7 +34,7 @@ struct LatticeParameters {
   double mass = 1.0;                // m: node mass (kg) or heat capacity
   double mass_gradient = 0.5;       // g: mass grows by this fraction from x = 0 to x = nx − 1
   double stiffness = 1.0e4;         // k: neighbour springs (N/m) or conductances
-  double ground_stiffness = 1.0e2;  // k0: spring to ground at every node
+  double ground_stiffness = 1.0e2;  // k0: spring to ground at every node (0: free-floating)
   double alpha = 2.0;               // Rayleigh damping, mass part (1/s)
   double beta = 1.0e-3;             // Rayleigh damping, stiffness part (s)
   Index inputs = 1, outputs = 1;
@@ -48,7 +50,7 @@ struct LatticeMatrices {
 LatticeMatrices lattice_matrices(const LatticeParameters& parameters);
 
 // The descriptor model of the lattice (see the header comment); throws InputError on
-// parameters that make no model (non-positive sizes, masses or k0, negative damping).
+// parameters that make no model (non-positive sizes or masses, negative stiffness or damping).
 SparseStateSpace lattice_model(const LatticeParameters& parameters);
 
 }  // namespace rtmor

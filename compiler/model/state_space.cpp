@@ -161,4 +161,19 @@ StateSpace to_dense(const SparseStateSpace& model) {
   return dense;
 }
 
+SparseStateSpace to_sparse(const StateSpace& dense) {
+  SparseStateSpace model;
+  model.A = dense.A.sparseView();
+  model.B = dense.B;
+  model.C = dense.C;
+  model.D = dense.D;
+  model.sample_time = dense.sample_time;
+  model.state_names = dense.state_names;
+  model.input_names = dense.input_names;
+  model.output_names = dense.output_names;
+  model.units = dense.units;
+  model.provenance = dense.provenance;
+  return model;
+}
+
 }  // namespace rtmor

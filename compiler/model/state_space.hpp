@@ -79,4 +79,7 @@ void validate(const SparseStateSpace& model, const std::string& source);
 // The sparse model as a dense one (E must be the identity or is inverted: E^{-1}A, E^{-1}B).
 StateSpace to_dense(const SparseStateSpace& model);
 
+// The dense model in sparse form (E = I; exact zeros of A dropped).
+SparseStateSpace to_sparse(const StateSpace& model);
+
 }  // namespace rtmor

@@ -31,12 +31,12 @@ std::vector<Index> indices_of(const std::vector<std::string>& wanted,
 
 }  // namespace
 
-StateSpace select_signals(const StateSpace& model,
-                          const std::optional<std::vector<std::string>>& inputs,
-                          const SourceLocation& inputs_at,
-                          const std::optional<std::vector<std::string>>& outputs,
-                          const SourceLocation& outputs_at) {
-  StateSpace out = model;
+template <typename Model>
+Model select_signals(const Model& model, const std::optional<std::vector<std::string>>& inputs,
+                     const SourceLocation& inputs_at,
+                     const std::optional<std::vector<std::string>>& outputs,
+                     const SourceLocation& outputs_at) {
+  Model out = model;
   if (inputs) {
     const auto columns = indices_of(*inputs, model.input_names, "input", inputs_at);
     out.B = model.B(Eigen::all, columns);
@@ -52,43 +52,58 @@ StateSpace select_signals(const StateSpace& model,
   return out;
 }
 
+template StateSpace select_signals(const StateSpace&, const std::optional<std::vector<std::string>>&,
+                                   const SourceLocation&,
+                                   const std::optional<std::vector<std::string>>&,
+                                   const SourceLocation&);
+template SparseStateSpace select_signals(const SparseStateSpace&,
+                                         const std::optional<std::vector<std::string>>&,
+                                         const SourceLocation&,
+                                         const std::optional<std::vector<std::string>>&,
+                                         const SourceLocation&);
+
 CompileOutput compile_model(const CompileSpec& spec) {
   LoadOptions load_options;
   load_options.units = spec.units;
-  StateSpace model = load_model(spec.model, load_options);
-  fill_default_names(model);
+  // Read in sparse form: a large model must reach the sparse path without being densified.
+  SparseStateSpace full = load_sparse_model(spec.model, load_options);
+  fill_default_names(full);
   CompileOutput result;
   result.summary += fmt::format("model        {} ({} states, {} inputs, {} outputs)\n",
-                                spec.model_name, model.states(), model.inputs(), model.outputs());
-  model = select_signals(model, spec.inputs, spec.inputs_at, spec.outputs, spec.outputs_at);
-  result.full = model;
+                                spec.model_name, full.states(), full.inputs(), full.outputs());
+  full = select_signals(full, spec.inputs, spec.inputs_at, spec.outputs, spec.outputs_at);
+  result.full = full;
 
   HeaderProvenance provenance;
   provenance.source_name = spec.model_name;
-  provenance.source_sha256 = model.provenance.sha256;
+  provenance.source_sha256 = full.provenance.sha256;
   provenance.options = spec.options;
 
+  StateSpace model;
   if (spec.reduce) {
-    if (model.is_discrete()) {
+    if (full.is_discrete()) {
       // The rig's period is chosen by the spec's discretize section; reducing an already
       // discrete model would tie the reduction to another period.
       throw InputError(spec.reduce_at,
                        "reduce: the model is already discrete; give the "
                        "continuous model and a discretize section");
     }
-    const ReductionResult reduction = reduce_balanced(model, *spec.reduce);
+    const ReductionResult reduction = reduce_balanced(full, *spec.reduce, spec.reduce_sources);
     provenance.hsv = reduction.hsv;
     provenance.error_bound = reduction.error_bound;
-    provenance.reduction_notes = reduction.notes;
+    provenance.reduction_notes = reduction.notes_text();
     result.summary += fmt::format(
         "reduced      {} -> {} states ({} marginal/unstable kept), {}, bound 2*sum(tail) = "
         "{:.3e}\n",
-        model.states(), reduction.order, reduction.kept_unstable, to_string(spec.reduce->method),
+        full.states(), reduction.order, reduction.kept_unstable, to_string(spec.reduce->method),
         reduction.error_bound);
-    if (!reduction.notes.empty())
-      result.summary += "             " + reduction.notes + "\n";
+    result.summary += fmt::format("             path {}\n", reduction.path.description());
+    for (const ReductionNote& note : reduction.notes)
+      result.summary += "             " + note.message + "\n";
     model = reduction.reduced;
     result.reduction = reduction;
+  } else {
+    model = to_dense(full);
   }
   result.reduced = model;
 

@@ -20,7 +20,8 @@ struct CompileOutput {
   // The models of the stages, for `rtmor compare` (verify/comparison.hpp): the model as read
   // with the spec's inputs and outputs, after the reduction (the same model without a reduce
   // section), and after discretization (before the change of coordinates of `realization`).
-  StateSpace full, reduced, discrete;
+  SparseStateSpace full;  // as read: never densified here (a large model may not fit)
+  StateSpace reduced, discrete;
   std::optional<ReductionResult> reduction;
   Realization realization;
   PrecisionReport precision;
@@ -30,11 +31,12 @@ struct CompileOutput {
 CompileOutput compile_model(const CompileSpec& spec);
 
 // The model restricted to the named inputs and outputs, in the given order (InputError at
-// `where` naming the first unknown name and the available ones).
-StateSpace select_signals(const StateSpace& model,
-                          const std::optional<std::vector<std::string>>& inputs,
-                          const SourceLocation& inputs_at,
-                          const std::optional<std::vector<std::string>>& outputs,
-                          const SourceLocation& outputs_at);
+// `where` naming the first unknown name and the available ones). For StateSpace and
+// SparseStateSpace.
+template <typename Model>
+Model select_signals(const Model& model, const std::optional<std::vector<std::string>>& inputs,
+                     const SourceLocation& inputs_at,
+                     const std::optional<std::vector<std::string>>& outputs,
+                     const SourceLocation& outputs_at);
 
 }  // namespace rtmor

@@ -82,6 +82,12 @@ class SpecReader {
       fail(node, fmt::format("'{}' must be > 0, got {}", key, value));
     return value;
   }
+  long long whole(const YAML::Node& node, const std::string& key) const {
+    const auto value = node.IsScalar() ? parse_integer_token(node.Scalar()) : std::nullopt;
+    if (!value)
+      fail(node, fmt::format("'{}' must be a whole number", key));
+    return *value;
+  }
   Index count(const YAML::Node& node, const std::string& key) const {
     const auto value = node.IsScalar() ? parse_integer_token(node.Scalar()) : std::nullopt;
     if (!value || *value < 1)
@@ -112,14 +118,6 @@ class SpecReader {
 
  private:
   std::string file_;
-};
-
-// The spellings of balanced_truncation.hpp (kept here so that reading a spec does not need the
-// reduction stage linked in).
-constexpr std::pair<const char*, TruncationMethod> kTruncationMethods[] = {
-    {"sr", TruncationMethod::kSquareRoot},
-    {"bfsr", TruncationMethod::kBalancingFree},
-    {"spa", TruncationMethod::kSingularPerturbation},
 };
 
 constexpr std::pair<const char*, SignalKind> kSignalKinds[] = {
@@ -154,27 +152,50 @@ CompileSpec load_compile_spec(const std::filesystem::path& file) {
   spec.dir = base.empty() ? "." : base;
   bool has_model = false, has_emit_name = false;
 
+  // Read as given; their ranges are the reduction's own check (reduce/reduction_options.hpp),
+  // pointed at the keys' places in this file.
+  ReductionOptionSources& sources = spec.reduce_sources;
   const std::vector<SpecReader::Key> reduce_keys = {
       {"method",
        [&](const YAML::Node& v) {
          const std::string name = in.text(v, "reduce.method");
-         bool known = false;
-         for (const auto& [spelling, method] : kTruncationMethods) {
-           if (name == spelling) {
-             spec.reduce->method = method;
-             known = true;
-           }
-         }
-         if (!known)
-           in.fail(v, fmt::format("reduce.method must be sr, bfsr or spa, got '{}'", name));
+         const std::optional<TruncationMethod> method = truncation_method_named(name);
+         if (!method)
+           in.fail(v, fmt::format("reduce.method must be one of {}, got '{}'",
+                                  kTruncationMethodNames, name));
+         spec.reduce->method = *method;
+         sources.method = in.at(v);
        }},
-      {"order", [&](const YAML::Node& v) { spec.reduce->order = in.count(v, "reduce.order"); }},
+      {"order",
+       [&](const YAML::Node& v) {
+         spec.reduce->order = in.whole(v, "reduce.order");
+         sources.order = in.at(v);
+       }},
       {"error_budget",
        [&](const YAML::Node& v) {
-         spec.reduce->error_budget = in.positive(v, "reduce.error_budget");
+         spec.reduce->error_budget = in.number(v, "reduce.error_budget");
+         sources.error_budget = in.at(v);
        }},
       {"hsv_tol",
-       [&](const YAML::Node& v) { spec.reduce->hsv_tolerance = in.positive(v, "reduce.hsv_tol"); }},
+       [&](const YAML::Node& v) {
+         spec.reduce->hsv_tolerance = in.number(v, "reduce.hsv_tol");
+         sources.hsv_tolerance = in.at(v);
+       }},
+      {"stability_margin",
+       [&](const YAML::Node& v) {
+         spec.reduce->stability_margin = in.number(v, "reduce.stability_margin");
+         sources.stability_margin = in.at(v);
+       }},
+      {"path",
+       [&](const YAML::Node& v) {
+         const std::string name = in.text(v, "reduce.path");
+         const std::optional<ReductionPath> path = reduction_path_named(name);
+         if (!path)
+           in.fail(v, fmt::format("reduce.path must be one of {}, got '{}'", kReductionPathNames,
+                                  name));
+         spec.reduce->path = *path;
+         sources.path = in.at(v);
+       }},
   };
   const std::vector<SpecReader::Key> discretize_keys = {
       {"sample_time",
@@ -363,11 +384,9 @@ CompileSpec load_compile_spec(const std::filesystem::path& file) {
        [&](const YAML::Node& v) {
          spec.reduce.emplace();
          spec.reduce_at = in.at(v);
+         sources.selection = in.at(v);
          in.mapping(v, "reduce", reduce_keys);
-         const int given = spec.reduce->order.has_value() + spec.reduce->error_budget.has_value() +
-                           spec.reduce->hsv_tolerance.has_value();
-         if (given != 1)
-           in.fail(v, "reduce needs exactly one of order, error_budget, hsv_tol");
+         check_reduction_options(*spec.reduce, sources);
        }},
       {"discretize",
        [&](const YAML::Node& v) {
@@ -422,16 +441,18 @@ CompileSpec load_compile_spec(const std::filesystem::path& file) {
   if (spec.outputs)
     o.emplace_back("outputs", joined(*spec.outputs));
   if (spec.reduce) {
-    for (const auto& [spelling, method] : kTruncationMethods) {
-      if (method == spec.reduce->method)
-        o.emplace_back("reduce.method", spelling);
-    }
+    o.emplace_back("reduce.method", std::string(to_string(spec.reduce->method)));
     if (spec.reduce->order)
       o.emplace_back("reduce.order", fmt::format("{}", *spec.reduce->order));
     if (spec.reduce->error_budget)
       o.emplace_back("reduce.error_budget", fmt::format("{}", *spec.reduce->error_budget));
     if (spec.reduce->hsv_tolerance)
       o.emplace_back("reduce.hsv_tol", fmt::format("{}", *spec.reduce->hsv_tolerance));
+    // Only when given, so that the headers of specs without them read as before.
+    if (sources.stability_margin.line > 0)
+      o.emplace_back("reduce.stability_margin", fmt::format("{}", spec.reduce->stability_margin));
+    if (sources.path.line > 0)
+      o.emplace_back("reduce.path", std::string(to_string(spec.reduce->path)));
   }
   if (spec.discretize) {
     o.emplace_back("discretize.sample_time", fmt::format("{}", spec.discretize->sample_time));

@@ -3,7 +3,8 @@
 //   model: plant/washer                 # required; relative to the spec file
 //   inputs: [strut_force]               # optional: subset and order, by name
 //   outputs: [strut_disp]               # optional
-//   reduce: {method: bfsr, order: 24}   # optional; or error_budget: 1e-3, or hsv_tol: 1e-4
+//   reduce: {method: bfsr, order: 24}   # optional; or error_budget: 1e-3, or hsv_tol: 1e-4;
+//                                       # path: auto|dense|sparse, stability_margin: 1e-8
 //   discretize: {sample_time: 2.0e-4, method: zoh}   # zoh|foh|tustin|prewarp (+ prewarp_hz)
 //   emit: {name: WasherModel, namespace: rig::washer, scalar: double, realization: modal,
 //          dir: generated, c_wrapper: false}
@@ -25,7 +26,7 @@
 #include "model/unit_scaling.hpp"
 #include "realize/precision.hpp"
 #include "realize/realization.hpp"
-#include "reduce/balanced_truncation.hpp"
+#include "reduce/reduction_options.hpp"
 #include "support/errors.hpp"
 #include "verify/comparison.hpp"
 
@@ -63,6 +64,7 @@ struct CompileSpec {
   SourceLocation inputs_at, outputs_at, reduce_at, discretize_at;  // where they were given
 
   std::optional<ReductionOptions> reduce;
+  ReductionOptionSources reduce_sources;  // where the reduce keys are in the spec
   std::optional<DiscretizationOptions> discretize;
 
   std::string name = "Model";

@@ -2,266 +2,208 @@
 
 #include <fmt/format.h>
 
-#include <Eigen/LU>
-#include <Eigen/QR>
-#include <Eigen/SVD>
 #include <cmath>
-#include <limits>
+#include <memory>
 
-#include "analysis/additive_decomposition.hpp"
-#include "analysis/dense_svd.hpp"
-#include "analysis/equilibration.hpp"
-#include "analysis/frequency_response.hpp"
-#include "analysis/gramian_factors.hpp"
-#include "analysis/hinf_norm.hpp"
-#include "analysis/upper_triangular_product.hpp"
+#include "analysis/approximation_error.hpp"
+#include "analysis/dc_gain.hpp"
+#include "reduce/dense_balancing.hpp"
+#include "reduce/order_selection.hpp"
+#include "reduce/sparse_balancing.hpp"
 #include "support/errors.hpp"
 
 namespace rtmor {
 namespace {
 
-struct Realization {
-  Matrix A, B, C, D;
+// The model the driver reduces, in whichever forms it has: the sparse one when it came from a
+// file (the sparse path needs it, and it gives the DC gain without densifying), the dense
+// standard form when the dense path runs or the caller had nothing else.
+struct ModelForms {
+  const SparseStateSpace* sparse = nullptr;
+  std::optional<StateSpace> dense;
+  const StateSpace& any_dense() const { return *dense; }
 };
 
-void check_options(const ReductionOptions& options) {
-  const int set = int(options.order.has_value()) + int(options.hsv_tolerance.has_value()) +
-                  int(options.error_budget.has_value());
-  if (set != 1) {
-    throw InputError({"reduce"}, "exactly one of order, hsv tolerance and error budget is needed");
+// Steps 2-3: the path and its factors.
+std::unique_ptr<BalancingPath> balancing_for(ModelForms& forms, const PathChoice& choice,
+                                             const ReductionOptions& options, BalancingUse use) {
+  if (choice.sparse())
+    return sparse_balancing(*forms.sparse, options.adi, use);
+  if (!forms.dense)
+    forms.dense = to_dense(*forms.sparse);
+  return dense_balancing(*forms.dense, options.stability_margin, use);
+}
+
+void note_kept_part(const BalancingPath& path, double margin, ReductionNotes& notes) {
+  const SeparationReport& s = path.separation();
+  if (s.kept > 0) {
+    notes.push_back({NoteCode::kKeptExactly,
+                     fmt::format("{} marginal/unstable states kept exactly (stability margin {:g})",
+                                 s.kept, margin)});
   }
-  if (options.order && *options.order < 0)
-    throw InputError({"reduce"}, "the order must be >= 0");
-  if (options.hsv_tolerance && !(*options.hsv_tolerance >= 0.0))
-    throw InputError({"reduce"}, "the HSV tolerance must be >= 0");
-  if (options.error_budget && !(*options.error_budget >= 0.0))
-    throw InputError({"reduce"}, "the error budget must be >= 0");
-  if (!(options.stability_margin >= 0.0))
-    throw InputError({"reduce"}, "the stability margin must be >= 0");
-}
-
-void add_note(std::string& notes, const std::string& note) {
-  if (!notes.empty())
-    notes += "\n";
-  notes += note;
-}
-
-// Σ_{i>=r} σ_i for every r (tail(ns) = 0).
-Vector tail_sums(const Vector& hsv) {
-  Vector tail = Vector::Zero(hsv.size() + 1);
-  for (Index i = hsv.size() - 1; i >= 0; --i)
-    tail(i) = tail(i + 1) + hsv(i);
-  return tail;
-}
-
-// The order of the reduced stable part that the options ask for, before clipping.
-Index requested_stable_order(const ReductionOptions& options, const Vector& hsv, Index unstable,
-                             std::string& notes) {
-  const Index ns = hsv.size();
-  if (options.order) {
-    if (*options.order < unstable) {
-      add_note(notes, fmt::format("order {} requested, but {} marginal/unstable states are kept "
-                                  "exactly: order {}",
-                                  *options.order, unstable, unstable));
-    }
-    return std::clamp<Index>(*options.order - unstable, 0, ns);
+  if (s.kept_by_proximity > 0) {
+    notes.push_back(
+        {NoteCode::kKeptByProximity,
+         fmt::format("{} of them are stable poles within sqrt(eps)*|A| of a marginal one, too "
+                     "close to be separated reliably; kept exactly too (separation condition "
+                     "{:.2e})",
+                     s.kept_by_proximity, s.condition)});
   }
-  if (options.hsv_tolerance) {
-    Index r = 0;
-    while (r < ns && hsv(r) > *options.hsv_tolerance * hsv(0))
-      ++r;
-    return r;
-  }
-  const Vector tail = tail_sums(hsv);
-  Index r = 0;
-  while (r < ns && 2.0 * tail(r) > *options.error_budget)
-    ++r;
-  return r;
 }
 
-// T_L, T_R of the square-root method for the leading r singular triplets.
-std::pair<Matrix, Matrix> square_root_projection(const Matrix& S, const Matrix& R,
-                                                 const DenseSvd& svd, Index r) {
-  const Vector scale = svd.sigma.head(r).cwiseSqrt().cwiseInverse();
-  Matrix TL = scale.asDiagonal() * (svd.U.leftCols(r).transpose() * R);
-  Matrix TR = (S * svd.V.leftCols(r)) * scale.asDiagonal();
-  return {std::move(TL), std::move(TR)};
-}
-
-Matrix orthonormal_basis(const Matrix& M) {
-  Eigen::HouseholderQR<Matrix> qr(M);
-  return qr.householderQ() * Matrix::Identity(M.rows(), M.cols());
-}
-
-Realization project(const Matrix& As, const Matrix& Bs, const Matrix& Cs, const Matrix& TL,
-                    const Matrix& TR) {
-  return {TL * As * TR, TL * Bs, Cs * TR, Matrix()};
-}
-
-// Singular perturbation of a balanced (A, B, C, D) with the states after r set to steady state.
-Realization singular_perturbation(const Realization& bal, Index r, bool discrete) {
-  const Index n = bal.A.rows(), k = n - r;
-  if (k == 0)
-    return bal;
-  const Matrix A11 = bal.A.topLeftCorner(r, r), A12 = bal.A.topRightCorner(r, k);
-  const Matrix A21 = bal.A.bottomLeftCorner(k, r);
-  Matrix A22 = bal.A.bottomRightCorner(k, k);
-  // Continuous: 0 = A21 x1 + A22 x2 + B2 u.  Discrete: x2 = A21 x1 + A22 x2 + B2 u.
-  if (discrete)
-    A22 -= Matrix::Identity(k, k);
-  const Eigen::PartialPivLU<Matrix> lu(A22);
-  if (!(lu.rcond() > std::numeric_limits<double>::epsilon())) {
-    throw NumericalError("singular perturbation: the eliminated block A22 is numerically singular");
-  }
-  // Eigen's triangular solve touches element (0,0) of its right-hand side even when that has no
-  // columns (undefined behaviour that UBSan reports), so empty right-hand sides are not solved.
-  const auto solve = [&lu, k](const Matrix& rhs) {
-    return rhs.cols() == 0 ? Matrix(k, 0) : Matrix(lu.solve(rhs));
-  };
-  const Matrix X = solve(bal.A.bottomLeftCorner(k, r));  // A22⁻¹ A21
-  const Matrix Y = solve(bal.B.bottomRows(k));           // A22⁻¹ B2
-  const Matrix C2 = bal.C.rightCols(k);
-  return {A11 - A12 * X, bal.B.topRows(r) - A12 * Y, bal.C.leftCols(r) - C2 * X, bal.D - C2 * Y};
-}
-
-double largest_singular_value(const Eigen::MatrixXcd& M) {
-  if (M.size() == 0)
-    return 0.0;
-  return Eigen::JacobiSVD<Eigen::MatrixXcd>(M).singularValues()(0);
-}
-
-}  // namespace
-
-ReductionResult reduce_balanced(const StateSpace& model, const ReductionOptions& options) {
-  check_options(options);
-  validate(model, model.provenance.source_path);
-  const bool discrete = model.is_discrete();
-  ReductionResult result;
-
-  // 1. Equilibrate; 2. split off the part that is not stable.
-  const Equilibration scaled = equilibrate(model.A, model.B, model.C);
-  const AdditiveDecomposition parts = decompose_stable_unstable(
-      scaled.A, scaled.B, scaled.C, model.D, discrete, options.stability_margin);
-  const Index ns = parts.As.rows(), nu = parts.Au.rows();
-  result.kept_unstable = nu;
-  if (nu > 0) {
-    add_note(result.notes, fmt::format("{} marginal/unstable states kept exactly (stability "
-                                       "margin {:g})",
-                                       nu, options.stability_margin));
-  }
-
-  // 3. Gramian factors and Hankel singular values of the stable part.
-  const Matrix S = controllability_factor(parts.As, parts.Bs, discrete);
-  const Matrix R = observability_factor(parts.As, parts.Cs, discrete);
-  const DenseSvd svd = dense_svd(upper_triangular_product(R, S), /*vectors=*/true);
-  result.hsv = svd.sigma;
-
-  // 4. Order, clipped to the numerically minimal one.
-  const double floor =
-      ns > 0 ? static_cast<double>(ns) * std::numeric_limits<double>::epsilon() * svd.sigma(0)
-             : 0.0;
-  Index minimal = 0;
-  while (minimal < ns && svd.sigma(minimal) > floor)
-    ++minimal;
-  result.minimal_order = minimal;
-  Index rs = requested_stable_order(options, svd.sigma, nu, result.notes);
-  if (rs > minimal) {
-    add_note(result.notes,
-             fmt::format("stable order clipped from {} to the numerically minimal {}: sigma_{} = "
-                         "{:.3e} is below ns*eps*sigma_1 = {:.3e} (uncontrollable or "
-                         "unobservable part removed)",
-                         rs, minimal, minimal + 1, svd.sigma(minimal), floor));
-    rs = minimal;
-  }
-  result.error_bound = 2.0 * tail_sums(svd.sigma)(rs);
-
-  // 5. Project the stable part.
-  Realization reduced;
-  switch (options.method) {
-    case TruncationMethod::kSquareRoot: {
-      const auto [TL, TR] = square_root_projection(S, R, svd, rs);
-      reduced = project(parts.As, parts.Bs, parts.Cs, TL, TR);
-      reduced.D = model.D;
-      break;
-    }
-    case TruncationMethod::kBalancingFree: {
-      const Matrix X = orthonormal_basis(S * svd.V.leftCols(rs));
-      const Matrix Y = orthonormal_basis(R.transpose() * svd.U.leftCols(rs));
-      const Eigen::PartialPivLU<Matrix> YtX(Y.transpose() * X);
-      reduced = project(parts.As, parts.Bs, parts.Cs, YtX.solve(Y.transpose()), X);
-      reduced.D = model.D;
-      break;
-    }
-    case TruncationMethod::kSingularPerturbation: {
-      const auto [TL, TR] = square_root_projection(S, R, svd, minimal);
-      Realization balanced = project(parts.As, parts.Bs, parts.Cs, TL, TR);
-      balanced.D = model.D;
-      reduced = singular_perturbation(balanced, rs, discrete);
-      break;
-    }
-  }
-
-  // 6. Gr = Gsr + Gu, and the measured errors on Gs − Gsr.
-  const Index r = rs + nu, m = model.inputs(), p = model.outputs();
-  StateSpace& out = result.reduced;
+// Step 6: Gr = Gsr ⊕ Gu with the model's signals.
+StateSpace assemble(const StateSpace& gsr, const StateSpace& gu, const StateSpace& signals_of) {
+  const Index rs = gsr.states(), nu = gu.states(), r = rs + nu;
+  const Index m = gsr.inputs(), p = gsr.outputs();
+  StateSpace out;
   out.A = Matrix::Zero(r, r);
-  out.A.topLeftCorner(rs, rs) = reduced.A;
-  out.A.bottomRightCorner(nu, nu) = parts.Au;
+  out.A.topLeftCorner(rs, rs) = gsr.A;
+  out.A.bottomRightCorner(nu, nu) = gu.A;
   out.B.resize(r, m);
-  out.B << reduced.B, parts.Bu;
+  out.B << gsr.B, gu.B;
   out.C.resize(p, r);
-  out.C << reduced.C, parts.Cu;
-  out.D = reduced.D;
-  out.sample_time = model.sample_time;
-  out.input_names = model.input_names;
-  out.output_names = model.output_names;
+  out.C << gsr.C, gu.C;
+  out.D = gsr.D;
+  out.sample_time = signals_of.sample_time;
+  out.input_names = signals_of.input_names;
+  out.output_names = signals_of.output_names;
   out.state_names = default_names("z", r);
-  out.units = model.units;
-  out.provenance = model.provenance;
-  result.order = r;
+  out.units = signals_of.units;
+  out.provenance = signals_of.provenance;
+  return out;
+}
 
-  StateSpace error;
-  error.A = Matrix::Zero(ns + rs, ns + rs);
-  error.A.topLeftCorner(ns, ns) = parts.As;
-  error.A.bottomRightCorner(rs, rs) = reduced.A;
-  error.B.resize(ns + rs, m);
-  error.B << parts.Bs, reduced.B;
-  error.C.resize(p, ns + rs);
-  error.C << parts.Cs, -reduced.C;
-  error.D = model.D - reduced.D;
-  error.sample_time = model.sample_time;
-  result.dc_gain_error =
-      largest_singular_value(FrequencyResponse(error).at_point(discrete ? 1.0 : 0.0));
-  if (ns + rs <= options.hinf_error_max_states) {
-    result.hinf_error = hinf_norm(error).value;
+// The signals, units and provenance of the model, without its matrices.
+StateSpace signals_of(const ModelForms& forms) {
+  StateSpace s;
+  if (forms.sparse) {
+    s.sample_time = forms.sparse->sample_time;
+    s.input_names = forms.sparse->input_names;
+    s.output_names = forms.sparse->output_names;
+    s.units = forms.sparse->units;
+    s.provenance = forms.sparse->provenance;
   } else {
-    add_note(result.notes, fmt::format("hinf_error not computed: the error system has {} states "
-                                       "(limit {})",
-                                       ns + rs, options.hinf_error_max_states));
+    s.sample_time = forms.dense->sample_time;
+    s.input_names = forms.dense->input_names;
+    s.output_names = forms.dense->output_names;
+    s.units = forms.dense->units;
+    s.provenance = forms.dense->provenance;
+  }
+  return s;
+}
+
+ReductionResult reduce(ModelForms& forms, const PathChoice& choice,
+                       const ReductionOptions& options) {
+  ReductionResult result;
+  result.path = choice;
+  const std::unique_ptr<BalancingPath> path =
+      balancing_for(forms, choice, options, BalancingUse::kReduction);
+  const std::string& where = signals_of(forms).provenance.source_path;
+  if (!path->supports(options.method)) {
+    throw InputError({where}, fmt::format("--method {} needs the dense path, and this model "
+                                          "took the {} path ({}); use the dense path, or the "
+                                          "method sr or bfsr",
+                                          to_string(options.method), choice.name(),
+                                          choice.reason));
+  }
+  const HsvSet& hsv = path->hsv();
+  const StateSpace& kept = path->kept_part();
+  result.hsv = hsv.sigma;
+  result.minimal_order = hsv.minimal_order;
+  result.separation = path->separation();
+  result.kept_unstable = kept.states();
+  if (const LowRankGramians* run = path->low_rank_run())
+    result.adi = *run;
+  note_kept_part(*path, options.stability_margin, result.notes);
+
+  // Steps 4-6.
+  const Index rs = choose_stable_order(hsv, options, kept.states(), result.notes);
+  result.error_bound = truncation_error_bound(hsv.sigma, rs);
+  const StateSpace gsr = path->reduce_stable_part(rs, options.method);
+  result.reduced = assemble(gsr, kept, signals_of(forms));
+  result.order = result.reduced.states();
+  for (const ReductionNote& note : path->notes())
+    result.notes.push_back(note);
+
+  // Step 7.
+  if (const std::optional<StateSpace> gs = path->dense_stable_part()) {
+    const ApproximationError e = approximation_error(*gs, gsr, options.hinf_error_max_states);
+    result.hinf_error = e.hinf;
+    result.dc_gain_error = e.dc_gain;
+    if (gs->states() + gsr.states() > options.hinf_error_max_states) {
+      result.notes.push_back(
+          {NoteCode::kHinfNotComputed,
+           fmt::format("hinf_error not computed: the error system has {} states (limit {})",
+                       gs->states() + gsr.states(), options.hinf_error_max_states)});
+    }
+    // ‖G‖∞ of the full model, the scale of the error figures (an error budget of "1 % of
+    // ‖G‖∞"): only for a stable model, within the same size limit.
+    const StateSpace& full = forms.any_dense();
+    if (full.states() <= options.hinf_error_max_states && kept.states() == 0) {
+      const HinfNorm h = hinf_norm(full);
+      if (std::isfinite(h.value))
+        result.hinf_norm = h;
+    }
+  } else {
+    const std::optional<Matrix> g0 = dc_gain(*forms.sparse), r0 = dc_gain(result.reduced);
+    if (g0 && r0)
+      result.dc_gain_error = largest_singular_value((*g0 - *r0).cast<std::complex<double>>());
+    result.notes.push_back(
+        {NoteCode::kHinfNotComputed,
+         "hinf_error and hinf_norm are not computed on the sparse path (they need the dense "
+         "n-state model); dc_gain_error takes the full model's G(0) from one sparse LU of A; "
+         "minimal_order is not known (HSVs below the ADI accuracy are not resolved)"});
   }
   return result;
 }
 
-TruncationMethod parse_truncation_method(const std::string& name) {
-  if (name == "sr")
-    return TruncationMethod::kSquareRoot;
-  if (name == "bfsr")
-    return TruncationMethod::kBalancingFree;
-  if (name == "spa")
-    return TruncationMethod::kSingularPerturbation;
-  throw InputError({"--method"}, "expected one of sr, bfsr, spa, found '" + name + "'");
+}  // namespace
+
+ReductionResult reduce_balanced(const SparseStateSpace& model, const ReductionOptions& options,
+                                const ReductionOptionSources& sources) {
+  check_reduction_options(options, sources);
+  validate(model, model.provenance.source_path);
+  ModelForms forms;
+  forms.sparse = &model;
+  return reduce(forms, choose_reduction_path(model, options), options);
 }
 
-std::string to_string(TruncationMethod method) {
-  switch (method) {
-    case TruncationMethod::kSquareRoot:
-      return "sr";
-    case TruncationMethod::kBalancingFree:
-      return "bfsr";
-    case TruncationMethod::kSingularPerturbation:
-      return "spa";
+ReductionResult reduce_balanced(const StateSpace& model, const ReductionOptions& options,
+                                const ReductionOptionSources& sources) {
+  check_reduction_options(options, sources);
+  validate(model, model.provenance.source_path);
+  ModelForms forms;
+  forms.dense = model;
+  if (options.path != ReductionPath::kSparse) {
+    PathChoice dense;
+    dense.reason = "a dense model";
+    return reduce(forms, dense, options);
   }
-  return "bfsr";
+  const SparseStateSpace sparse = to_sparse(model);
+  forms.sparse = &sparse;
+  return reduce(forms, choose_reduction_path(sparse, options), options);
+}
+
+HsvResult balanced_hsv(const SparseStateSpace& model, const ReductionOptions& options,
+                       const ReductionOptionSources& sources) {
+  check_reduction_options(options, sources, /*needs_order=*/false);
+  validate(model, model.provenance.source_path);
+  ModelForms forms;
+  forms.sparse = &model;
+  HsvResult out;
+  out.path = choose_reduction_path(model, options);
+  const std::unique_ptr<BalancingPath> path =
+      balancing_for(forms, out.path, options, BalancingUse::kHsvOnly);
+  out.hsv = path->hsv().sigma;
+  out.all_resolved = path->hsv().all_resolved;
+  out.unstable_states = path->kept_part().states();
+  out.separation = path->separation();
+  note_kept_part(*path, options.stability_margin, out.notes);
+  for (const ReductionNote& note : path->notes())
+    out.notes.push_back(note);
+  if (const LowRankGramians* run = path->low_rank_run())
+    out.adi = *run;
+  return out;
 }
 
 }  // namespace rtmor

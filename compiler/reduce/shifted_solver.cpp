@@ -51,6 +51,9 @@ class TransposableUmfPackLU : public Eigen::UmfPackLU<SparseType> {
   using Scalar = typename SparseType::Scalar;
   using Dense = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>;
 
+  // UMFPACK's statistics of the last symbolic or numeric step (UMFPACK_FLOPS_ESTIMATE, ...).
+  double statistic(int entry) const { return this->m_umfpackInfo(entry); }
+
   bool solve_transposed(const Dense& b, Dense& x) const {
     x.resize(b.rows(), b.cols());
     for (Index j = 0; j < b.cols(); ++j) {
@@ -215,6 +218,33 @@ Matrix ShiftedSolver::multiply_E(const Matrix& x, bool transposed) const {
   if (transposed)
     return E_.transpose() * x;
   return E_ * x;
+}
+
+ShiftedSolver::FactorizationCost ShiftedSolver::factorization_cost() {
+  Backends& b = *backends_;
+  FactorizationCost cost;
+  if (symmetric_) {
+    fill_values(b.real_matrix, A_, E_, -1.0, 1.0);
+    if (!b.cholesky_analyzed) {
+      b.cholesky.analyzePattern(b.real_matrix);
+      b.cholesky_analyzed = true;
+    }
+    const cholmod_common& common = b.cholesky.cholmod();
+    cost.flops = common.fl;
+    cost.factor_entries = common.lnz;
+    cost.backend = "CHOLMOD";
+    return cost;
+  }
+  fill_values(b.real_matrix, A_, E_, 1.0, 1.0);
+  if (!b.lu_real_analyzed) {
+    b.lu_real.analyzePattern(b.real_matrix);
+    b.lu_real_analyzed = true;
+  }
+  cost.flops = b.lu_real.statistic(UMFPACK_FLOPS_ESTIMATE);
+  cost.factor_entries =
+      b.lu_real.statistic(UMFPACK_LNZ_ESTIMATE) + b.lu_real.statistic(UMFPACK_UNZ_ESTIMATE);
+  cost.backend = "UMFPACK";
+  return cost;
 }
 
 std::string ShiftedSolver::statistics() const {

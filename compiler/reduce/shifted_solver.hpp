@@ -65,6 +65,15 @@ class ShiftedSolver {
   Matrix multiply_A(const Matrix& x, bool transposed = false) const;
   Matrix multiply_E(const Matrix& x, bool transposed = false) const;
 
+  // What one numeric factorization of A + p E costs, from the backends' symbolic analysis of
+  // the union pattern (CHOLMOD for a symmetric pencil, UMFPACK otherwise): no numeric work.
+  struct FactorizationCost {
+    double flops = 0.0;         // of one real factorization (a complex one costs about 4x)
+    double factor_entries = 0;  // nonzeros of the factor(s), what each solve streams through
+    const char* backend = "";   // "CHOLMOD" or "UMFPACK"
+  };
+  FactorizationCost factorization_cost();
+
   // Counts of numeric factorizations by backend, e.g. "cholmod 12, umfpack real 0, complex 3".
   std::string statistics() const;
   Index factorizations() const { return cholmod_count_ + lu_real_count_ + lu_complex_count_; }

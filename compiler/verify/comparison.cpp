@@ -9,6 +9,7 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "analysis/approximation_error.hpp"
 #include "analysis/dc_gain.hpp"
 #include "analysis/frequency_response.hpp"
 #include "analysis/hinf_norm.hpp"
@@ -20,29 +21,10 @@
 namespace rtmor {
 namespace {
 
-// Difference system G − Gr: x = (x_full, x_reduced).
-StateSpace difference(const StateSpace& g, const StateSpace& gr) {
-  const Index n = g.states(), r = gr.states();
-  StateSpace e;
-  e.A = Matrix::Zero(n + r, n + r);
-  e.A.topLeftCorner(n, n) = g.A;
-  e.A.bottomRightCorner(r, r) = gr.A;
-  e.B.resize(n + r, g.inputs());
-  e.B << g.B, gr.B;
-  e.C.resize(g.outputs(), n + r);
-  e.C << g.C, -gr.C;
-  e.D = g.D - gr.D;
-  return e;
-}
-
 bool is_stable(const StateSpace& model) {
   return count_poles(poles(model.A), model.is_discrete(), kDefaultStabilityMargin,
                      marginal_round_off_radius(model.A, model.is_discrete()))
              .stable == model.states();
-}
-
-double largest_singular_value(const Eigen::MatrixXcd& g) {
-  return Eigen::JacobiSVD<Eigen::MatrixXcd>(g).singularValues()(0);
 }
 
 std::vector<SampledSignal> make_signals(const StateSpace& full, const VerifyOptions& options,

@@ -13,7 +13,7 @@
 #include <iostream>
 
 #include "io/model_folder.hpp"
-#include "reduce/sparse_balanced_truncation.hpp"
+#include "reduce/balanced_truncation.hpp"
 #include "support/allocator.hpp"
 #include "support/errors.hpp"
 
@@ -66,10 +66,11 @@ int main(int argc, char** argv) {
     rtmor::ReductionOptions options;
     options.method = rtmor::TruncationMethod::kSquareRoot;
     options.hsv_tolerance = hsv_tolerance;
-    rtmor::LowRankGramians stats;
+    options.path = rtmor::ReductionPath::kSparse;
+    options.adi = adi;
     start = std::chrono::steady_clock::now();
-    const rtmor::ReductionResult result =
-        rtmor::reduce_balanced_sparse(model, options, adi, &stats);
+    const rtmor::ReductionResult result = rtmor::reduce_balanced(model, options);
+    const rtmor::LowRankGramians& stats = *result.adi;
     const double reduce_seconds = seconds_since(start);
 
     std::string hsv;

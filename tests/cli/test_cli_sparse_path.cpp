@@ -91,7 +91,9 @@ TEST_CASE("rtmor hsv: the path follows --sparse-above, and the text output says 
   REQUIRE(text.exit_code == 0);
   CHECK(text.out.find("path             sparse low-rank (n = 24 > 23") != std::string::npos);
   const auto dense_text = run_rtmor("hsv " + model);
-  CHECK(dense_text.out.find("path             dense (n = 24 <= 2000") != std::string::npos);
+  // Without a threshold the path is chosen by cost: 24 states are far within the dense budget.
+  CHECK(dense_text.out.find("path             dense (n = 24: dense ~") != std::string::npos);
+  CHECK(dense_text.out.find("within the 30 s budget") != std::string::npos);
 }
 
 TEST_CASE("rtmor hsv: ADI progress goes to stderr, one line per step, stdout stays JSON") {
@@ -130,7 +132,11 @@ TEST_CASE("rtmor reduce --sparse: the written model's DC gain error is the one r
   CHECK(json["path"] == "sparse");
   CHECK(json["kept_unstable"] == 0);
   CHECK(json["hinf_error"].is_null());
-  CHECK(json["notes"].get<std::string>().find("hinf_error") != std::string::npos);
+  // Notes are a list of {code, message}; the sparse path says why hinf_error is null.
+  bool explained = false;
+  for (const auto& note : json["notes"])
+    explained = explained || note["code"] == "hinf_not_computed";
+  CHECK(explained);
   const rtmor::StateSpace reduced = rtmor::read_model_folder(out);
   CHECK(reduced.states() == json["order"].get<rtmor::Index>());
   CHECK(reduced.states() > 0);

@@ -5,5 +5,6 @@ target_sources(rtmor_tests PRIVATE
   test_cli_reduce.cpp
   test_rigid_body_modes.cpp
   test_tall_matrices.cpp
+  test_reduction_path.cpp
 )
 target_link_libraries(rtmor_tests PRIVATE rtmor_washer_model)

@@ -145,13 +145,13 @@ TEST_CASE("rigid-body modes: a free-free chain keeps its double pole at 0 and re
   CHECK(r.kept_unstable == 2);
   CHECK(r.order == 4);
   CHECK(r.hsv.size() == 6);
-  CHECK(r.notes.find("2 marginal/unstable states kept exactly") != std::string::npos);
+  CHECK(r.notes_text().find("2 marginal/unstable states kept exactly") != std::string::npos);
   check_all_methods(g, {2, 3, 5});
   // An order below the kept states is raised to them, with a note.
   options.order = 1;
   const ReductionResult low = reduce_balanced(g, options);
   CHECK(low.order == 2);
-  CHECK(low.notes.find("order 1 requested") != std::string::npos);
+  CHECK(low.notes_text().find("order 1 requested") != std::string::npos);
 }
 
 TEST_CASE("pure integrators and undamped modes are kept exactly next to a stable part") {
@@ -192,7 +192,7 @@ TEST_CASE("uncontrollable and unobservable parts: the order is clipped to the mi
     const ReductionResult r = reduce_balanced(g, options);
     CHECK(r.minimal_order == 3);
     CHECK(r.order == 3);
-    CHECK(r.notes.find("clipped from 5 to the numerically minimal 3") != std::string::npos);
+    CHECK(r.notes_text().find("clipped from 5 to the numerically minimal 3") != std::string::npos);
     CHECK(*r.hinf_error <= 1e-10 * r.hsv(0));
   }
   check_all_methods(g, {1, 2, 3});
@@ -272,7 +272,7 @@ TEST_CASE("bad reduction options are InputErrors") {
   two.order = 2;
   two.error_budget = 0.1;
   CHECK_THROWS_AS(reduce_balanced(g, two), InputError);
-  CHECK_THROWS_AS(parse_truncation_method("hna"), InputError);
-  CHECK(parse_truncation_method("spa") == TruncationMethod::kSingularPerturbation);
+  CHECK(!truncation_method_named("hna"));
+  CHECK(truncation_method_named("spa") == TruncationMethod::kSingularPerturbation);
   CHECK(to_string(TruncationMethod::kBalancingFree) == "bfsr");
 }

@@ -7,7 +7,7 @@
 #include "analysis/additive_decomposition.hpp"
 #include "analysis/gramian_factors.hpp"
 #include "analysis/hankel_singular_values.hpp"
-#include "analysis/ordered_schur.hpp"
+#include "analysis/real_schur.hpp"
 #include "analysis/poles.hpp"
 #include "analysis/upper_triangular_product.hpp"
 #include "reduce/reduction_fixtures.hpp"
@@ -74,8 +74,7 @@ TEST_CASE(
         A /= 1.05 * radius;
       }
       const Matrix B = random_matrix(9, 2, rng), C = random_matrix(3, 9, rng);
-      const OrderedSchur schur = ordered_real_schur(A, discrete, 1e-8);
-      REQUIRE(schur.stable == 9);
+      const RealSchur schur = real_schur(A);
       const Matrix Bt = schur.Z.transpose() * B, Ct = C * schur.Z;
       const Matrix S = controllability_factor(schur.T, Bt, discrete);
       const Matrix R = observability_factor(schur.T, Ct, discrete);
@@ -125,8 +124,7 @@ TEST_CASE("real block recursion: 1, 2 and 4 input columns, complex pairs, n = 24
         if (discrete)
           A = (0.02 * A).exp();  // the zoh map: stable, |z| between 0.96 and 1 - 4e-5
         const Matrix B = random_matrix(n, m, rng), C = random_matrix(3, n, rng);
-        const OrderedSchur schur = ordered_real_schur(A, discrete, 1e-12);
-        REQUIRE(schur.stable == n);
+        const RealSchur schur = real_schur(A);
         const Matrix& T = schur.T;
         const Matrix Bt = schur.Z.transpose() * B, Ct = C * schur.Z;
         const Matrix S = controllability_factor(T, Bt, discrete);
@@ -211,51 +209,6 @@ TEST_CASE("an unstable quasi-triangular matrix is refused with NumericalError") 
   A << -1.0, 1.0, 0.0, 0.5;
   const Matrix B = Matrix::Ones(2, 1);
   CHECK_THROWS_AS(controllability_factor(A, B, false), NumericalError);
-}
-
-TEST_CASE("additive decomposition: Gs + Gu reproduces G, with the split where the margin says") {
-  std::mt19937 rng(7);
-  const Matrix V = random_matrix(6, 6, rng);
-  const Vector lambda = (Vector(6) << -3.0, -1.0, 0.0, 1e-12, 2.0, -0.5).finished();
-  const Matrix A = V * lambda.asDiagonal() * V.inverse();
-  const Matrix B = random_matrix(6, 2, rng), C = random_matrix(2, 6, rng);
-  const Matrix D = Matrix::Zero(2, 2);
-  const AdditiveDecomposition parts = decompose_stable_unstable(A, B, C, D, false, 1e-8);
-  CHECK(parts.As.rows() == 3);
-  CHECK(parts.Au.rows() == 3);
-  const StateSpace g = make_model(A, B, C);
-  const StateSpace gs = make_model(parts.As, parts.Bs, parts.Cs);
-  const StateSpace gu = make_model(parts.Au, parts.Bu, parts.Cu);
-  for (const double w : {0.1, 1.0, 10.0}) {
-    const std::complex<double> s(0.3, w);
-    const Eigen::MatrixXcd sum = dense_response(gs, s) + dense_response(gu, s);
-    CHECK((sum - dense_response(g, s)).norm() / dense_response(g, s).norm() < 1e-10);
-  }
-}
-
-TEST_CASE("Schur form applied to B and C without Z: the same T, Zᵀ B and C Z as with Z") {
-  // n = 20 runs LAPACK's small-matrix QR (DLAHQR), n = 160 the multishift QR with aggressive
-  // early deflation (DLAQR0 above its crossover of 75); the free chain has two rigid-body poles
-  // at 0 that the reordering moves below the stable block.
-  for (const Index masses : {Index(10), Index(80)}) {
-    CAPTURE(masses);
-    const StateSpace g = free_chain(masses, 0.02);
-    const Index n = g.states();
-    const OrderedSchur with_z = ordered_real_schur(g.A, false, kDefaultStabilityMargin);
-    const SystemSchur without_z =
-        ordered_real_schur_of_system(g.A, g.B, g.C, false, kDefaultStabilityMargin);
-    REQUIRE(with_z.stable == n - 2);
-    CHECK(without_z.stable == with_z.stable);
-    // Z is orthogonal and A = Z T Zᵀ (the independent check of the with-Z path).
-    CHECK((with_z.Z.transpose() * with_z.Z - Matrix::Identity(n, n)).norm() < 1e-13 * double(n));
-    CHECK(relative_difference(with_z.Z * with_z.T * with_z.Z.transpose(), g.A) < 1e-14 * double(n));
-    // The two paths run the same rotations on H; only the rows they are applied to differ.
-    CHECK(relative_difference(without_z.T, with_z.T) < 1e-14);
-    CHECK(relative_difference(without_z.ZtB, with_z.Z.transpose() * g.B) < 1e-13);
-    CHECK(relative_difference(without_z.CZ, g.C * with_z.Z) < 1e-13);
-    for (Index k = 0; k < n; ++k)
-      CHECK(std::abs(without_z.eigenvalues(k) - with_z.eigenvalues(k)) <= 1e-12);
-  }
 }
 
 TEST_CASE("upper_triangular_product equals the dense product of two triangles, across panels") {

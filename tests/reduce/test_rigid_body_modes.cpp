@@ -14,10 +14,12 @@
 #include <random>
 
 #include "analysis/hankel_singular_values.hpp"
-#include "analysis/ordered_schur.hpp"
+#include "analysis/additive_decomposition.hpp"
 #include "analysis/poles.hpp"
 #include "model/state_space.hpp"
 #include "reduce/balanced_truncation.hpp"
+#include "reduce/reduction_fixtures.hpp"
+#include "support/free_lattice.hpp"
 #include "washer_multibody_model.hpp"
 
 namespace {
@@ -110,7 +112,8 @@ TEST_CASE("rigid-body poles hidden by an orthogonal similarity in a stiff model 
     CHECK(counts.marginal == 6);
     CHECK(counts.unstable == 0);
     CHECK(counts.stable == s.states() - 6);
-    CHECK(ordered_real_schur(s.A, false, kDefaultStabilityMargin).stable == s.states() - 6);
+    CHECK(decompose_stable_unstable(s.A, s.B, s.C, s.D, false, kDefaultStabilityMargin)
+              .As.rows() == s.states() - 6);
     CHECK(hankel_singular_values(s, kDefaultStabilityMargin).unstable_states == 6);
   }
 }
@@ -137,4 +140,62 @@ TEST_CASE("free-floating washer: the reducer keeps every rigid-body pole exactly
   CHECK(reduced.marginal == expected);
   CHECK(reduced.unstable == 0);
   CHECK(reduced.stable == r.order - expected);
+}
+
+namespace {
+
+// σ_{r+1} <= ‖Gs − Gsr‖∞ <= 2 Σ_{i>r} σ_i, and |G(jω) − Gr(jω)| within the bound at sampled
+// frequencies away from the rigid-body pole at 0 (there G and Gr share Gu exactly, and their
+// difference is the stable error, bounded everywhere).
+void check_bound_holds(const StateSpace& g, const ReductionResult& r, Index kept) {
+  CHECK(r.kept_unstable == kept);
+  const Index rs = r.order - kept;
+  REQUIRE(r.hinf_error.has_value());
+  CHECK(*r.hinf_error >= r.hsv(rs) * (1.0 - 1e-6));
+  CHECK(*r.hinf_error <= r.error_bound * (1.0 + 1e-6));
+  for (double w = 0.05; w < 2e3; w *= 1.37) {
+    CAPTURE(w);
+    const std::complex<double> s(0.0, w);
+    const double gap = (rtmor::test::dense_response(g, s) -
+                        rtmor::test::dense_response(r.reduced, s))
+                           .norm();
+    // Frobenius norm over σ_max: at most √(min(m, p)) = √3; the bound is on σ_max, so check
+    // with that factor, plus round-off of two solves near the pole at 0 (relative 1e-9).
+    CHECK(gap <= std::sqrt(3.0) * r.error_bound * (1.0 + 1e-6) +
+                     1e-9 * rtmor::test::dense_response(g, s).norm());
+  }
+  // The reduced model keeps exactly `kept` marginal poles.
+  const PoleCounts counts = count_poles(poles(r.reduced.A), false, kDefaultStabilityMargin,
+                                        marginal_round_off_radius(r.reduced.A, false));
+  CHECK(counts.marginal == kept);
+  CHECK(counts.unstable == 0);
+}
+
+}  // namespace
+
+TEST_CASE("free-floating lattice of 400 states reduces with its rigid-body pair kept exactly") {
+  // The model that LAPACK DTRSEN refused ("too close to be separated"): 10 x 20 nodes, graded
+  // masses, stiffness-proportional damping, three force inputs and displacement outputs.
+  const std::vector<LatticeParameters> parts = {rtmor::test::free_lattice(10, 20, 0.5)};
+  const StateSpace g = rtmor::test::lattice_union(parts);
+  for (const auto method : {TruncationMethod::kBalancingFree, TruncationMethod::kSquareRoot}) {
+    CAPTURE(to_string(method));
+    ReductionOptions options;
+    options.method = method;
+    options.order = 30;
+    const ReductionResult r = reduce_balanced(g, options);
+    CHECK(r.order == 30);
+    check_bound_holds(g, r, 2);
+    CHECK(r.separation.condition < 1e3);
+  }
+}
+
+TEST_CASE("free lattices with repeated eigenvalues and two rigid-body modes reduce, both kept") {
+  const std::vector<LatticeParameters> parts = {rtmor::test::free_lattice(8, 8, 0.0),
+                                                rtmor::test::free_lattice(6, 9, 0.3)};
+  const StateSpace g = rtmor::test::lattice_union(parts);
+  ReductionOptions options;
+  options.error_budget = 1e-3 * rtmor::hankel_singular_values(g, kDefaultStabilityMargin).hsv(0);
+  const ReductionResult r = reduce_balanced(g, options);
+  check_bound_holds(g, r, 4);
 }

@@ -8,12 +8,20 @@
 #include <fstream>
 
 #include "io/model_folder.hpp"
-#include "reduce/sparse_balanced_truncation.hpp"
+#include "reduce/balanced_truncation.hpp"
 #include "sparse/modal_reference.hpp"
 
 namespace {
 
 using namespace rtmor;
+
+// The leading HSVs on the sparse path, to an ADI residual of 1e-12.
+HsvResult sparse_hsv(const SparseStateSpace& model) {
+  ReductionOptions options;
+  options.path = ReductionPath::kSparse;
+  options.adi.residual_tolerance = 1e-12;
+  return balanced_hsv(model, options);
+}
 
 void check_leading_hsv(const Vector& sparse, const Vector& dense, Index count, double relative) {
   REQUIRE(sparse.size() >= count);
@@ -30,9 +38,9 @@ void check_reduced_responses(const LatticeParameters& p, const SparseStateSpace&
   ReductionOptions options;
   options.method = TruncationMethod::kSquareRoot;
   options.order = r;
-  LowRankAdiOptions adi;
-  adi.residual_tolerance = 1e-12;
-  const ReductionResult sparse = reduce_balanced_sparse(model, options, adi);
+  options.path = ReductionPath::kSparse;
+  options.adi.residual_tolerance = 1e-12;
+  const ReductionResult sparse = reduce_balanced(model, options);
   REQUIRE(sparse.order == r);
   const test::ModalReduced dense = test::modal_balanced_truncation(ref, r);
   const double bound = 2.0 * ref.hsv.tail(ref.hsv.size() - r).sum();
@@ -64,9 +72,7 @@ TEST_CASE("Sparse vs dense: heat lattice n = 900 (E != I), 10 leading HSVs to 1e
   p.outputs = 2;
   const SparseStateSpace model = lattice_model(p);
   const test::ModalReference ref = test::modal_reference(p);
-  LowRankAdiOptions adi;
-  adi.residual_tolerance = 1e-12;
-  const SparseHankelResult sparse = sparse_hankel_singular_values(model, adi);
+  const HsvResult sparse = sparse_hsv(model);
   check_leading_hsv(sparse.hsv, ref.hsv, 10, 1e-8);
   check_reduced_responses(p, model, ref, 12);
 }
@@ -77,9 +83,7 @@ TEST_CASE("Sparse vs dense: damped mass-spring lattice n = 1000, 10 leading HSVs
   p.ny = 20;
   const SparseStateSpace model = lattice_model(p);
   const test::ModalReference ref = test::modal_reference(p);
-  LowRankAdiOptions adi;
-  adi.residual_tolerance = 1e-12;
-  const SparseHankelResult sparse = sparse_hankel_singular_values(model, adi);
+  const HsvResult sparse = sparse_hsv(model);
   check_leading_hsv(sparse.hsv, ref.hsv, 10, 1e-8);
   check_reduced_responses(p, model, ref, 16);
 }
@@ -106,8 +110,6 @@ TEST_CASE("Sparse HSVs of rail_1357 match SLICOT AB13AD (when benchdata is prese
     if (!line.empty() && line[0] != '#')
       values.push_back(std::stod(line));
   REQUIRE(values.size() >= 10);
-  LowRankAdiOptions adi;
-  adi.residual_tolerance = 1e-12;
-  const SparseHankelResult sparse = sparse_hankel_singular_values(model, adi);
+  const HsvResult sparse = sparse_hsv(model);
   check_leading_hsv(sparse.hsv, Eigen::Map<Vector>(values.data(), 10), 10, 1e-8);
 }

@@ -1,4 +1,4 @@
-#include "analysis/ordered_schur.hpp"
+#include "analysis/real_schur.hpp"
 
 #include <lapacke.h>
 
@@ -6,7 +6,6 @@
 #include <string>
 #include <vector>
 
-#include "analysis/poles.hpp"
 #include "support/errors.hpp"
 
 namespace rtmor {
@@ -75,8 +74,7 @@ void hessenberg_schur(Matrix& H, Matrix& W, std::vector<double>& wr, std::vector
 
 }  // namespace
 
-SystemSchur ordered_real_schur_of_system(const Matrix& A, const Matrix& B, const Matrix& C,
-                                         bool discrete, double margin) {
+SystemSchur real_schur_of_system(const Matrix& A, const Matrix& B, const Matrix& C) {
   const Index n = A.rows(), m = B.cols(), p = C.rows();
   SystemSchur out;
   out.T = A;
@@ -113,39 +111,6 @@ SystemSchur ordered_real_schur_of_system(const Matrix& A, const Matrix& B, const
   W.bottomRows(p) = out.CZ;
   std::vector<double> wr(static_cast<std::size_t>(n)), wi(static_cast<std::size_t>(n));
   hessenberg_schur(out.T, W, wr, wi);
-
-  const double radius = marginal_round_off_radius(A, discrete);
-  std::vector<lapack_logical> select(static_cast<std::size_t>(n));
-  Index selected = 0;
-  for (std::size_t i = 0; i < select.size(); ++i) {
-    select[i] =
-        classify_pole({wr[i], wi[i]}, discrete, margin, radius) == PoleClass::kStable ? 1 : 0;
-    selected += select[i];
-  }
-  if (selected > 0 && selected < n) {
-    // Reordering moves few eigenvalues in the common case (rigid-body and marginal modes):
-    // its rotations are accumulated into an n x n Q starting from I and then applied to W,
-    // O(n² (m + p)) besides DTRSEN's own work. A conjugate pair is selected as a whole; both
-    // members have the same |λ| and Re λ, so the test above agrees on them.
-    Matrix Q = Matrix::Identity(n, n);
-    lapack_int stable = 0;
-    double s = 0.0, sep = 0.0;
-    // The _work interface with DTRSEN's documented workspace for JOB = 'N' (LWORK >= N,
-    // LIWORK >= 1): the LAPACKE 3.11 driver's own workspace query crashes for JOB = 'N'.
-    std::vector<double> work(static_cast<std::size_t>(n));
-    lapack_int iwork = 0;
-    info = LAPACKE_dtrsen_work(LAPACK_COL_MAJOR, 'N', 'V', select.data(), ln, out.T.data(), ln,
-                               Q.data(), ln, wr.data(), wi.data(), &stable, &s, &sep, work.data(),
-                               ln, &iwork, 1);
-    if (info != 0) {
-      throw NumericalError(
-          "the stable and the marginal/unstable eigenvalues of A are too close to be separated "
-          "(LAPACK dtrsen info " +
-          std::to_string(info) + ")");
-    }
-    W = W * Q;
-  }
-  out.stable = selected;
   out.ZtB = W.topRows(m).transpose();
   out.CZ = W.bottomRows(p);
   // Below the diagonal blocks T is zero by construction; clean the round-off LAPACK leaves.
@@ -157,17 +122,26 @@ SystemSchur ordered_real_schur_of_system(const Matrix& A, const Matrix& B, const
   return out;
 }
 
-OrderedSchur ordered_real_schur(const Matrix& A, bool discrete, double margin) {
+RealSchur real_schur(const Matrix& A) {
   // Z is Zᵀ I transposed: the same computation with B = I.
   const Index n = A.rows();
-  SystemSchur s =
-      ordered_real_schur_of_system(A, Matrix::Identity(n, n), Matrix(0, n), discrete, margin);
-  OrderedSchur out;
+  SystemSchur s = real_schur_of_system(A, Matrix::Identity(n, n), Matrix(0, n));
+  RealSchur out;
   out.T = std::move(s.T);
   out.Z = s.ZtB.transpose();
-  out.stable = s.stable;
   out.eigenvalues = std::move(s.eigenvalues);
   return out;
+}
+
+std::vector<DiagonalBlock> diagonal_blocks(const Matrix& T) {
+  std::vector<DiagonalBlock> blocks;
+  const Index n = T.rows();
+  for (Index k = 0; k < n;) {
+    const Index size = k + 1 < n && T(k + 1, k) != 0.0 ? 2 : 1;
+    blocks.push_back({k, size});
+    k += size;
+  }
+  return blocks;
 }
 
 }  // namespace rtmor

@@ -1,0 +1,78 @@
+// What a balanced truncation is asked to do, checked in one place for every caller.
+//
+// The CLI (`rtmor hsv`, `rtmor reduce`) and the compile spec (`reduce:`) fill the same
+// ReductionOptions and the same check_reduction_options rejects what makes no sense, so a value
+// that one caller accepts every caller accepts. Each caller passes where its values came from
+// (a flag name, a spec key's file:line:column), and the errors point there.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "analysis/poles.hpp"
+#include "model/state_space.hpp"
+#include "reduce/low_rank_adi.hpp"
+#include "support/errors.hpp"
+
+namespace rtmor {
+
+enum class TruncationMethod {
+  kSquareRoot,            // "sr": balanced realization (Gramians of the result both diag(σ))
+  kBalancingFree,         // "bfsr": balancing-free square root (Varga), better conditioned basis
+  kSingularPerturbation,  // "spa": singular perturbation approximation, exact DC gain of Gs
+};
+
+// The spellings of the CLI and the spec, "sr", "bfsr", "spa": the one table of them.
+std::optional<TruncationMethod> truncation_method_named(std::string_view name);
+std::string_view to_string(TruncationMethod method);
+inline constexpr std::string_view kTruncationMethodNames = "sr, bfsr, spa";
+
+// Where the Gramian factors come from (reduce/reduction_path.hpp chooses for kAuto).
+enum class ReductionPath {
+  kAuto,    // "auto": by the estimated cost and what each path can do
+  kDense,   // "dense": Schur form and Hammarling, O(n³); every HSV, the kept part exact
+  kSparse,  // "sparse": low-rank ADI on the sparse pencil, never densified
+};
+std::optional<ReductionPath> reduction_path_named(std::string_view name);
+std::string_view to_string(ReductionPath path);
+inline constexpr std::string_view kReductionPathNames = "auto, dense, sparse";
+
+// Exactly one of order, hsv_tolerance, error_budget is set.
+struct ReductionOptions {
+  TruncationMethod method = TruncationMethod::kBalancingFree;
+  std::optional<Index> order;           // total order r, counting the kept unstable states
+  std::optional<double> hsv_tolerance;  // keep σ_i > hsv_tolerance · σ_1
+  std::optional<double> error_budget;   // smallest r with 2·Σ_{i>r} σ_i <= error_budget
+  double stability_margin = kDefaultStabilityMargin;
+  ReductionPath path = ReductionPath::kAuto;
+  // With path kAuto: take the sparse path above this many states instead of estimating the
+  // cost (`--sparse-above N`).
+  std::optional<Index> sparse_above;
+  LowRankAdiOptions adi;  // the sparse path's iteration
+  // ‖G − Gr‖∞ costs O((n_s + r_s)³) per iteration; above this many states of the error system
+  // it is not computed (hinf_error stays empty and a note says so).
+  Index hinf_error_max_states = 600;
+};
+
+// Where each option came from, for the error messages.
+struct ReductionOptionSources {
+  SourceLocation selection{"reduce"};  // the order / hsv_tol / error_budget choice as a whole
+  SourceLocation order{"reduce.order"};
+  SourceLocation hsv_tolerance{"reduce.hsv_tol"};
+  SourceLocation error_budget{"reduce.error_budget"};
+  SourceLocation stability_margin{"reduce.stability_margin"};
+  SourceLocation method{"reduce.method"};
+  SourceLocation path{"reduce.path"};
+  SourceLocation adi_tolerance{"adi tolerance"};
+  SourceLocation adi_max_iterations{"adi max iterations"};
+};
+
+// Throws InputError at the option's source for: not exactly one of order, hsv_tolerance and
+// error_budget (unless `needs_order` is false: Hankel singular values only); order < 0; hsv_tolerance outside [0, 1) (at 1 or above no state is kept);
+// error_budget < 0 or not finite; stability_margin < 0 or not finite (above 1 every pole
+// would be marginal); an ADI tolerance outside (0, 1) or fewer than 1 ADI iteration.
+void check_reduction_options(const ReductionOptions& options,
+                             const ReductionOptionSources& sources = {}, bool needs_order = true);
+
+}  // namespace rtmor

@@ -1,0 +1,96 @@
+#include "reduce/reduction_path.hpp"
+
+#include <fmt/core.h>
+#include <unistd.h>
+
+#include <cmath>
+
+#include "reduce/shifted_solver.hpp"
+#include "support/errors.hpp"
+
+namespace rtmor {
+namespace {
+
+double physical_memory_bytes() {
+  const long pages = ::sysconf(_SC_PHYS_PAGES), size = ::sysconf(_SC_PAGE_SIZE);
+  return pages > 0 && size > 0 ? static_cast<double>(pages) * static_cast<double>(size) : 8e9;
+}
+
+// About 16 n x n doubles live at once on the dense path (A, its Schur form, the two Gramian
+// factors and their product, the SVD's vectors and workspace): 0.5 GB at n = 2000.
+double dense_bytes(Index n) { return 16.0 * 8.0 * static_cast<double>(n) * static_cast<double>(n); }
+
+std::string seconds_text(double s) { return s < 100 ? fmt::format("{:.2g} s", s) : fmt::format("{:.1e} s", s); }
+
+}  // namespace
+
+std::string PathChoice::description() const {
+  return fmt::format("{} ({})", sparse() ? "sparse low-rank" : "dense", reason);
+}
+
+PathChoice choose_reduction_path(const SparseStateSpace& model, const ReductionOptions& options) {
+  const Index n = model.states();
+  const std::string& where = model.provenance.source_path;
+  PathChoice choice;
+  if (options.path == ReductionPath::kSparse) {
+    if (model.is_discrete()) {
+      throw InputError({where}, fmt::format("the sparse low-rank path solves continuous-time "
+                                            "Lyapunov equations, but this model is discrete "
+                                            "(sample time {:g} s); use the dense path (O(n^3), "
+                                            "n = {})",
+                                            model.sample_time, n));
+    }
+    if (options.method == TruncationMethod::kSingularPerturbation) {
+      throw InputError({where}, "singular perturbation (spa) needs the dense path; use the "
+                                "method sr or bfsr on the sparse path");
+    }
+    choice.path = ReductionPath::kSparse;
+    choice.reason = "requested";
+    return choice;
+  }
+  if (options.path == ReductionPath::kDense) {
+    choice.reason = "requested";
+    return choice;
+  }
+  if (options.sparse_above) {
+    const bool sparse = n > *options.sparse_above && !model.is_discrete() &&
+                        options.method != TruncationMethod::kSingularPerturbation;
+    choice.path = sparse ? ReductionPath::kSparse : ReductionPath::kDense;
+    choice.reason = fmt::format("n = {} {} {}, the --sparse-above threshold", n,
+                                n > *options.sparse_above ? ">" : "<=", *options.sparse_above);
+    return choice;
+  }
+  const double cube = static_cast<double>(n) * static_cast<double>(n) * static_cast<double>(n);
+  const double dense_seconds = kDenseSecondsPerCube * cube;
+  const double memory = physical_memory_bytes();
+  const bool dense_fits = dense_bytes(n) <= 0.25 * memory;
+  const std::string dense_text =
+      fmt::format("dense ~{}, {:.2g} GB", seconds_text(dense_seconds), dense_bytes(n) / 1e9);
+  if (model.is_discrete() || options.method == TruncationMethod::kSingularPerturbation) {
+    choice.reason = fmt::format("n = {}: {} only the dense path can do ({})", n,
+                                model.is_discrete() ? "a discrete model," : "spa,", dense_text);
+    return choice;
+  }
+  if (dense_fits && dense_seconds <= kDenseBudgetSeconds) {
+    choice.reason = fmt::format("n = {}: {}, within the {:g} s budget", n, dense_text,
+                                kDenseBudgetSeconds);
+    return choice;
+  }
+  ShiftedSolver solver(model.A, model.E, false);
+  const ShiftedSolver::FactorizationCost cost = solver.factorization_cost();
+  const double streamed = 8.0 * cost.factor_entries * static_cast<double>(model.inputs() +
+                                                                          model.outputs());
+  const double sparse_seconds =
+      kAdiStepsEstimate * (cost.flops + streamed) / kSparseFlopsPerSecond;
+  const std::string sparse_text =
+      fmt::format("sparse ~{} ({} factor of A + pE: {:.2g} flops, {:.2g} entries, {:g} shifts)",
+                  seconds_text(sparse_seconds), cost.backend, cost.flops, cost.factor_entries,
+                  kAdiStepsEstimate);
+  const bool sparse = !dense_fits || sparse_seconds < dense_seconds;
+  choice.path = sparse ? ReductionPath::kSparse : ReductionPath::kDense;
+  choice.reason = fmt::format("n = {}: {}{}; {}", n, dense_text,
+                              dense_fits ? "" : " (over a quarter of the memory)", sparse_text);
+  return choice;
+}
+
+}  // namespace rtmor

@@ -1,0 +1,4 @@
+target_sources(rtmor_tests PRIVATE
+  test_real_schur.cpp
+  test_additive_decomposition.cpp
+)
