@@ -3,27 +3,22 @@
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
+#include "io/yaml_mapping.hpp"
 #include "support/errors.hpp"
 
 namespace rtmor {
 namespace {
 
-SourceLocation location(const std::string& file, const YAML::Mark& mark) {
-  if (mark.is_null())
-    return {file};
-  return {file, mark.line + 1, mark.column + 1};
-}
-
 std::vector<std::string> read_names(const YAML::Node& node, const std::string& key,
                                     const std::string& file) {
   if (!node.IsSequence()) {
-    throw InputError(location(file, node.Mark()),
+    throw InputError(yaml_location(file, node.Mark()),
                      fmt::format("'{}' must be a list of names, e.g. [name1, name2]", key));
   }
   std::vector<std::string> names;
   for (const auto& item : node) {
     if (!item.IsScalar()) {
-      throw InputError(location(file, item.Mark()),
+      throw InputError(yaml_location(file, item.Mark()),
                        fmt::format("each entry of '{}' must be a name", key));
     }
     names.push_back(item.Scalar());
@@ -56,15 +51,16 @@ SignalsFile parse_signals_file(const std::string& text, const std::string& file)
   try {
     root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
-    throw InputError(location(file, e.mark), "not valid YAML: " + e.msg);
+    throw InputError(yaml_location(file, e.mark), "not valid YAML: " + e.msg);
   }
   SignalsFile signals;
   if (root.IsNull())
     return signals;
   if (!root.IsMap()) {
-    throw InputError(location(file, root.Mark()),
+    throw InputError(yaml_location(file, root.Mark()),
                      "expected a mapping with the keys inputs, outputs, states, sample_time");
   }
+  check_unique_keys(root, file, "signals.yaml");
   for (const auto& entry : root) {
     const std::string key = entry.first.as<std::string>();
     const YAML::Node& value = entry.second;
@@ -78,10 +74,11 @@ SignalsFile parse_signals_file(const std::string& text, const std::string& file)
       try {
         signals.sample_time = value.as<double>();
       } catch (const YAML::Exception&) {
-        throw InputError(location(file, value.Mark()), "'sample_time' must be a number of seconds");
+        throw InputError(yaml_location(file, value.Mark()),
+                         "'sample_time' must be a number of seconds");
       }
     } else {
-      throw InputError(location(file, entry.first.Mark()),
+      throw InputError(yaml_location(file, entry.first.Mark()),
                        fmt::format("unknown key '{}'; expected inputs, outputs, states or "
                                    "sample_time",
                                    key));

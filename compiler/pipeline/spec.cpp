@@ -8,6 +8,7 @@
 #include <functional>
 
 #include "io/number_token.hpp"
+#include "io/yaml_mapping.hpp"
 #include "model/identifiers.hpp"
 #include "support/file_io.hpp"
 
@@ -18,12 +19,7 @@ class SpecReader {
  public:
   explicit SpecReader(std::string file) : file_(std::move(file)) {}
 
-  SourceLocation at(const YAML::Node& node) const {
-    const YAML::Mark mark = node.Mark();
-    if (mark.is_null())
-      return {file_};
-    return {file_, mark.line + 1, mark.column + 1};
-  }
+  SourceLocation at(const YAML::Node& node) const { return yaml_location(file_, node.Mark()); }
   [[noreturn]] void fail(const YAML::Node& node, const std::string& message) const {
     throw InputError(at(node), message);
   }
@@ -42,7 +38,7 @@ class SpecReader {
       allowed += (allowed.empty() ? "" : ", ") + key.name;
     if (!node.IsMap())
       fail(node, fmt::format("{} must be a mapping with the keys {}", what, allowed));
-    std::vector<std::string> seen;
+    check_unique_keys(node, file_, what);
     for (const auto& entry : node) {
       const std::string name = entry.first.Scalar();
       const auto key =
@@ -50,9 +46,6 @@ class SpecReader {
       if (key == keys.end())
         fail(entry.first,
              fmt::format("unknown key '{}' in {}; expected one of: {}", name, what, allowed));
-      if (std::find(seen.begin(), seen.end(), name) != seen.end())
-        fail(entry.first, fmt::format("key '{}' appears twice in {}", name, what));
-      seen.push_back(name);
       key->read(entry.second);
     }
   }
@@ -146,7 +139,7 @@ CompileSpec load_compile_spec(const std::filesystem::path& file) {
   try {
     root = YAML::Load(bytes);
   } catch (const YAML::Exception& e) {
-    throw InputError({where, e.mark.line + 1, e.mark.column + 1}, "not valid YAML: " + e.msg);
+    throw InputError(yaml_location(where, e.mark), "not valid YAML: " + e.msg);
   }
   const std::filesystem::path base = file.parent_path();
   CompileSpec spec;

@@ -12,6 +12,7 @@
 #include <utility>
 #include <vector>
 
+#include "io/yaml_mapping.hpp"
 #include "rtmor/rt/pid_tuning.hpp"
 #include "support/errors.hpp"
 #include "support/file_io.hpp"
@@ -20,10 +21,11 @@ namespace rtmor::examples {
 namespace {
 
 SourceLocation at(const std::string& file, const YAML::Mark& mark) {
-  return {file, mark.line >= 0 ? mark.line + 1 : 0, mark.column >= 0 ? mark.column + 1 : 0};
+  return yaml_location(file, mark);
 }
 
-// Walks one mapping: each key must be one of the handlers'; a handler reads its value.
+// Walks one mapping: each key must be one of the handlers' and given once; a handler reads its
+// value.
 class Section {
  public:
   using Handler = std::function<void(const YAML::Node& value, const std::string& key)>;
@@ -38,6 +40,7 @@ class Section {
   void read(const YAML::Node& node) const {
     if (!node.IsMap())
       throw InputError(at(file_, node.Mark()), "'" + name_ + "' must be a mapping of keys");
+    check_unique_keys(node, file_, name_);
     for (const auto& entry : node) {
       const std::string key = entry.first.as<std::string>();
       const Handler* handler = nullptr;

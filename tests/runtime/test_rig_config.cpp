@@ -70,6 +70,26 @@ TEST_CASE("rig yaml: an unknown key is rejected with its name, line and the allo
   }
 }
 
+TEST_CASE("rig yaml: a key given twice is an error at the second, naming the first") {
+  // Before: the second rate_hz silently won.
+  try {
+    parse_rig_config("rate_hz: 5000\nduration_s: 2\nrate_hz: 1000\n", "rig.yaml");
+    FAIL("expected an InputError");
+  } catch (const InputError& e) {
+    CHECK(e.where().line == 3);
+    CHECK(e.where().column == 1);
+    CHECK(e.message() == "key 'rate_hz' appears twice in the rig file (first at line 1, column 1)");
+  }
+  try {
+    parse_rig_config("controller: {mode: pid, kp: 1, kp: 2}\n", "rig.yaml");
+    FAIL("expected an InputError");
+  } catch (const InputError& e) {
+    CHECK(e.where().line == 1);
+    CHECK(e.where().column == 32);
+    CHECK(e.message() == "key 'kp' appears twice in controller (first at line 1, column 25)");
+  }
+}
+
 TEST_CASE("rig yaml: wrong types and ranges name the key and line") {
   auto line_of = [](const std::string& text) {
     try {
