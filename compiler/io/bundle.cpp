@@ -21,6 +21,7 @@
 #include "support/ascii.hpp"
 #include "support/errors.hpp"
 #include "support/file_io.hpp"
+#include "support/input_file.hpp"
 #include "support/sha256.hpp"
 
 namespace rtmor {
@@ -28,9 +29,12 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// A path that names a file: anything but a folder, also a FIFO, a device or a link that loops or
+// points nowhere, so that reading it refuses it with the reason (support/input_file.hpp) instead
+// of passing over it in silence.
 bool is_file(const fs::path& path) {
   std::error_code ec;
-  return fs::is_regular_file(path, ec);
+  return entry_exists(path) && !fs::is_directory(path, ec);
 }
 
 struct LoadedFile {
@@ -54,7 +58,7 @@ std::optional<fs::path> find_table(const fs::path& base, const std::string& patt
   const std::string wanted = ascii_lower(base.filename().string() + suffix);
   std::error_code ec;
   for (const auto& entry : fs::directory_iterator(folder, ec)) {
-    if (entry.is_regular_file(ec) && ascii_lower(entry.path().filename().string()) == wanted)
+    if (!entry.is_directory(ec) && ascii_lower(entry.path().filename().string()) == wanted)
       return base.parent_path().empty() ? entry.path().filename() : entry.path();
   }
   return std::nullopt;
@@ -432,9 +436,10 @@ StateSpace read_adams_model(const fs::path& path, const ReaderOptions& options,
   std::vector<fs::path> others;
   if (single)
     others.push_back(*single);
+  std::error_code ec;
   for (const char* ext : {".mat", ".m", ".adm", ".cmd", ".xml"}) {
     const fs::path candidate(base.string() + ext);
-    if (is_file(candidate) && (!single || !fs::equivalent(candidate, *single)))
+    if (is_file(candidate) && (!single || !fs::equivalent(candidate, *single, ec)))
       others.push_back(candidate);
   }
   // The Controls script names the PINPUT/POUTPUT elements the .adm (.cmd) choice depends on:

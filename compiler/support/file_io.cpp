@@ -7,6 +7,7 @@
 #include <system_error>
 
 #include "support/errors.hpp"
+#include "support/input_file.hpp"
 
 namespace rtmor {
 namespace fs = std::filesystem;
@@ -32,18 +33,7 @@ void write_plain(const fs::path& path, const std::string& bytes) {
 }  // namespace
 
 std::string read_file_bytes(const fs::path& path) {
-  std::error_code ec;
-  if (fs::is_directory(path, ec)) {
-    throw InputError({path.string()}, "expected a file but found a folder");
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in)
-    throw InputError({path.string()}, "cannot open the file for reading");
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  if (in.bad())
-    throw InputError({path.string()}, "reading the file failed");
-  return std::move(buffer).str();
+  return read_input_file(path);
 }
 
 void write_file_atomically(const fs::path& path, const std::string& bytes) {
