@@ -72,7 +72,7 @@ SparseStateSpace to_sparse(const StateSpace& dense) {
 
 StateSpace load_model(const fs::path& path, const LoadOptions& options, Diagnostics* diagnostics) {
   if (is_model_folder(path)) {
-    StateSpace model = read_model_folder(path);
+    StateSpace model = read_model_folder(path, options.reader.max_matrix_elements);
     rescale_folder(model, options.units);
     return model;
   }
@@ -84,7 +84,7 @@ StateSpace load_model(const fs::path& path, const LoadOptions& options, Diagnost
 SparseStateSpace load_sparse_model(const fs::path& path, const LoadOptions& options,
                                    Diagnostics* diagnostics) {
   if (is_model_folder(path)) {
-    SparseStateSpace model = read_sparse_model_folder(path);
+    SparseStateSpace model = read_sparse_model_folder(path, options.reader.max_matrix_elements);
     rescale_folder(model, options.units);
     return model;
   }

@@ -3,6 +3,8 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <limits>
+#include <utility>
 #include <vector>
 
 #include "io/number_token.hpp"
@@ -101,11 +103,32 @@ void read_header(LineReader& reader, bool& coordinate, Field& field, Symmetry& s
 
 // Entries of an `array` file, column by column; a symmetric file holds the lower triangle with
 // its diagonal, a skew-symmetric one the strict lower triangle.
-Matrix read_array(LineReader& reader, Index rows, Index cols, Field field, Symmetry symmetry) {
+Matrix read_array(LineReader& reader, const Token& size_token, Index rows, Index cols, Field field,
+                  Symmetry symmetry, long long max_elements) {
   if (symmetry != Symmetry::kGeneral && rows != cols) {
     reader.fail(0, fmt::format("a {} matrix must be square, but the size is {}x{}",
                                symmetry == Symmetry::kSymmetric ? "symmetric" : "skew-symmetric",
                                rows, cols));
+  }
+  // Checked before the matrix is allocated: a size line of a few bytes must not claim gigabytes.
+  const double elements = static_cast<double>(rows) * static_cast<double>(cols);
+  if (elements > static_cast<double>(max_elements)) {
+    reader.fail(size_token.column,
+                fmt::format("the size line declares a {}x{} array, larger than the limit of {} "
+                            "elements",
+                            rows, cols, max_elements));
+  }
+  const double n = static_cast<double>(rows);
+  const double stored = symmetry == Symmetry::kGeneral     ? elements
+                        : symmetry == Symmetry::kSymmetric ? n * (n + 1.0) / 2.0
+                                                           : n * (n - 1.0) / 2.0;
+  // Each value takes at least one character and a separator (the last one none).
+  const double capacity = (static_cast<double>(reader.remaining()) + 1.0) / 2.0;
+  if (stored > capacity) {
+    reader.fail(size_token.column,
+                fmt::format("the size line declares a {}x{} array ({} values), but the rest of "
+                            "the file ({} bytes) cannot hold that many",
+                            rows, cols, static_cast<long long>(stored), reader.remaining()));
   }
   Matrix m = Matrix::Zero(rows, cols);
   auto first_stored_row = [symmetry](Index col) -> Index {
@@ -142,9 +165,10 @@ Matrix read_array(LineReader& reader, Index rows, Index cols, Field field, Symme
     }
   }
   if (j < cols) {
-    reader.fail(0, fmt::format("the file ends before the {}x{} matrix is complete (entry ({},{}) "
-                               "is missing)",
-                               rows, cols, i + 1, j + 1));
+    reader.fail_at_end(
+        fmt::format("the file ends before the {}x{} matrix is complete (entry "
+                    "({},{}) is missing)",
+                    rows, cols, i + 1, j + 1));
   }
   if (reader.next_data_line(tokens)) {
     reader.fail(tokens.front().column,
@@ -153,12 +177,78 @@ Matrix read_array(LineReader& reader, Index rows, Index cols, Field field, Symme
   return m;
 }
 
-SparseMatrix read_coordinate(LineReader& reader, Index rows, Index cols, long long entries,
-                             Field field, Symmetry symmetry) {
+// The lines of the first two entries at the 0-based position (i, j), or at (j, i) in a symmetric
+// file, whose mirrored entries land there too: found by a second pass over the entry lines, so
+// that only a file with a repeated entry pays for naming them.
+std::pair<long, long> repeated_entry_lines(std::string_view text, const std::string& file, int i,
+                                           int j, Symmetry symmetry) {
+  LineReader reader(text, file);
+  std::vector<Token> tokens;
+  reader.next_line();             // the header
+  reader.next_data_line(tokens);  // the size line
+  long first = 0;
+  while (reader.next_data_line(tokens)) {
+    const auto row = parse_integer_token(tokens[0].text);
+    const auto col = tokens.size() > 1 ? parse_integer_token(tokens[1].text) : std::nullopt;
+    if (!row || !col)
+      continue;
+    const bool here = (*row == i + 1 && *col == j + 1) ||
+                      (symmetry != Symmetry::kGeneral && *row == j + 1 && *col == i + 1);
+    if (!here)
+      continue;
+    if (first != 0)
+      return {first, reader.line_number()};
+    first = reader.line_number();
+  }
+  return {first, 0};
+}
+
+SparseMatrix read_coordinate(LineReader& reader, std::string_view text,
+                             const std::vector<Token>& size_line, Index rows, Index cols,
+                             long long entries, Field field, Symmetry symmetry,
+                             long long max_elements) {
   if (symmetry != Symmetry::kGeneral && rows != cols) {
     reader.fail(0, fmt::format("a symmetric or skew-symmetric matrix must be square, but the size "
                                "is {}x{}",
                                rows, cols));
+  }
+  // Checked before anything is allocated (the sparse matrix allocates one index per column, the
+  // entries their triplets): the declared sizes against the limit, the entry count against the
+  // positions the matrix has (entries are distinct) and against the lines the file has left.
+  const long long largest_dimension =
+      std::min<long long>(max_elements, std::numeric_limits<int>::max());
+  if (rows > largest_dimension || cols > largest_dimension) {
+    reader.fail(size_line[rows > largest_dimension ? 0 : 1].column,
+                fmt::format("the size line declares a {}x{} matrix; a dimension above {} is "
+                            "beyond the limit",
+                            rows, cols, largest_dimension));
+  }
+  if (entries > max_elements) {
+    reader.fail(size_line[2].column,
+                fmt::format("the size line declares {} entries, more than the limit of {}", entries,
+                            max_elements));
+  }
+  const double n = static_cast<double>(rows);
+  const double positions =
+      symmetry == Symmetry::kGeneral
+          ? n * static_cast<double>(cols)
+          : (symmetry == Symmetry::kSymmetric ? n * (n + 1.0) / 2.0 : n * (n - 1.0) / 2.0);
+  if (static_cast<double>(entries) > positions) {
+    reader.fail(
+        size_line[2].column,
+        fmt::format("the size line declares {} entries, but a {}x{} {}matrix has only {} "
+                    "positions to list",
+                    entries, rows, cols, symmetry == Symmetry::kGeneral ? "" : "(lower-triangle) ",
+                    static_cast<long long>(positions)));
+  }
+  // An entry is a line of at least "i j" (pattern) or "i j v" and its line end.
+  const double shortest_line = field == Field::kPattern ? 4.0 : 6.0;
+  if (static_cast<double>(entries) >
+      (static_cast<double>(reader.remaining()) + 1.0) / shortest_line) {
+    reader.fail(size_line[2].column,
+                fmt::format("the size line declares {} entries, but the rest of the file ({} "
+                            "bytes) cannot hold that many lines",
+                            entries, reader.remaining()));
   }
   std::vector<Eigen::Triplet<double, int>> triplets;
   triplets.reserve(
@@ -167,13 +257,16 @@ SparseMatrix read_coordinate(LineReader& reader, Index rows, Index cols, long lo
   const std::size_t expected_tokens = field == Field::kPattern ? 2 : 3;
   for (long long k = 0; k < entries; ++k) {
     if (!reader.next_data_line(tokens)) {
-      reader.fail(0, fmt::format("the file ends after {} of the {} entries the size line declares",
-                                 k, entries));
+      reader.fail_at_end(
+          fmt::format("the file ends after {} of the {} entries the size line "
+                      "declares",
+                      k, entries));
     }
     if (tokens.size() != expected_tokens) {
-      reader.fail(tokens.front().column,
-                  fmt::format("expected {} ('row column{}'), found {} fields", expected_tokens,
-                              field == Field::kPattern ? "" : " value", tokens.size()));
+      reader.fail(
+          tokens.front().column,
+          fmt::format("expected {} ('row column{}'), found {} fields{}", expected_tokens,
+                      field == Field::kPattern ? "" : " value", tokens.size(), reader.cut_note()));
     }
     const auto row = parse_integer_token(tokens[0].text);
     const auto col = parse_integer_token(tokens[1].text);
@@ -215,16 +308,55 @@ SparseMatrix read_coordinate(LineReader& reader, Index rows, Index cols, long lo
     return a + b;
   });
   if (duplicate) {
-    // Find the first repeated position for the message (rare: only on bad input).
-    std::vector<std::pair<int, int>> positions;
+    // The MatrixMarket definition gives a repeated entry no meaning (some tools sum, others keep
+    // the last), so it is refused. Find a repeated position, then the lines that list it (rare:
+    // only bad input pays for this).
+    std::vector<std::pair<int, int>> listed;
+    listed.reserve(triplets.size());
     for (const auto& t : triplets)
-      positions.emplace_back(t.col(), t.row());
-    std::sort(positions.begin(), positions.end());
-    const auto it = std::adjacent_find(positions.begin(), positions.end());
-    throw InputError(reader.at(), fmt::format("entry ({},{}) is listed more than once",
-                                              it->second + 1, it->first + 1));
+      listed.emplace_back(t.col(), t.row());
+    std::sort(listed.begin(), listed.end());
+    const auto it = std::adjacent_find(listed.begin(), listed.end());
+    const auto [first, second] =
+        repeated_entry_lines(text, reader.file(), it->second, it->first, symmetry);
+    throw InputError({reader.file(), second, 1},
+                     fmt::format("entry ({},{}) is listed twice (first at line {}); a coordinate "
+                                 "file lists each position at most once",
+                                 it->second + 1, it->first + 1, first));
   }
   return m;
+}
+
+// The header and the size line: what the file holds and its declared size.
+struct Preamble {
+  bool coordinate = false;
+  Field field = Field::kReal;
+  Symmetry symmetry = Symmetry::kGeneral;
+  std::vector<Token> size_line;  // views into the text
+  Index rows = 0, cols = 0;
+  long long entries = 0;  // coordinate only
+};
+
+Preamble read_preamble(LineReader& reader) {
+  Preamble p;
+  read_header(reader, p.coordinate, p.field, p.symmetry);
+  std::vector<Token>& tokens = p.size_line;
+  if (!reader.next_data_line(tokens)) {
+    reader.fail_at_end(p.coordinate ? "expected the size line 'rows columns entries'"
+                                    : "expected the size line 'rows columns'");
+  }
+  const std::size_t size_words = p.coordinate ? 3 : 2;
+  if (tokens.size() != size_words) {
+    reader.fail(
+        tokens.front().column,
+        fmt::format("the size line has {} numbers; expected {} ({}){}", tokens.size(), size_words,
+                    p.coordinate ? "rows columns entries" : "rows columns", reader.cut_note()));
+  }
+  p.rows = static_cast<Index>(read_size(reader, tokens[0], "number of rows"));
+  p.cols = static_cast<Index>(read_size(reader, tokens[1], "number of columns"));
+  if (p.coordinate)
+    p.entries = read_size(reader, tokens[2], "number of entries");
+  return p;
 }
 
 }  // namespace
@@ -237,33 +369,26 @@ SparseMatrix MatrixMarketMatrix::to_sparse() const {
   return is_sparse ? sparse : SparseMatrix(dense.sparseView());
 }
 
-MatrixMarketMatrix parse_matrix_market(std::string_view text, const std::string& file) {
+MatrixMarketSize read_matrix_market_size(std::string_view text, const std::string& file) {
   LineReader reader(text, file);
-  bool coordinate = false;
-  Field field = Field::kReal;
-  Symmetry symmetry = Symmetry::kGeneral;
-  read_header(reader, coordinate, field, symmetry);
+  const Preamble preamble = read_preamble(reader);
+  return {preamble.rows, preamble.cols, preamble.coordinate};
+}
 
-  std::vector<Token> tokens;
-  if (!reader.next_data_line(tokens)) {
-    reader.fail(0, coordinate ? "expected the size line 'rows columns entries'"
-                              : "expected the size line 'rows columns'");
-  }
-  const std::size_t size_words = coordinate ? 3 : 2;
-  if (tokens.size() != size_words) {
-    reader.fail(tokens.front().column,
-                fmt::format("the size line has {} numbers; expected {} ({})", tokens.size(),
-                            size_words, coordinate ? "rows columns entries" : "rows columns"));
-  }
+MatrixMarketMatrix parse_matrix_market(std::string_view text, const std::string& file,
+                                       long long max_elements) {
+  LineReader reader(text, file);
+  const Preamble p = read_preamble(reader);
   MatrixMarketMatrix result;
-  result.rows = static_cast<Index>(read_size(reader, tokens[0], "number of rows"));
-  result.cols = static_cast<Index>(read_size(reader, tokens[1], "number of columns"));
-  if (coordinate) {
-    const long long entries = read_size(reader, tokens[2], "number of entries");
-    result.is_sparse = true;
-    result.sparse = read_coordinate(reader, result.rows, result.cols, entries, field, symmetry);
+  result.rows = p.rows;
+  result.cols = p.cols;
+  result.is_sparse = p.coordinate;
+  if (p.coordinate) {
+    result.sparse = read_coordinate(reader, text, p.size_line, p.rows, p.cols, p.entries, p.field,
+                                    p.symmetry, max_elements);
   } else {
-    result.dense = read_array(reader, result.rows, result.cols, field, symmetry);
+    result.dense =
+        read_array(reader, p.size_line[0], p.rows, p.cols, p.field, p.symmetry, max_elements);
   }
   return result;
 }

@@ -10,6 +10,7 @@
 #include <string>
 #include <string_view>
 
+#include "io/reader_options.hpp"
 #include "model/state_space.hpp"
 
 namespace rtmor {
@@ -26,8 +27,24 @@ struct MatrixMarketMatrix {
 };
 
 // Parses the text of a MatrixMarket file; `file` names it in errors (InputError with line and
-// column of the offending token).
-MatrixMarketMatrix parse_matrix_market(std::string_view text, const std::string& file);
+// column of the offending token). The size line is checked before anything is allocated: an
+// array holds at most `max_elements` values (ReaderOptions::max_matrix_elements), a coordinate
+// matrix at most that many entries and rows or columns, and no more entries than it has
+// positions; and the declared values or entry lines must fit in the rest of the file. A
+// coordinate file that lists a position twice is refused (naming both lines): the format gives
+// a repeated entry no meaning.
+MatrixMarketMatrix parse_matrix_market(
+    std::string_view text, const std::string& file,
+    long long max_elements = ReaderOptions{}.max_matrix_elements);
+
+// The declared size of a MatrixMarket file (its header and size line checked as above), without
+// reading a value: for a folder reader that checks the shapes of its matrices against each other
+// before it parses (and allocates) any of them.
+struct MatrixMarketSize {
+  Index rows = 0, cols = 0;
+  bool is_sparse = false;
+};
+MatrixMarketSize read_matrix_market_size(std::string_view text, const std::string& file);
 
 std::string format_matrix_market(const Matrix& matrix);
 std::string format_matrix_market(const SparseMatrix& matrix);

@@ -1,11 +1,16 @@
 #include "io/model_folder.hpp"
 
+#include <fmt/format.h>
+
 #include <map>
+#include <utility>
 
 #include "io/matrix_market.hpp"
 #include "io/signals_file.hpp"
+#include "model/shape_rules.hpp"
 #include "support/errors.hpp"
 #include "support/file_io.hpp"
+#include "support/input_file.hpp"
 #include "support/sha256.hpp"
 
 namespace rtmor {
@@ -21,15 +26,54 @@ struct FolderContents {
   std::string sha256;
 };
 
-FolderContents read_folder(const fs::path& folder) {
+// The shapes the size lines declare, checked against each other before any matrix is parsed:
+// otherwise a few bytes declaring a 10^8 x 10^8 A would allocate its column index and 10^8
+// default state names (gigabytes) before B's size gave it away. B, C and D are used dense, so
+// each must also fit the element limit even when stored as coordinates.
+void check_declared_shapes(const std::map<std::string, std::pair<fs::path, std::string>>& files,
+                           const fs::path& folder, long long max_elements) {
+  std::map<std::string, MatrixMarketSize> size;
+  for (const auto& [name, file] : files)
+    size.emplace(name, read_matrix_market_size(file.second, file.first.string()));
+  const MatrixMarketSize& a = size.at("A");
+  const MatrixMarketSize& b = size.at("B");
+  const MatrixMarketSize& c = size.at("C");
+  const auto d = size.find("D");
+  validate_shapes(a.rows, a.cols, b.rows, b.cols, c.rows, c.cols,
+                  d == size.end() ? c.rows : d->second.rows,
+                  d == size.end() ? b.cols : d->second.cols, folder.string());
+  if (const auto e = size.find("E");
+      e != size.end() && (e->second.rows != a.rows || e->second.cols != a.cols)) {
+    throw InputError(
+        {files.at("E").first.string()},
+        fmt::format("E is {}x{} but A is {}x{}", e->second.rows, e->second.cols, a.rows, a.cols));
+  }
+  for (const char* name : {"B", "C", "D"}) {
+    const auto it = size.find(name);
+    if (it == size.end())
+      continue;
+    const double elements =
+        static_cast<double>(it->second.rows) * static_cast<double>(it->second.cols);
+    if (elements > static_cast<double>(max_elements)) {
+      throw InputError({files.at(name).first.string()},
+                       fmt::format("{} is {}x{}, larger than the limit of {} elements ({} is held "
+                                   "dense, also when the file stores it as coordinates)",
+                                   name, it->second.rows, it->second.cols, max_elements, name));
+    }
+  }
+}
+
+FolderContents read_folder(const fs::path& folder, long long max_elements) {
   if (!fs::is_directory(folder)) {
     throw InputError({folder.string()}, "expected a model folder with A.mtx, B.mtx and C.mtx");
   }
   FolderContents contents;
   std::string digest_input;
+  std::map<std::string, std::pair<fs::path, std::string>> files;  // name -> path, bytes
   for (const char* name : {"A", "B", "C", "D", "E"}) {
     const fs::path file = folder / (std::string(name) + ".mtx");
-    if (!fs::exists(file)) {
+    // A link that loops or points nowhere is read (and reported), not taken for a missing file.
+    if (!entry_exists(file)) {
       if (std::string_view(name) == "A" || std::string_view(name) == "B" ||
           std::string_view(name) == "C") {
         throw InputError({file.string()},
@@ -37,12 +81,17 @@ FolderContents read_folder(const fs::path& folder) {
       }
       continue;
     }
-    const std::string bytes = read_file_bytes(file);
+    std::string bytes = read_file_bytes(file);
     digest_input += std::string(name) + ".mtx\n" + bytes;
-    contents.matrices.emplace(name, parse_matrix_market(bytes, file.string()));
+    files.emplace(name, std::pair{file, std::move(bytes)});
+  }
+  check_declared_shapes(files, folder, max_elements);
+  for (const auto& [name, file] : files) {
+    contents.matrices.emplace(name,
+                              parse_matrix_market(file.second, file.first.string(), max_elements));
   }
   const fs::path signals_path = folder / "signals.yaml";
-  if (fs::exists(signals_path)) {
+  if (entry_exists(signals_path)) {
     const std::string bytes = read_file_bytes(signals_path);
     digest_input += "signals.yaml\n" + bytes;
     contents.signals = parse_signals_file(bytes, signals_path.string());
@@ -77,11 +126,11 @@ SignalsFile signals_of(const std::vector<std::string>& inputs,
 
 bool is_model_folder(const fs::path& path) {
   std::error_code ec;
-  return fs::is_directory(path, ec) && fs::exists(path / "A.mtx", ec);
+  return fs::is_directory(path, ec) && entry_exists(path / "A.mtx");
 }
 
-SparseStateSpace read_sparse_model_folder(const fs::path& folder) {
-  const FolderContents contents = read_folder(folder);
+SparseStateSpace read_sparse_model_folder(const fs::path& folder, long long max_elements) {
+  const FolderContents contents = read_folder(folder, max_elements);
   SparseStateSpace model;
   model.A = contents.matrices.at("A").to_sparse();
   model.B = contents.matrices.at("B").to_dense();
@@ -99,8 +148,16 @@ SparseStateSpace read_sparse_model_folder(const fs::path& folder) {
   return model;
 }
 
-StateSpace read_model_folder(const fs::path& folder) {
-  const SparseStateSpace sparse = read_sparse_model_folder(folder);
+StateSpace read_model_folder(const fs::path& folder, long long max_elements) {
+  const SparseStateSpace sparse = read_sparse_model_folder(folder, max_elements);
+  const double n = static_cast<double>(sparse.states());
+  if (n * n > static_cast<double>(max_elements)) {
+    throw InputError({folder.string()},
+                     fmt::format("the model has {} states: as a dense model A would hold {}x{} "
+                                 "elements, above the limit of {}; this command needs the dense "
+                                 "model (rtmor info, hsv and reduce read large models sparse)",
+                                 sparse.states(), sparse.states(), sparse.states(), max_elements));
+  }
   return to_dense(sparse);
 }
 

@@ -13,18 +13,26 @@
 #include <filesystem>
 #include <string>
 
+#include "io/reader_options.hpp"
 #include "model/state_space.hpp"
 
 namespace rtmor {
 
-// True when `path` is a folder holding at least A.mtx.
+// True when `path` is a folder holding at least A.mtx (an entry of that name, even a broken link:
+// reading the folder then says what is wrong with it).
 bool is_model_folder(const std::filesystem::path& path);
 
-// Reads the folder as a sparse descriptor model (matrices in whichever storage they use).
-SparseStateSpace read_sparse_model_folder(const std::filesystem::path& folder);
+// Reads the folder as a sparse descriptor model (matrices in whichever storage they use). The
+// size lines of all files are checked against each other (and B, C, D, held dense, against
+// `max_elements`) before any matrix is parsed.
+SparseStateSpace read_sparse_model_folder(
+    const std::filesystem::path& folder,
+    long long max_elements = ReaderOptions{}.max_matrix_elements);
 
 // Reads the folder as a dense model; a non-identity E is folded in (A <- E^-1 A, B <- E^-1 B).
-StateSpace read_model_folder(const std::filesystem::path& folder);
+// A model whose dense A would exceed `max_elements` is refused (InputError) before it is built.
+StateSpace read_model_folder(const std::filesystem::path& folder,
+                             long long max_elements = ReaderOptions{}.max_matrix_elements);
 
 // Writes the model as a folder: dense matrices in `array` storage with 17 significant digits,
 // and signals.yaml with the names and sample time. The folder is written atomically.

@@ -49,6 +49,7 @@ bool LineReader::next_line() {
     return false;
   const std::size_t end = text_.find_first_of("\r\n", pos_);
   line_ = text_.substr(pos_, end == std::string_view::npos ? std::string_view::npos : end - pos_);
+  terminated_ = end != std::string_view::npos;
   if (end == std::string_view::npos) {
     pos_ = text_.size();
   } else {
@@ -88,6 +89,15 @@ void LineReader::split(std::vector<Token>& tokens, std::string_view separators) 
 
 void LineReader::fail(long column, const std::string& message) const {
   throw InputError(at(column), message);
+}
+
+void LineReader::fail_at_end(const std::string& message) const {
+  throw InputError(at(static_cast<long>(line_.size() + 1)), message + cut_note());
+}
+
+std::string LineReader::cut_note() const {
+  return ends_inside_line() ? ", and the file ends inside this line (no line end): it was cut short"
+                            : std::string();
 }
 
 SourceLocation location_of(std::string_view text, std::size_t offset, const std::string& file) {

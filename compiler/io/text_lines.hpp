@@ -50,10 +50,22 @@ class LineReader {
   long line_number() const { return line_number_; }
   const std::string& file() const { return file_; }
   bool at_end() const { return pos_ >= text_.size(); }
+  // True when the current line is the last one and no line end follows it: the file stops in
+  // the middle of this line. A writer ends every record with a line end, so a record that is
+  // short here (a field or a header cut off) means the file was cut short (a full disk, an
+  // interrupted copy), not a record written that way.
+  bool ends_inside_line() const { return !terminated_; }
   // Bytes after the current line.
   std::size_t remaining() const { return text_.size() - pos_; }
   SourceLocation at(long column = 0) const { return {file_, line_number_, column}; }
   [[noreturn]] void fail(long column, const std::string& message) const;
+  // Fails at the end of the text (after the last character of the last line read), for "the file
+  // ends before ..." messages; when that line has no line end, `message` is followed by a note
+  // that the file stops inside it.
+  [[noreturn]] void fail_at_end(const std::string& message) const;
+  // ", and the file ends inside this line (no line end): it was cut short" when
+  // ends_inside_line(), else empty; appended to errors about a record that is incomplete.
+  std::string cut_note() const;
 
  private:
   std::string_view text_;
@@ -61,6 +73,7 @@ class LineReader {
   std::size_t pos_ = 0;
   std::string_view line_;
   long line_number_ = 0;
+  bool terminated_ = true;
 };
 
 // Line and column (1-based) of byte `offset` of `text`, counting LF, CRLF and CR as line ends.

@@ -7,35 +7,11 @@
 #include <cmath>
 #include <set>
 
+#include "model/shape_rules.hpp"
 #include "support/errors.hpp"
 
 namespace rtmor {
 namespace {
-
-std::string shape(Index rows, Index cols) {
-  return fmt::format("{}x{}", rows, cols);
-}
-
-// Shape rules of §9.3 of adams-formats.md: n from A, m from B (or D), p from C (or D); the first
-// inconsistent matrix is named with both shapes.
-void check_shapes(Index a_rows, Index a_cols, Index b_rows, Index b_cols, Index c_rows,
-                  Index c_cols, Index d_rows, Index d_cols, const std::string& source) {
-  const SourceLocation where{source};
-  if (a_rows != a_cols)
-    throw InputError(where, "A is " + shape(a_rows, a_cols) + " but must be square");
-  if (a_rows < 1)
-    throw InputError(where, "A is empty; a model needs at least one state");
-  const std::string a = shape(a_rows, a_cols);
-  if (b_rows != a_rows)
-    throw InputError(where, "B is " + shape(b_rows, b_cols) + " but A is " + a);
-  if (c_cols != a_rows)
-    throw InputError(where, "C is " + shape(c_rows, c_cols) + " but A is " + a);
-  if (d_rows != c_rows || d_cols != b_cols) {
-    throw InputError(where, "D is " + shape(d_rows, d_cols) + " but C is " + shape(c_rows, c_cols) +
-                                " and B is " + shape(b_rows, b_cols) + " (D must be " +
-                                shape(c_rows, b_cols) + ")");
-  }
-}
 
 void check_finite(const Matrix& m, const char* name, const std::string& source) {
   for (Index j = 0; j < m.cols(); ++j) {
@@ -116,8 +92,8 @@ void fill_default_names(SparseStateSpace& model) {
 }
 
 void validate(const StateSpace& model, const std::string& source) {
-  check_shapes(model.A.rows(), model.A.cols(), model.B.rows(), model.B.cols(), model.C.rows(),
-               model.C.cols(), model.D.rows(), model.D.cols(), source);
+  validate_shapes(model.A.rows(), model.A.cols(), model.B.rows(), model.B.cols(), model.C.rows(),
+                  model.C.cols(), model.D.rows(), model.D.cols(), source);
   check_finite(model.A, "A", source);
   check_finite(model.B, "B", source);
   check_finite(model.C, "C", source);
@@ -126,12 +102,12 @@ void validate(const StateSpace& model, const std::string& source) {
 }
 
 void validate(const SparseStateSpace& model, const std::string& source) {
-  check_shapes(model.A.rows(), model.A.cols(), model.B.rows(), model.B.cols(), model.C.rows(),
-               model.C.cols(), model.D.rows(), model.D.cols(), source);
+  validate_shapes(model.A.rows(), model.A.cols(), model.B.rows(), model.B.cols(), model.C.rows(),
+                  model.C.cols(), model.D.rows(), model.D.cols(), source);
   if (!model.has_identity_E() &&
       (model.E.rows() != model.A.rows() || model.E.cols() != model.A.cols())) {
-    throw InputError({source}, "E is " + shape(model.E.rows(), model.E.cols()) + " but A is " +
-                                   shape(model.A.rows(), model.A.cols()));
+    throw InputError({source}, "E is " + shape_text(model.E.rows(), model.E.cols()) + " but A is " +
+                                   shape_text(model.A.rows(), model.A.cols()));
   }
   check_finite(model.E, "E", source);
   check_finite(model.A, "A", source);

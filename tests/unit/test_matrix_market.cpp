@@ -136,25 +136,85 @@ TEST_CASE("malformed files name the file, line, column and what was expected") {
         "m.mtx:1:29: 'pattern' is only valid with 'coordinate'");
   CHECK(error_of("%%MatrixMarket matrix array real general\n2 2\n1\n2\nx\n4\n") ==
         "m.mtx:5:1: expected a real number, found 'x'");
-  CHECK(error_of("%%MatrixMarket matrix array real general\n2 2\n1\n2\n3\n") ==
-        "m.mtx:5: the file ends before the 2x2 matrix is complete (entry (2,2) is missing)");
+  CHECK(error_of("%%MatrixMarket matrix array real general\n2 2\n1.0\n2.0\n3.0\n") ==
+        "m.mtx:5:4: the file ends before the 2x2 matrix is complete (entry (2,2) is missing)");
   CHECK(error_of("%%MatrixMarket matrix array real general\n1 1\n1 2\n") ==
         "m.mtx:3:3: more values than the 1x1 matrix holds");
   CHECK(error_of("%%MatrixMarket matrix array integer general\n1 1\n1.5\n") ==
         "m.mtx:3:1: expected an integer (the header says 'integer'), found '1.5'");
   CHECK(error_of("%%MatrixMarket matrix coordinate real general\n2 2 1\n3 1 1.0\n") ==
         "m.mtx:3:1: row index '3' is outside 1..2");
-  CHECK(error_of("%%MatrixMarket matrix coordinate real general\n2 2 2\n1 1 1.0\n") ==
-        "m.mtx:3: the file ends after 1 of the 2 entries the size line declares");
+  CHECK(error_of("%%MatrixMarket matrix coordinate real general\n2 2 2\n1 1 1.000000\n") ==
+        "m.mtx:3:13: the file ends after 1 of the 2 entries the size line declares");
   CHECK(error_of("%%MatrixMarket matrix coordinate real general\n2 2 1\n1 1 1.0\n2 2 1\n") ==
         "m.mtx:4:1: more entries than the 1 the size line declares");
   CHECK(error_of("%%MatrixMarket matrix coordinate real symmetric\n2 2 1\n1 2 1.0\n") ==
         "m.mtx:3:1: entry (1,2) is above the diagonal; a symmetric file stores the lower "
         "triangle");
   CHECK(error_of("%%MatrixMarket matrix coordinate real general\n2 2 2\n1 1 1.0\n1 1 2\n") ==
-        "m.mtx:4: entry (1,1) is listed more than once");
+        "m.mtx:4:1: entry (1,1) is listed twice (first at line 3); a coordinate file lists each "
+        "position at most once");
   CHECK(error_of("%%MatrixMarket matrix array real symmetric\n2 3\n") ==
         "m.mtx:2: a symmetric matrix must be square, but the size is 2x3");
   CHECK(error_of("%%MatrixMarket matrix coordinate real general\n2 2\n") ==
         "m.mtx:2:1: the size line has 2 numbers; expected 3 (rows columns entries)");
+}
+
+TEST_CASE("repeated coordinate entries are refused at the second one, naming the first") {
+  // MatrixMarket gives a repeated entry no meaning (tools sum or keep the last), so rtmor refuses
+  // it rather than pick one: both lines are named, among other entries and comments.
+  CHECK(error_of("%%MatrixMarket matrix coordinate real general\n% note\n3 3 4\n1 1 1\n"
+                 "2 3 5\n3 3 1\n% again\n2 3 -5\n") ==
+        "m.mtx:8:1: entry (2,3) is listed twice (first at line 5); a coordinate file lists each "
+        "position at most once");
+  // Symmetric: the stored lower-triangle entry, given twice.
+  CHECK(error_of("%%MatrixMarket matrix coordinate real symmetric\n2 2 3\n2 1 1\n1 1 4\n"
+                 "2 1 2\n") ==
+        "m.mtx:5:1: entry (2,1) is listed twice (first at line 3); a coordinate file lists each "
+        "position at most once");
+  CHECK(error_of("%%MatrixMarket matrix coordinate pattern general\n2 2 2\n2 2\n2 2\n") ==
+        "m.mtx:4:1: entry (2,2) is listed twice (first at line 3); a coordinate file lists each "
+        "position at most once");
+}
+
+TEST_CASE("declared sizes are checked against the limit and the file before any allocation") {
+  // Before: std::bad_alloc (an 8e16-byte matrix) for a 60-byte file.
+  CHECK(error_of("%%MatrixMarket matrix array real general\n100000000 100000000\n1\n") ==
+        "m.mtx:2:1: the size line declares a 100000000x100000000 array, larger than the limit "
+        "of 100000000 elements");
+  // Within the limit but not within the file: 10^6 values need at least 2 MB.
+  CHECK(error_of("%%MatrixMarket matrix array real general\n1000 1000\n1\n2\n") ==
+        "m.mtx:2:1: the size line declares a 1000x1000 array (1000000 values), but the rest of "
+        "the file (4 bytes) cannot hold that many");
+  // A symmetric array stores only its lower triangle: 3 values for 2x2, which fit.
+  CHECK(parse_matrix_market("%%MatrixMarket matrix array real symmetric\n2 2\n1\n2\n3", "m.mtx")
+            .dense(0, 1) == 2.0);
+  // Coordinates: the entry count against the limit, the positions and the lines left.
+  CHECK(error_of("%%MatrixMarket matrix coordinate real general\n10 10 1000000000000\n") ==
+        "m.mtx:2:7: the size line declares 1000000000000 entries, more than the limit of "
+        "100000000");
+  CHECK(error_of("%%MatrixMarket matrix coordinate real general\n2 2 5\n1 1 1\n") ==
+        "m.mtx:2:5: the size line declares 5 entries, but a 2x2 matrix has only 4 positions to "
+        "list");
+  CHECK(error_of("%%MatrixMarket matrix coordinate real symmetric\n2 2 4\n") ==
+        "m.mtx:2:5: the size line declares 4 entries, but a 2x2 (lower-triangle) matrix has only "
+        "3 positions to list");
+  CHECK(error_of("%%MatrixMarket matrix coordinate real general\n100000 100000 500000\n1 1 1\n") ==
+        "m.mtx:2:15: the size line declares 500000 entries, but the rest of the file (6 bytes) "
+        "cannot hold that many lines");
+  CHECK(error_of("%%MatrixMarket matrix coordinate real general\n3000000000 1 0\n") ==
+        "m.mtx:2:1: the size line declares a 3000000000x1 matrix; a dimension above 100000000 "
+        "is beyond the limit");
+  // A large sparse matrix with few entries is fine: its size is not its storage.
+  const auto big = parse_matrix_market(
+      "%%MatrixMarket matrix coordinate real general\n100000 100000 1\n100000 1 2.5\n", "m.mtx");
+  CHECK(big.sparse.coeff(99999, 0) == 2.5);
+  // The limit is the reader option's (ReaderOptions::max_matrix_elements).
+  try {
+    parse_matrix_market("%%MatrixMarket matrix array real general\n3 3\n1 2 3 4 5 6 7 8 9\n",
+                        "m.mtx", 8);
+    FAIL("expected an InputError");
+  } catch (const InputError& e) {
+    CHECK(std::string(e.what()).find("larger than the limit of 8 elements") != std::string::npos);
+  }
 }

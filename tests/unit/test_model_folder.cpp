@@ -125,6 +125,59 @@ TEST_CASE("signals.yaml errors name the file and line") {
   }
 }
 
+TEST_CASE("signals.yaml: a key given twice is an error at the second, naming the first") {
+  TempDir dir;
+  rtmor::write_model_folder(rtmor::test::TwoMass{}.model(), dir / "m");
+  // Before: the second `inputs` won in silence.
+  write_text(dir / "m" / "signals.yaml", "inputs: [force]\noutputs: [a, b]\ninputs: [push]\n");
+  try {
+    rtmor::read_model_folder(dir / "m");
+    FAIL("expected an error");
+  } catch (const rtmor::InputError& e) {
+    CHECK(e.where().file == (dir / "m" / "signals.yaml").string());
+    CHECK(e.where().line == 3);
+    CHECK(e.where().column == 1);
+    CHECK(e.message() == "key 'inputs' appears twice in signals.yaml (first at line 1, column 1)");
+  }
+}
+
+TEST_CASE("a folder's declared shapes are checked against each other before any is parsed") {
+  TempDir dir;
+  write_descriptor_folder(dir / "m");
+  // An A that claims 10^8 states in a few bytes: refused on B's size at once (before: 10^8
+  // default state names, 4.3 GB, 24 s, then the same message).
+  write_text(dir / "m" / "A.mtx",
+             "%%MatrixMarket matrix coordinate real general\n100000000 100000000 0\n");
+  CHECK_THROWS_WITH_AS(rtmor::read_sparse_model_folder(dir / "m"),
+                       ((dir / "m").string() + ": B is 2x1 but A is 100000000x100000000").c_str(),
+                       rtmor::InputError);
+  write_descriptor_folder(dir / "m");
+  write_text(dir / "m" / "E.mtx", "%%MatrixMarket matrix coordinate real general\n3 3 0\n");
+  CHECK_THROWS_WITH_AS(rtmor::read_sparse_model_folder(dir / "m"),
+                       ((dir / "m" / "E.mtx").string() + ": E is 3x3 but A is 2x2").c_str(),
+                       rtmor::InputError);
+  // B is used dense: as coordinates it must still fit the element limit (here 3 elements).
+  write_descriptor_folder(dir / "m");
+  write_text(dir / "m" / "B.mtx", "%%MatrixMarket matrix coordinate real general\n2 2 0\n");
+  write_text(dir / "m" / "C.mtx", "%%MatrixMarket matrix coordinate real general\n2 2 0\n");
+  CHECK_THROWS_WITH_AS(rtmor::read_sparse_model_folder(dir / "m", 3),
+                       ((dir / "m" / "B.mtx").string() +
+                        ": B is 2x2, larger than the limit of 3 elements (B is held dense, also "
+                        "when the file stores it as coordinates)")
+                           .c_str(),
+                       rtmor::InputError);
+  // The dense model of a folder: n x n must fit too (the sparse reader takes larger ones).
+  write_descriptor_folder(dir / "m");
+  CHECK(rtmor::read_sparse_model_folder(dir / "m", 3).states() == 2);
+  CHECK_THROWS_WITH_AS(rtmor::read_model_folder(dir / "m", 3),
+                       ((dir / "m").string() +
+                        ": the model has 2 states: as a dense model A would hold 2x2 elements, "
+                        "above the limit of 3; this command needs the dense model (rtmor info, "
+                        "hsv and reduce read large models sparse)")
+                           .c_str(),
+                       rtmor::InputError);
+}
+
 TEST_CASE("a folder without C.mtx is refused and writing replaces stale files") {
   TempDir dir;
   rtmor::SparseStateSpace descriptor;
