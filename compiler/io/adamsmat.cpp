@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <unordered_map>
+#include <utility>
 
 #include "io/matrix_records.hpp"
 #include "io/number_token.hpp"
@@ -55,15 +57,17 @@ SourceContent read_adamsmat(std::string_view text, const std::string& file,
   std::vector<std::string> others;
   for (long long matrix = 0; matrix < count; ++matrix) {
     if (!reader.next_data_line(tokens, '\0')) {
-      reader.fail(0, fmt::format("expected the header of matrix '{}' ({} of {})",
-                                 names[static_cast<std::size_t>(matrix)], matrix + 1, count));
+      reader.fail_at_end(
+          fmt::format("the file ends before the header of matrix '{}' ({} of "
+                      "the {} matrices record 2 declares)",
+                      names[static_cast<std::size_t>(matrix)], matrix + 1, count));
     }
     const HeaderLine header = split_header_line(reader);
     if (header.words.size() != 6) {
       reader.fail(header.words.empty() ? 1 : header.words.front().column,
                   fmt::format("expected a matrix header 'NAME FULL|SPARSE RORDER|CORDER rows "
-                              "cols count (format)', found {} words",
-                              header.words.size()));
+                              "cols count (format)', found {} words{}",
+                              header.words.size(), reader.cut_note()));
     }
     const std::string name(header.words[0].text);
     if (std::find(names.begin(), names.end(), name) == names.end()) {
@@ -105,6 +109,7 @@ SourceContent read_adamsmat(std::string_view text, const std::string& file,
                     fmt::format("{}: {} entries for a {}x{} matrix", name, values, rows, cols));
       }
       double row = 0.0, col = 0.0;
+      std::unordered_map<Index, std::pair<Index, long>> first_entry;  // position -> entry, line
       const char* parts[] = {"row", "column", "value"};
       read_matrix_values(
           reader, format, 3 * values,
@@ -127,7 +132,19 @@ SourceContent read_adamsmat(std::string_view text, const std::string& file,
                                                         "outside the {}x{} matrix",
                                                         name, k / 3 + 1, row, col, rows, cols));
             }
-            m(static_cast<Index>(row) - 1, static_cast<Index>(col) - 1) = v;
+            const auto i = static_cast<Index>(row) - 1, j = static_cast<Index>(col) - 1;
+            // A position given twice has no defined meaning (the last would win in silence).
+            const auto [first, inserted] =
+                first_entry.emplace(i * cols + j, std::pair{k / 3 + 1, reader.line_number()});
+            if (!inserted) {
+              throw InputError(reader.at(),
+                               fmt::format("{} entry {}: position ({},{}) is given twice (first "
+                                           "as entry {} at line {}); each SPARSE entry must name "
+                                           "a different position",
+                                           name, k / 3 + 1, i + 1, j + 1, first->second.first,
+                                           first->second.second));
+            }
+            m(i, j) = v;
           },
           diagnostics);
     }

@@ -8,7 +8,8 @@
 //              tokens without a format.
 // FULL: count = rows*cols values, row by row (RORDER) or column by column (CORDER). SPARSE
 // (record layout [H]): count entries, each as three values row, column, value (1-based whole
-// numbers for the indices), in the order given; unlisted entries are 0.
+// numbers for the indices), in the order given; unlisted entries are 0, a position given twice
+// is an error.
 // A, B, C, D are matched by name (ReaderOptions); other matrices are listed in a warning.
 #pragma once
 

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <map>
+#include <utility>
 
 #include "io/number_token.hpp"
 #include "io/plant_elements.hpp"
@@ -190,11 +191,20 @@ SourceContent read_adm_dataset(std::string_view text, const std::string& file,
   const auto statements = scan_statements(text, file);
   std::map<long, const Statement*> variables;
   std::vector<const Statement*> pinputs, poutputs, pstates;
+  // Adams refuses a statement id given twice; taking one of them would be a guess.
+  std::map<std::pair<std::string, long>, long> first_line;
+  const Statement* units_statement = nullptr;
   for (const auto& s : statements) {
-    if (s.keyword == "VARIABLE") {
-      if (!variables.emplace(s.id, &s).second) {
-        throw InputError({file, s.line, 0}, fmt::format("VARIABLE/{} is defined twice", s.id));
+    if (s.keyword == "VARIABLE" || s.keyword == "PINPUT" || s.keyword == "POUTPUT" ||
+        s.keyword == "PSTATE") {
+      const auto [first, inserted] = first_line.emplace(std::pair{s.keyword, s.id}, s.line);
+      if (!inserted) {
+        throw InputError({file, s.line, 0}, fmt::format("{}/{} is defined twice (first at line {})",
+                                                        s.keyword, s.id, first->second));
       }
+    }
+    if (s.keyword == "VARIABLE") {
+      variables.emplace(s.id, &s);
     } else if (s.keyword == "PINPUT") {
       pinputs.push_back(&s);
     } else if (s.keyword == "POUTPUT") {
@@ -202,6 +212,11 @@ SourceContent read_adm_dataset(std::string_view text, const std::string& file,
     } else if (s.keyword == "PSTATE") {
       pstates.push_back(&s);
     } else if (s.keyword == "UNITS") {
+      if (units_statement != nullptr) {
+        throw InputError({file, s.line, 0}, fmt::format("UNITS/ is given twice (first at line {})",
+                                                        units_statement->line));
+      }
+      units_statement = &s;
       AdamsUnits units;
       units.where = {file, s.line, 0};
       units.origin = "adm UNITS";

@@ -257,6 +257,13 @@ StateSpace merge(const Sources& sources, const std::string& source_path, const U
                                  model_matrix_name(k), needed, k == 1 ? "inputs" : "outputs",
                                  k == 1 ? "B and D" : "C and D", why));
   };
+  if (!m[1] && !m[2]) {
+    // Legitimate for an export without plant inputs and outputs, but also what a matrix file cut
+    // after A looks like: a model nothing can drive or observe is never accepted in silence.
+    warn(diagnostics, {matrix_file},
+         "B and C are absent: the model has no inputs and no outputs (an export without plant "
+         "inputs and outputs; if the export had them, the file was cut short after A)");
+  }
   if (!m[1]) {
     if (mm > 0)
       absent(1, mm, "input");

@@ -1,5 +1,7 @@
 #include "io/format_detection.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 
 #include "io/adams_view_commands.hpp"
@@ -72,9 +74,17 @@ FileFormat detect_format(std::string_view text, const std::string& file,
   }
   if (text.substr(0, 8) == "ADAMSMAT")
     return FileFormat::kAdamsmat;
-  if (options.lenient) {
-    if (ascii_upper(text.substr(0, 7)) == "MATRIXX")
+  if (ascii_upper(text.substr(0, 7)) == "MATRIXX") {
+    // Another case of the FSAVE magic: FSAVE with --lenient (read_matrixx_fsave warns), else
+    // refused here with what was expected, rather than read as a numeric table (which would then
+    // fail on the header's words, or on its file name, with a message about tables).
+    if (options.lenient)
       return FileFormat::kMatrixxFsave;
+    throw InputError({file, 1, 1},
+                     fmt::format("expected the header 'MATRIXx' (upper case, then a lower-case x) "
+                                 "of a MATRIXx FSAVE file, found '{}': the case differs (--lenient "
+                                 "accepts it with a warning)",
+                                 text.substr(0, 7)));
   }
   if (text.substr(0, 14) == "%%MatrixMarket")
     return FileFormat::kMatrixMarket;

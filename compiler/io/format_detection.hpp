@@ -3,7 +3,8 @@
 // MATLAB MAT-files). The first rule that matches wins:
 //   1. binary content or a MAT-file header          -> error (io/text_lines.hpp)
 //   2. a first record starting with `MATRIXx`        -> MATRIXx FSAVE; `MATSAVE` -> error;
-//      `ADAMSMAT2` / `ADAMSMAT`                      -> ADAMSMAT; lenient: `MATRIXX` in any case
+//      `ADAMSMAT2` / `ADAMSMAT`                      -> ADAMSMAT; `MATRIXX` in another case ->
+//      FSAVE when lenient, else an error that says the case differs
 //   2b. a first non-blank character '<'              -> MotionSolve XML model (names only);
 //      rtmor's addition: no other format starts that way
 //   3. a first line `% Adams / MATLAB Interface`     -> Adams/Controls plant script
@@ -38,7 +39,8 @@ enum class FileFormat {
 const char* format_name(FileFormat format);
 
 // `text` as returned by prepare_text (binary content has been refused there). Throws InputError
-// for MATSAVE files, whose layout is unknown.
+// for MATSAVE files, whose layout is unknown, and (unless lenient) for the FSAVE magic in
+// another case.
 FileFormat detect_format(std::string_view text, const std::string& file,
                          const ReaderOptions& options);
 

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "io/number_token.hpp"
@@ -10,18 +11,53 @@
 namespace rtmor {
 namespace {
 
-// Reads an unsigned decimal integer at text[i...], advancing i; -1 when there is none.
+// Reads an unsigned decimal integer at text[i...], advancing i past all its digits; -1 when there
+// is none. A value above kSaturated reads as kSaturated, which every limit below refuses, so a
+// count of 99999999 is reported as too large rather than as missing.
+constexpr long kSaturated = 1000000000;
 long read_count(std::string_view text, std::size_t& i) {
   if (i >= text.size() || !is_ascii_digit(text[i]))
     return -1;
   long value = 0;
   while (i < text.size() && is_ascii_digit(text[i])) {
-    value = value * 10 + (text[i] - '0');
-    if (value > 100000)
-      return -1;
+    value = std::min(kSaturated, value * 10 + (text[i] - '0'));
     ++i;
   }
   return value;
+}
+
+// Largest field width, number of decimals and scale factor: no real file comes near, and a
+// larger one only shifts every value out of the range of a double.
+constexpr long kMaxWidth = 1000;
+// Largest repeat count (fields per record).
+constexpr long kMaxRepeat = 100000;
+
+// "17" or, for a saturated count, "more than 999999999"; for messages.
+std::string count_text(long value) {
+  return value >= kSaturated ? fmt::format("more than {}", kSaturated - 1)
+                             : fmt::format("{}", value);
+}
+
+// The last record of the file stops before the end of a field that is still to be read, and no
+// line end follows. A short record that ends with a line end is padded with blanks (editors strip
+// trailing blanks); without one, the record was cut off where the file was cut. Reading the field
+// padded would turn `-2.00000000000000000E+00` cut to `-2.000` into -0.2 under 1P, and leave
+// the matrices after it out, so the file is refused at the point where it ends.
+[[noreturn]] void fail_cut_record(const LineReader& reader, const FortranFormat& format,
+                                  std::string_view record, std::size_t start,
+                                  const std::string& element) {
+  const long first = static_cast<long>(start + 1);
+  const long last = static_cast<long>(start) + format.width;
+  const long end_column = static_cast<long>(record.size() + 1);
+  if (start < record.size()) {
+    reader.fail(end_column,
+                fmt::format("the file ends inside the field of {} (columns {}-{}, only {} of its "
+                            "{} characters present, no line end): the file was cut short",
+                            element, first, last, record.size() - start, format.width));
+  }
+  reader.fail(end_column, fmt::format("the file ends inside a record, before the field of {} "
+                                      "(columns {}-{} of {}): the file was cut short",
+                                      element, first, last, format.text));
 }
 
 }  // namespace
@@ -45,13 +81,21 @@ FortranFormat parse_fortran_format(std::string_view text, const SourceLocation& 
   std::size_t i = 0;
   long first = read_count(body, i);
   if (i < body.size() && body[i] == 'P') {  // scale factor kP (k may be signed in Fortran)
-    format.scale = static_cast<int>(first < 0 ? 0 : first);
     if (first < 0)
       return unsupported("a scale factor needs its count, as in 1P");
+    if (first > kMaxWidth) {
+      return unsupported(fmt::format("the scale factor {}P is above the limit of {}",
+                                     count_text(first), kMaxWidth));
+    }
+    format.scale = static_cast<int>(first);
     ++i;
     if (i < body.size() && body[i] == ',')
       ++i;
     first = read_count(body, i);
+  }
+  if (first > kMaxRepeat) {
+    return unsupported(fmt::format("the repeat count {} is above the limit of {} fields per record",
+                                   count_text(first), kMaxRepeat));
   }
   format.repeat = first < 0 ? 1 : static_cast<int>(first);
   if (format.repeat < 1)
@@ -67,8 +111,10 @@ FortranFormat parse_fortran_format(std::string_view text, const SourceLocation& 
   const long width = read_count(body, i);
   if (width < 1)
     return unsupported("the field width is missing");
-  if (width > 1000)
-    return unsupported("a field wider than 1000 characters");
+  if (width > kMaxWidth) {
+    return unsupported(fmt::format("the field width {} is above the limit of {} characters",
+                                   count_text(width), kMaxWidth));
+  }
   format.width = static_cast<int>(width);
   if (format.kind != 'I') {
     if (i >= body.size() || body[i] != '.')
@@ -77,6 +123,10 @@ FortranFormat parse_fortran_format(std::string_view text, const SourceLocation& 
     const long decimals = read_count(body, i);
     if (decimals < 0)
       return unsupported("the number of decimals is missing");
+    if (decimals > kMaxWidth) {
+      return unsupported(fmt::format("the number of decimals {} is above the limit of {}",
+                                     count_text(decimals), kMaxWidth));
+    }
     format.decimals = static_cast<int>(decimals);
     if (i < body.size() && body[i] == 'E') {  // Ew.dEe: exponent width, irrelevant on input
       ++i;
@@ -176,8 +226,8 @@ void read_formatted_values(LineReader& reader, const FortranFormat& format, Inde
   std::vector<Token> tokens;
   while (k < count) {
     if (!reader.next_line()) {
-      reader.fail(0, fmt::format("the file ends before {} is read ({} of {} values)", element(k), k,
-                                 count));
+      reader.fail_at_end(
+          fmt::format("the file ends before {} is read ({} of {} values)", element(k), k, count));
     }
     const std::string_view record = reader.line();
     const std::size_t used = width * per_record;
@@ -189,6 +239,8 @@ void read_formatted_values(LineReader& reader, const FortranFormat& format, Inde
     for (std::size_t f = 0; f < per_record && k < count; ++f, ++k) {
       // A short record is padded with blanks, as Fortran does; only this field is copied.
       const std::size_t start = f * width;
+      if (start + width > record.size() && reader.ends_inside_line())
+        fail_cut_record(reader, format, record, start, element(k));
       padded.assign(start < record.size() ? record.substr(start, width) : std::string_view());
       padded.resize(width, ' ');
       const std::string_view field = padded;

@@ -5,8 +5,11 @@
 // with X one of E, D, F, G (reals) or I (integers), blanks allowed anywhere inside. A record
 // holds r fields of w characters; a short record is padded with blanks (editors strip trailing
 // blanks, Fortran pads), so fields are sliced by column and neighbours may touch (`0.000-3.440`
-// with F6.3). Inside a field blanks are ignored (Fortran's default BN rule); an all-blank field
-// is 0 and raises a warning. The exponent letter may be missing (`0.1234567-100`, as Fortran
+// with F6.3). The exception is the last record of a file that ends without a line end: when it
+// stops before a field still to be read ends, the file was cut there, and that is an error.
+// Limits: w, d and k at most 1000, r at most 100000 (a larger count is reported as such).
+// Inside a field blanks are ignored (Fortran's default BN rule); an all-blank field is 0 and
+// raises a warning. The exponent letter may be missing (`0.1234567-100`, as Fortran
 // writes three-digit exponents); a mantissa without a point has d implied decimals (F8.3 reads
 // `1234` as 1.234); a field without exponent is divided by 10^k under a scale factor kP (and
 // warned about: only hand-edited files have it, a 1PE writer always writes the exponent). A field

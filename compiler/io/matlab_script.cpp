@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <map>
 
 #include "io/number_token.hpp"
 #include "support/ascii.hpp"
@@ -234,8 +235,12 @@ Matrix read_matrix(Cursor& c, const std::string& name) {
     skip_blanks(c, &saw_blank);
     if (saw_blank)
       separated = true;
-    if (c.eof())
-      throw InputError(start, fmt::format("{}: the matrix opened here has no closing ']'", name));
+    if (c.eof()) {
+      throw InputError(start, fmt::format("{}: the matrix opened here has no closing ']': the file "
+                                          "ends first (at line {}, column {}), so it was cut "
+                                          "short or the ']' is missing",
+                                          name, c.at().line, c.at().column));
+    }
     const char ch = c.peek();
     if (ch == ']') {
       end_row();
@@ -313,9 +318,11 @@ std::vector<std::string> read_cell(Cursor& c, const std::string& name) {
   std::vector<std::string> out;
   while (true) {
     skip_blanks(c);
-    if (c.eof())
-      throw InputError(start,
-                       fmt::format("{}: the cell array opened here has no closing '}}'", name));
+    if (c.eof()) {
+      throw InputError(start, fmt::format("{}: the cell array opened here has no closing '}}': the "
+                                          "file ends first (at line {}, column {})",
+                                          name, c.at().line, c.at().column));
+    }
     const char ch = c.peek();
     if (ch == '}') {
       c.advance();
@@ -526,6 +533,17 @@ std::vector<MatlabAssignment> parse_matlab_assignments(
   return out;
 }
 
+namespace {
+
+// The names and the sample time a MATLAB script model may set besides A, B, C, D.
+bool is_model_value(const std::string& key, const MatlabAssignment& a) {
+  if (key == "input_names" || key == "output_names" || key == "state_names")
+    return a.kind == MatlabAssignment::Kind::kStrings;
+  return key == "sample_time" && a.kind == MatlabAssignment::Kind::kMatrix && a.matrix.size() == 1;
+}
+
+}  // namespace
+
 SourceContent read_matlab_script(std::string_view text, const std::string& file,
                                  const ReaderOptions& options, Diagnostics* diagnostics) {
   SourceContent content;
@@ -533,6 +551,7 @@ SourceContent read_matlab_script(std::string_view text, const std::string& file,
   content.file = file;
   const auto assignments = parse_matlab_assignments(text, file, MatlabMode::kStrict, nullptr,
                                                     diagnostics, options.max_matrix_elements);
+  std::map<std::string, SourceLocation> assigned;  // names and sample_time, lower case
   for (const auto& a : assignments) {
     const std::string key = ascii_lower(a.name);
     const int index = model_matrix_index(options, a.name);
@@ -545,15 +564,23 @@ SourceContent read_matlab_script(std::string_view text, const std::string& file,
       }
       content.matrices[static_cast<std::size_t>(index)] = a.matrix;
       content.matrix_locations[static_cast<std::size_t>(index)] = a.where;
-    } else if (key == "input_names" && a.kind == MatlabAssignment::Kind::kStrings) {
-      content.input_names = a.strings;
-    } else if (key == "output_names" && a.kind == MatlabAssignment::Kind::kStrings) {
-      content.output_names = a.strings;
-    } else if (key == "state_names" && a.kind == MatlabAssignment::Kind::kStrings) {
-      content.state_names = a.strings;
-    } else if (key == "sample_time" && a.kind == MatlabAssignment::Kind::kMatrix &&
-               a.matrix.size() == 1) {
-      content.sample_time = a.matrix(0, 0);
+    } else if (is_model_value(key, a)) {
+      // A value given twice: MATLAB would keep the last, but a model file that says two things
+      // is refused rather than read by a rule the writer may not have meant.
+      const auto [first, inserted] = assigned.emplace(key, a.where);
+      if (!inserted) {
+        throw InputError(a.where, fmt::format("{} is assigned a second time (first at line {})",
+                                              a.name, first->second.line));
+      }
+      if (key == "input_names") {
+        content.input_names = a.strings;
+      } else if (key == "output_names") {
+        content.output_names = a.strings;
+      } else if (key == "state_names") {
+        content.state_names = a.strings;
+      } else {
+        content.sample_time = a.matrix(0, 0);
+      }
     } else {
       warn(diagnostics, a.where, fmt::format("'{}' is not part of the model; ignored", a.name));
     }

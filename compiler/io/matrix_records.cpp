@@ -22,8 +22,8 @@ void read_matrix_values(LineReader& reader, const std::optional<FortranFormat>& 
   Index k = 0;
   while (k < count) {
     if (!reader.next_data_line(tokens, '\0')) {
-      reader.fail(0, fmt::format("the file ends before {} is read ({} of {} values)", element(k), k,
-                                 count));
+      reader.fail_at_end(
+          fmt::format("the file ends before {} is read ({} of {} values)", element(k), k, count));
     }
     for (const Token& token : tokens) {
       if (k == count) {
@@ -34,10 +34,11 @@ void read_matrix_values(LineReader& reader, const std::optional<FortranFormat>& 
       const FreeNumber number = parse_free_number(token.text);
       if (number.status == NumberStatus::kInvalid || number.status == NumberStatus::kOverflow) {
         reader.fail(token.column,
-                    fmt::format("{}: expected a number, found '{}'{}", element(k), token.text,
+                    fmt::format("{}: expected a number, found '{}'{}{}", element(k), token.text,
                                 number.status == NumberStatus::kOverflow
                                     ? " (overflows the range of a double)"
-                                    : ""));
+                                    : "",
+                                &token == &tokens.back() ? reader.cut_note() : std::string()));
       }
       store(k++, number.value);
     }
@@ -68,7 +69,7 @@ HeaderLine split_header_line(const LineReader& reader) {
   if (open != std::string_view::npos) {
     std::size_t close = line.find(')', open);
     if (close == std::string_view::npos)
-      reader.fail(static_cast<long>(open + 1), "the format has no closing ')'");
+      reader.fail(static_cast<long>(open + 1), "the format has no closing ')'" + reader.cut_note());
     if (line.substr(close + 1).find_first_not_of(" \t") != std::string_view::npos) {
       reader.fail(static_cast<long>(close + 2), "unexpected text after the format");
     }

@@ -51,8 +51,8 @@ SourceContent read_matrixx_fsave(std::string_view text, const std::string& file,
     if (header.words.size() != 4) {
       reader.fail(header.words.empty() ? 1 : header.words.front().column,
                   fmt::format("expected a matrix header 'NAME ROWS COLS IMAG [(format)]', found "
-                              "{} words",
-                              header.words.size()));
+                              "{} words{}",
+                              header.words.size(), reader.cut_note()));
     }
     const std::string name(header.words[0].text);
     const SourceLocation where = reader.at(header.words[0].column);

@@ -45,8 +45,8 @@ Matrix parse_numeric_table(std::string_view text, const std::string& file, const
       first_line = reader.line_number();
     } else if (tokens.size() != cols) {
       reader.fail(tokens.front().column,
-                  fmt::format("{}: row {} has {} values but row 1 (line {}) has {}", name, rows + 1,
-                              tokens.size(), first_line, cols));
+                  fmt::format("{}: row {} has {} values but row 1 (line {}) has {}{}", name,
+                              rows + 1, tokens.size(), first_line, cols, reader.cut_note()));
     }
     for (std::size_t j = 0; j < tokens.size(); ++j) {
       const FreeNumber number = parse_free_number(tokens[j].text);

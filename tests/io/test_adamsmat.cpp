@@ -65,3 +65,16 @@ TEST_CASE("ADAMSMAT: errors name the matrix, the count and the bad index") {
                            {6, 1, "text after the 1 matrices"});
   test::expect_input_error([] { read("MATRIXx\n"); }, "m.dat", {1, 1, "'ADAMSMAT'"});
 }
+
+TEST_CASE("ADAMSMAT: a SPARSE position given twice is an error naming both entries") {
+  // Before: the last entry won in silence (A(1,2) = 7).
+  test::expect_input_error(
+      [] { read("ADAMSMAT\n1\nA\nA SPARSE RORDER 2 2 3\n1 2 5\n2 2 1\n1 2 7\n"); }, "m.dat",
+      {7, 0,
+       "A entry 3: position (1,2) is given twice (first as entry 1 at line 5); each SPARSE entry "
+       "must name a different position"});
+  // The same entries at distinct positions read as given.
+  const SourceContent s = read("ADAMSMAT\n1\nA\nA SPARSE RORDER 2 2 3\n1 2 5\n2 2 1\n2 1 7\n");
+  CHECK((*s.matrices[0])(0, 1) == 5.0);
+  CHECK((*s.matrices[0])(1, 0) == 7.0);
+}

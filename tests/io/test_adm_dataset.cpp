@@ -82,5 +82,15 @@ TEST_CASE("adm: unknown VARIABLE ids and bad id lists name the statement") {
   test::expect_input_error([&] { read(bad); }, "plant.adm",
                            {3, 0, "POUTPUT/2: VARIABLES lists 'x'"});
   test::expect_input_error([] { read("t\nVARIABLE/1\nVARIABLE/1\n"); }, "plant.adm",
-                           {3, 0, "VARIABLE/1 is defined twice"});
+                           {3, 0, "VARIABLE/1 is defined twice (first at line 2)"});
+}
+
+TEST_CASE("adm: a plant element id or UNITS given twice is an error naming the first") {
+  test::expect_input_error(
+      [] { read("t\nVARIABLE/1\nPINPUT/1, VARIABLES = 1\nPINPUT/1, VARIABLES = 1\n"); },
+      "plant.adm", {4, 0, "PINPUT/1 is defined twice (first at line 3)"});
+  // Before: the last UNITS/ won in silence.
+  test::expect_input_error(
+      [] { read("t\nUNITS/, LENGTH = METER\nVARIABLE/1\nUNITS/, LENGTH = MILLIMETER\n"); },
+      "plant.adm", {4, 0, "UNITS/ is given twice (first at line 2)"});
 }

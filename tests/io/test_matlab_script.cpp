@@ -96,6 +96,12 @@ TEST_CASE("MATLAB script: binary minus, expressions and bad tokens are refused w
   test::expect_input_error([] { script("%{\nA = [1]\n"); }, "s.m", {1, 1, "no closing '%}'"});
   test::expect_input_error([] { script("A = [1];\nA = [2];"); }, "s.m",
                            {2, 1, "A is assigned a second time (first at line 1)"});
+  // Names and the sample time too: a model file that says two things is refused.
+  test::expect_input_error([] { script("A = [1];\ninput_names = {'f'};\ninput_names = {'g'};"); },
+                           "s.m",
+                           {3, 1, "input_names is assigned a second time (first at line 2)"});
+  test::expect_input_error([] { script("sample_time = 1e-3;\nA = [1];\nsample_time = 0;"); }, "s.m",
+                           {3, 1, "sample_time is assigned a second time (first at line 1)"});
 }
 
 TEST_CASE("MATLAB script writer: 17 digits, read back exactly, names with quotes") {

@@ -74,6 +74,14 @@ TEST_CASE("FSAVE: empty matrices, scale factor without exponent, lenient magic")
   CHECK(diagnostics[2].message.find("X (1x2)") != std::string::npos);
   test::expect_input_error([] { read("MATRIXX\nA 1 1 0\n1\n"); }, "plant.mat",
                            {1, 1, "expected the header 'MATRIXx'"});
+  // Detection says what was expected too; before, such a file was taken for a numeric table and
+  // refused with "a numeric table holds one matrix...".
+  test::expect_input_error([] { detect_format("MATRIXX\nA 1 1 0\n1\n", "plant.mat", {}); },
+                           "plant.mat",
+                           {1, 1,
+                            "expected the header 'MATRIXx' (upper case, then a lower-case x) of "
+                            "a MATRIXx FSAVE file, found 'MATRIXX': the case differs (--lenient "
+                            "accepts it with a warning)"});
   ReaderOptions lenient;
   lenient.lenient = true;
   Diagnostics warned;

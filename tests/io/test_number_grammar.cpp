@@ -75,6 +75,25 @@ TEST_CASE("Fortran formats: descriptors, repeat, scale factor, blanks; others un
   }
 }
 
+TEST_CASE("Fortran formats: a count above its limit is named as such, not as missing") {
+  const SourceLocation at{"f.mat", 2, 24};
+  // Before: "the field width is missing" (the digits overflowed the reader's counter).
+  test::expect_input_error(
+      [&] { parse_fortran_format("(1P3E99999999.17)", at); }, "f.mat",
+      {2, 24, "the field width 99999999 is above the limit of 1000 characters"});
+  test::expect_input_error([&] { parse_fortran_format("(3E99999999999999999999.1)", at); }, "f.mat",
+                           {2, 24,
+                            "the field width more than 999999999 is above the "
+                            "limit of 1000 characters"});
+  test::expect_input_error([&] { parse_fortran_format("(1P3E25.5000)", at); }, "f.mat",
+                           {2, 24, "the number of decimals 5000 is above the limit of 1000"});
+  test::expect_input_error([&] { parse_fortran_format("(200000E25.17)", at); }, "f.mat",
+                           {2, 24, "the repeat count 200000 is above the limit of 100000"});
+  test::expect_input_error([&] { parse_fortran_format("(2000P3E25.17)", at); }, "f.mat",
+                           {2, 24, "the scale factor 2000P is above the limit of 1000"});
+  CHECK(parse_fortran_format("(1000E1000.1000)", at).width == 1000);  // the limits themselves
+}
+
 TEST_CASE("Fortran fields: blanks, touching signs, missing exponent letter, kP, overflow") {
   const SourceLocation at{"f", 1, 1};
   const FortranFormat e = parse_fortran_format("(3E25.17)", at);
