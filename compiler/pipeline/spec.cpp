@@ -122,6 +122,11 @@ constexpr std::pair<const char*, SignalKind> kSignalKinds[] = {
     {"noise", SignalKind::kNoise},
 };
 
+// Upper limits of the count-like keys of verify (docs/spec.md): a typo such as 1e8 points or a
+// duration of 2e6 s must fail at its key, not after gigabytes of responses.
+constexpr Index kMaxFrequencyPoints = 100000;
+constexpr long long kMaxVerifySamples = 10000000;
+
 std::string joined(const std::vector<std::string>& names) {
   std::string out = "[";
   for (std::size_t i = 0; i < names.size(); ++i)
@@ -236,7 +241,7 @@ CompileSpec load_compile_spec(const std::filesystem::path& file) {
                                     in.positive(v, "verify.tolerances." + name);
                               }});
   }
-  SourceLocation band_at;
+  SourceLocation band_at, duration_at;
   const std::vector<SpecReader::Key> verify_keys = {
       {"signals",
        [&](const YAML::Node& v) {
@@ -277,7 +282,10 @@ CompileSpec load_compile_spec(const std::filesystem::path& file) {
          }
        }},
       {"duration",
-       [&](const YAML::Node& v) { spec.verify->duration = in.positive(v, "verify.duration"); }},
+       [&](const YAML::Node& v) {
+         spec.verify->duration = in.positive(v, "verify.duration");
+         duration_at = in.at(v);
+       }},
       {"band_hz",
        [&](const YAML::Node& v) {
          band_at = in.at(v);
@@ -303,6 +311,11 @@ CompileSpec load_compile_spec(const std::filesystem::path& file) {
          spec.verify->frequency_points = in.count(v, "verify.frequency_points");
          if (spec.verify->frequency_points < 2)
            in.fail(v, "verify.frequency_points must be at least 2");
+         if (spec.verify->frequency_points > kMaxFrequencyPoints)
+           in.fail(v, fmt::format("verify.frequency_points is {}, above the limit of {} (each "
+                                  "point is a complex solve per model; the plots need a few "
+                                  "hundred)",
+                                  spec.verify->frequency_points, kMaxFrequencyPoints));
        }},
       {"noise_seed",
        [&](const YAML::Node& v) {
@@ -401,6 +414,19 @@ CompileSpec load_compile_spec(const std::filesystem::path& file) {
                        fmt::format("verify.band_hz must end below the Nyquist frequency "
                                    "1/(2*sample_time) = {} Hz, got {} Hz",
                                    nyquist, spec.verify->band_max_hz));
+  }
+
+  if (spec.verify && spec.discretize) {
+    // Every generated signal holds duration / T + 1 samples per input, and each model's response
+    // as many per output; a duration that is a typo (2e6 for 2.0) must fail here, not after
+    // gigabytes of signals.
+    const double samples = spec.verify->duration / spec.discretize->sample_time;
+    if (!(samples <= static_cast<double>(kMaxVerifySamples)))
+      throw InputError(duration_at.file.empty() ? spec.verify->at : duration_at,
+                       fmt::format("verify.duration {} s at the rig period {} s is {:.3g} samples "
+                                   "per signal, above the limit of {}",
+                                   spec.verify->duration, spec.discretize->sample_time, samples,
+                                   kMaxVerifySamples));
   }
 
   auto& o = spec.options;

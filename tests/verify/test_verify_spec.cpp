@@ -117,3 +117,33 @@ TEST_CASE("verify spec: errors name the line, the column and what was expected")
                "below the Nyquist frequency 1/(2*sample_time) = 500 Hz");
   expect_error(" [step]", 5, 9, "verify must be a mapping with the keys signals, duration");
 }
+
+TEST_CASE("verify spec: count-like keys have upper limits, checked before any work") {
+  // Before: 10^8 frequency points took 5.8 GB, then std::bad_alloc.
+  expect_error("\n  frequency_points: 100000000\n  tolerances: {hinf_relative: 1}", 6, 21,
+               "verify.frequency_points is 100000000, above the limit of 100000");
+  const rtmor::test::TempDir dir;
+  CHECK(rtmor::load_compile_spec(
+            write_spec(dir, "\n  frequency_points: 100000\n  tolerances: {hinf_relative: 1}"))
+            .verify->frequency_points == 100000);
+  // 10^5 s at the 1 ms rig period: 10^8 samples per signal.
+  expect_error("\n  duration: 1.0e5\n  tolerances: {hinf_relative: 1}", 6, 13,
+               "verify.duration 100000 s at the rig period 0.001 s is 1e+08 samples per signal, "
+               "above the limit of 10000000");
+  CHECK(rtmor::load_compile_spec(
+            write_spec(dir, "\n  duration: 1.0e4\n  tolerances: {hinf_relative: 1}"))
+            .verify->duration == 1.0e4);
+}
+
+TEST_CASE("spec: a key given twice is an error at the second, naming the first") {
+  expect_error(
+      "\n  tolerances: {hinf_relative: 1}\n  duration: 1\n  tolerances: {dc_gain_relative: 1}", 8,
+      3, "key 'tolerances' appears twice in verify (first at line 6, column 3)");
+  const rtmor::test::TempDir dir;
+  const auto path = dir / "spec.yaml";
+  std::ofstream(path) << "model: " << kModel << "\nemit: {name: Chain}\nmodel: other\n";
+  rtmor::test::expect_input_error([&] { rtmor::load_compile_spec(path); }, path.string(),
+                                  {3, 1,
+                                   "key 'model' appears twice in the spec (first at line 1, "
+                                   "column 1)"});
+}
