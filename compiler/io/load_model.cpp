@@ -1,11 +1,8 @@
 #include "io/load_model.hpp"
 
-#include <fmt/format.h>
-
 #include "io/bundle.hpp"
 #include "io/model_folder.hpp"
 #include "support/errors.hpp"
-#include "support/input_file.hpp"
 
 namespace rtmor {
 namespace fs = std::filesystem;
@@ -13,10 +10,6 @@ namespace fs = std::filesystem;
 namespace {
 
 [[noreturn]] void unknown_model(const fs::path& path) {
-  if (const auto kind = unreadable_path_kind(path)) {
-    throw InputError({path.string()},
-                     fmt::format("this is {}; expected a model folder or a regular file", *kind));
-  }
   std::error_code ec;
   if (fs::is_directory(path, ec)) {
     throw InputError({path.string()},

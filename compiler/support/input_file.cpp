@@ -7,6 +7,7 @@
 
 #include <cerrno>
 #include <cstring>
+#include <optional>
 
 #include "support/errors.hpp"
 
@@ -94,15 +95,6 @@ class FileDescriptor {
 };
 
 }  // namespace
-
-std::optional<std::string> unreadable_path_kind(const fs::path& path) {
-  struct stat st {};
-  if (::stat(path.c_str(), &st) != 0)
-    return link_problem(path, errno);
-  if (S_ISREG(st.st_mode) || S_ISDIR(st.st_mode))
-    return std::nullopt;
-  return described(path, st.st_mode);
-}
 
 bool entry_exists(const fs::path& path) {
   struct stat link {};

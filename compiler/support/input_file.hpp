@@ -10,7 +10,6 @@
 #pragma once
 
 #include <filesystem>
-#include <optional>
 #include <string>
 
 namespace rtmor {
@@ -20,12 +19,6 @@ namespace rtmor {
 // symbolic link: the message names the link's target), is a symbolic link that loops or points
 // nowhere, or when reading fails.
 std::string read_input_file(const std::filesystem::path& path);
-
-// What `path` is when it exists but cannot be an input file, as a phrase for a message: "a FIFO
-// (named pipe)", "a character device", "a symbolic link that loops (it cannot be resolved)", "a
-// symbolic link to '/dev/zero', a character device", ...; nullopt for a regular file, a folder,
-// or a path that does not exist at all (the caller's own message says what it looked for).
-std::optional<std::string> unreadable_path_kind(const std::filesystem::path& path);
 
 // True when there is a directory entry at `path`, whatever it is or leads to: a symbolic link
 // that loops or points nowhere counts, so that a reader that looks for optional files reads it

@@ -31,6 +31,16 @@ void expect_refused(const fs::path& path, const std::string& part) {
   test::expect_input_error([&] { read_input_file(path); }, path.string(), {0, 0, part});
 }
 
+// Kills the test program (SIGALRM's default action) if a FIFO read blocks after all: a
+// regression then fails at once instead of hanging the suite.
+class HangGuard {
+ public:
+  HangGuard() { ::alarm(60); }
+  ~HangGuard() { ::alarm(0); }
+  HangGuard(const HangGuard&) = delete;
+  HangGuard& operator=(const HangGuard&) = delete;
+};
+
 }  // namespace
 
 TEST_CASE("input files: a regular file is read whole, also through a symbolic link") {
@@ -43,11 +53,10 @@ TEST_CASE("input files: a regular file is read whole, also through a symbolic li
   CHECK(read_file_bytes(dir / "link") == bytes);
   write(dir / "empty", "");
   CHECK(read_input_file(dir / "empty").empty());
-  CHECK_FALSE(unreadable_path_kind(dir / "link").has_value());
-  CHECK_FALSE(unreadable_path_kind(dir / "missing").has_value());
 }
 
 TEST_CASE("input files: a FIFO is refused at once, not waited on") {
+  const HangGuard guard;
   test::TempDir dir;
   REQUIRE(::mkfifo((dir / "fifo").c_str(), 0600) == 0);
   // Before: the read blocked until some other process opened the FIFO for writing (forever).
@@ -59,7 +68,6 @@ TEST_CASE("input files: a FIFO is refused at once, not waited on") {
   expect_refused(dir / "A.mtx", "this is a symbolic link to '" +
                                     fs::canonical(dir / "fifo").string() +
                                     "', a FIFO (named pipe); expected a regular file");
-  CHECK(unreadable_path_kind(dir / "fifo") == "a FIFO (named pipe)");
 }
 
 TEST_CASE("input files: devices, sockets and folders are refused with what they are") {
@@ -99,6 +107,7 @@ TEST_CASE("input files: a symbolic link that loops or dangles says so") {
 }
 
 TEST_CASE("models: a looping link as the model, or as its A.mtx, is named as such") {
+  const HangGuard guard;  // two FIFOs below
   test::TempDir dir;
   // Before: "this folder holds no model" (A.mtx looked absent) and "no such file or folder".
   fs::create_directories(dir / "m");
