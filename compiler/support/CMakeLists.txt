@@ -1,1 +1,3 @@
-target_sources(rtmor_compiler PRIVATE errors.cpp sha256.cpp file_io.cpp allocator.cpp)
+target_sources(rtmor_compiler PRIVATE errors.cpp sha256.cpp file_io.cpp allocator.cpp
+  posix_write.cpp signal_cleanup.cpp owned_folder.cpp temporary_names.cpp output_target.cpp
+  output_files.cpp scratch_folder.cpp)

@@ -6,4 +6,5 @@ target_sources(rtmor_tests PRIVATE
   test_model_folder.cpp
   test_two_mass_analysis.cpp
   test_identifiers.cpp
+  test_output_files.cpp
 )
