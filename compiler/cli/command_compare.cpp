@@ -18,10 +18,12 @@
 #include <cmath>
 #include <filesystem>
 #include <memory>
+#include <vector>
 
 #include "cli/command.hpp"
 #include "pipeline/compile.hpp"
 #include "support/file_io.hpp"
+#include "support/output_files.hpp"
 #include "verify/comparison.hpp"
 #include "verify/csv_signal.hpp"
 #include "verify/emitted_code.hpp"
@@ -109,6 +111,11 @@ Command add_compare_command(CLI::App& parent) {
   app->add_flag("--no-emitted", options->no_emitted,
                 "Do not compile and run the generated header (model d)");
   return {app, [options] {
+            // A path that cannot take the JSON or the report is refused before the comparison.
+            if (!options->json.empty())
+              check_output_file(options->json);
+            if (!options->report.empty())
+              check_output_file(options->report);
             const CompileSpec spec = load_compile_spec(options->spec);
             if (!spec.verify)
               throw InputError({spec.file.string()},
@@ -147,14 +154,14 @@ Command add_compare_command(CLI::App& parent) {
             const std::string html =
                 options->report.empty() ? "" : html_report(result, spec.model_name);
             fmt::print("{}", table);
-            if (!options->json.empty()) {
-              write_file_atomically(options->json, json);
-              fmt::print("wrote        {}\n", options->json);
-            }
-            if (!options->report.empty()) {
-              write_file_atomically(options->report, html);
-              fmt::print("wrote        {}\n", options->report);
-            }
+            std::vector<OutputFile> files;
+            if (!options->json.empty())
+              files.push_back({options->json, json});
+            if (!options->report.empty())
+              files.push_back({options->report, html});
+            write_files_atomically(files);  // both or neither
+            for (const OutputFile& file : files)
+              fmt::print("wrote        {}\n", file.path.string());
             return result.pass ? 0 : static_cast<int>(ExitCode::kCheckFailed);
           }};
 }

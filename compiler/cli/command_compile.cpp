@@ -1,7 +1,8 @@
 // `rtmor compile SPEC.yaml [--check] [--strict] [-o DIR]`: the whole pipeline from one spec
 // (docs/spec.md) to the generated header.
 //
-// Without --check the files are written atomically into the spec's emit.dir (or DIR). With
+// Without --check the files are written into the spec's emit.dir (or DIR) as one commit: all
+// of them or none (support/output_files.hpp). With
 // --check nothing is written: the files are generated in memory and compared with those on
 // disk; exit 0 when identical, 1 with a summary of what differs. When the precision analysis
 // finds the chosen scalar unsafe, compile warns on stderr; with --strict it writes nothing and
@@ -10,10 +11,12 @@
 
 #include <filesystem>
 #include <memory>
+#include <vector>
 
 #include "cli/command.hpp"
 #include "pipeline/compile.hpp"
 #include "support/file_io.hpp"
+#include "support/output_files.hpp"
 
 namespace rtmor::cli {
 namespace {
@@ -85,11 +88,13 @@ Command add_compile_command(CLI::App& parent) {
             }
             if (options->check)
               return check_files(dir, output);
-            for (const auto& [name, bytes] : output.files) {
-              std::filesystem::create_directories(dir);
-              write_file_atomically(dir / name, bytes);
-              fmt::print("wrote        {}\n", (dir / name).string());
-            }
+            // One commit: either every file is new or all are as they were.
+            std::vector<OutputFile> files;
+            for (const auto& [name, bytes] : output.files)
+              files.push_back({dir / name, bytes});
+            write_files_atomically(files);
+            for (const OutputFile& file : files)
+              fmt::print("wrote        {}\n", file.path.string());
             return 0;
           }};
 }

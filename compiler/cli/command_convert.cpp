@@ -11,7 +11,7 @@
 #include "io/load_model.hpp"
 #include "io/matlab_script.hpp"
 #include "io/model_folder.hpp"
-#include "support/file_io.hpp"
+#include "support/output_files.hpp"
 
 namespace rtmor::cli {
 namespace {
