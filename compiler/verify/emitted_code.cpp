@@ -7,36 +7,14 @@
 #include <cstdlib>
 #include <filesystem>
 #include <limits>
-#include <random>
 #include <sstream>
 
 #include "io/number_token.hpp"
 #include "support/file_io.hpp"
+#include "support/scratch_folder.hpp"
 
 namespace rtmor {
 namespace {
-
-// A fresh folder under the system temporary directory, removed with everything in it when the
-// object goes out of scope (also when an exception passes).
-class ScratchFolder {
- public:
-  ScratchFolder() {
-    std::random_device seed;
-    path_ = std::filesystem::temp_directory_path() /
-            fmt::format("rtmor-compare-{}-{:08x}{:08x}", ::getpid(), seed(), seed());
-    std::filesystem::create_directories(path_);
-  }
-  ~ScratchFolder() {
-    std::error_code ignored;
-    std::filesystem::remove_all(path_, ignored);
-  }
-  ScratchFolder(const ScratchFolder&) = delete;
-  ScratchFolder& operator=(const ScratchFolder&) = delete;
-  const std::filesystem::path& path() const { return path_; }
-
- private:
-  std::filesystem::path path_;
-};
 
 // `text` as one single-quoted shell word.
 std::string shell_quoted(const std::string& text) {
@@ -115,10 +93,10 @@ EmittedRun run_emitted_code(const std::string& compiler, const std::string& head
                             Index inputs, Index outputs,
                             const std::vector<SampledSignal>& signals) {
   EmittedRun run;
-  const ScratchFolder scratch;
+  const ScratchFolder scratch("compare");
   const auto& dir = scratch.path();
-  write_file_atomically(dir / header_name, header_bytes);
-  write_file_atomically(dir / "driver.cpp", driver_source(header_name, qualified_class));
+  scratch.write(header_name, header_bytes);
+  scratch.write("driver.cpp", driver_source(header_name, qualified_class));
   {
     std::string text = fmt::format("{}\n", signals.size());
     for (const auto& signal : signals) {
@@ -128,7 +106,7 @@ EmittedRun run_emitted_code(const std::string& compiler, const std::string& head
           text += fmt::format("{:.17g}\n", signal.values(k, j));
       }
     }
-    write_file_atomically(dir / "inputs.txt", text);
+    scratch.write("inputs.txt", text);
   }
 
   const std::string d = shell_quoted(dir.string());

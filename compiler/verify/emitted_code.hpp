@@ -11,7 +11,8 @@
 //              -Werror -fno-exceptions -fno-rtti
 // (the flags the header promises to be clean under, design.md), and run once for all signals:
 // for each it calls reset() and then step(u, y) per sample, printing y with 17 significant
-// digits, which reads back into the same double. The folder is removed afterwards.
+// digits, which reads back into the same double. The folder (support/scratch_folder.hpp) is
+// removed afterwards, also on an exception or a SIGINT/SIGTERM.
 #pragma once
 
 #include <optional>
