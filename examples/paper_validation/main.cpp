@@ -30,8 +30,6 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <filesystem>
-#include <fstream>
 #include <string>
 #include <vector>
 
@@ -41,6 +39,8 @@
 #include "rtmor/rt/hil_loop.hpp"
 #include "rtmor/rt/pid_tuning.hpp"
 #include "rtmor/rt/simulated_rig.hpp"
+#include "support/errors.hpp"
+#include "support/output_files.hpp"
 
 namespace {
 
@@ -201,12 +201,11 @@ void write_figure(const std::string& path, const std::string& title, const Trace
                            {"X1, shaker (strut end)", "#d62728", trace.x1}}});
   chart.panels.push_back({"X1 - X2 (mm)", 1e3, {{"X1 - X2", "#2ca02c", trace.error}}});
   const std::string svg = examples::render_svg(chart);
-  std::ofstream out(path, std::ios::binary);
-  out << svg;
-  out.close();
-  if (!out) {
-    std::fprintf(stderr, "rtmor-paper-validation: error: cannot write %s\n", path.c_str());
-    std::exit(1);
+  try {
+    rtmor::write_file_atomically(path, svg);  // creates DIR; refuses what is not a regular file
+  } catch (const rtmor::InputError& e) {
+    std::fprintf(stderr, "rtmor-paper-validation: error: %s\n", e.what());
+    std::exit(2);
   }
   std::printf("wrote %s\n", path.c_str());
 }
@@ -277,8 +276,6 @@ int main(int argc, char** argv) {
     return 0;
   }
   if (const char* dir = option(argc, argv, "--figures", nullptr)) {
-    std::error_code ec;
-    std::filesystem::create_directories(dir, ec);  // a failure shows when the file is written
     const int khz = std::atoi(option(argc, argv, "--figures-khz", "5"));
     if (khz == 1)
       figures<1000>(dir, step_seconds, runup_seconds, settings);

@@ -25,7 +25,7 @@
 #include "rtmor/rt/realtime_setup.hpp"
 #include "rtmor/rt/simulated_rig.hpp"
 #include "support/errors.hpp"
-#include "support/file_io.hpp"
+#include "support/output_files.hpp"
 
 namespace {
 
@@ -210,6 +210,8 @@ int main(int argc, char** argv) {
     return code == 0 ? 0 : 2;
   }
   try {
+    if (!o.summary.empty())
+      check_output_file(o.summary);  // refused before the run, not after it
     RigConfig config = o.rig.empty() ? RigConfig{} : examples::load_rig_config(o.rig);
     if (o.rate_hz)
       config.rate_hz = *o.rate_hz;
