@@ -6,6 +6,7 @@
 #include "io/signals_file.hpp"
 #include "support/errors.hpp"
 #include "support/file_io.hpp"
+#include "support/output_files.hpp"
 #include "support/sha256.hpp"
 
 namespace rtmor {
