@@ -63,16 +63,25 @@ struct PendingFile {
   bool committed = false;
 };
 
+// Throws when the output is no longer what was inspected before the temporaries were written
+// (the same regular file, or nothing), so that a commit never renames over, or moves aside,
+// something that appeared in the meantime (a folder, a FIFO, another file).
+void check_unchanged(const PendingFile& file) {
+  struct stat st {};
+  const bool present = ::lstat(file.target.path.c_str(), &st) == 0;
+  const bool unchanged = file.target.kind == PathKind::absent
+                             ? !present && errno == ENOENT
+                             : present && S_ISREG(st.st_mode) && st.st_dev == file.target.device &&
+                                   st.st_ino == file.target.inode;
+  if (!unchanged)
+    throw InputError({file.shown.string()},
+                     "changed while rtmor was writing it (something else is there now); nothing "
+                     "was written");
+}
+
 // Keeps the old file as the backup while the new one is renamed over it: a second hard link,
 // so the output path never goes missing; moved aside when the file system has no hard links.
-// Only the file that was inspected is kept: something else put there since is refused, not
-// moved.
 void keep_backup(PendingFile& file) {
-  struct stat st {};
-  if (::lstat(file.target.path.c_str(), &st) != 0 || !S_ISREG(st.st_mode) ||
-      st.st_dev != file.target.device || st.st_ino != file.target.inode)
-    throw InputError({file.shown.string()},
-                     "was replaced by something else while rtmor was writing it; nothing written");
   file.backup = backup_path(file.target.path);
   file.undo_commit = CleanupOnSignal(OnSignal::restore, file.backup, file.target.path);
   if (::link(file.target.path.c_str(), file.backup.c_str()) != 0 &&
@@ -110,6 +119,7 @@ void commit(std::vector<PendingFile>& files) {
   for (PendingFile& file : files) {
     call_hook(testing::WriteStage::before_rename, file.shown);
     try {
+      check_unchanged(file);
       if (several && file.target.kind == PathKind::regular_file)
         keep_backup(file);
       else if (several)
@@ -228,14 +238,19 @@ void write_folder_atomically(const fs::path& dir, const std::map<std::string, st
     sync_folder(temporary);
     call_hook(testing::WriteStage::staged, dir);
     call_hook(testing::WriteStage::before_rename, dir);
-    if (target.kind == PathKind::absent) {
+    // Checked again: what was put there while the files were written must not be swapped out
+    // and deleted with the old folder.
+    const OutputTarget now = folder_output_target(dir);
+    if (now.path != target.path)
+      throw InputError({dir.string()}, "changed while rtmor was writing it; nothing was written");
+    if (now.kind == PathKind::absent) {
       if (::rename(temporary.c_str(), target.path.c_str()) != 0) {
         const int error = errno;
         throw InputError({dir.string()},
                          "cannot put the new folder in place: " + describe_errno(error));
       }
     } else {
-      replace_folder(temporary, target, dir);
+      replace_folder(temporary, now, dir);
     }
   } catch (...) {
     std::error_code ec;

@@ -396,25 +396,30 @@ TEST_CASE("output files: a commit whose second file cannot be written leaves the
 }
 
 namespace {
-// Puts a non-empty folder at `obstacle` when the `obstacle_at`-th file of a commit is about to
-// be renamed into place.
+// At the `hook_at`-th rename of a commit: puts a non-empty folder at `obstacle`, or removes
+// `obstacle` (a staged temporary) so that the rename itself fails.
 fs::path obstacle;
-int obstacle_at = 0;
+int hook_at = 0;
 void obstacle_hook(rtmor::testing::WriteStage stage, const fs::path&) {
-  if (stage == rtmor::testing::WriteStage::before_rename && --obstacle_at == 0) {
+  if (stage == rtmor::testing::WriteStage::before_rename && --hook_at == 0) {
     fs::remove(obstacle);
     fs::create_directories(obstacle / "in-the-way");
   }
 }
+void lose_temporary_hook(rtmor::testing::WriteStage stage, const fs::path&) {
+  if (stage == rtmor::testing::WriteStage::before_rename && --hook_at == 0)
+    fs::remove(obstacle);
+}
 
 // The message of a three-file commit over M.hpp and M_c.h (which exist) and M_c.cpp (which does
-// not), with an obstacle appearing at file `nth`.
-std::string commit_with_obstacle(const fs::path& dir, int nth) {
+// not), with `hook` acting on `at` before the `nth` rename.
+std::string commit_with_hook(const fs::path& dir, rtmor::testing::WriteHook hook, int nth,
+                             const fs::path& at) {
   put(dir / "M.hpp", "old header");
   put(dir / "M_c.h", "old C header");
-  obstacle = dir / (nth == 2 ? "M_c.h" : "M_c.cpp");
-  obstacle_at = nth;
-  rtmor::testing::set_write_hook(obstacle_hook);
+  obstacle = at;
+  hook_at = nth;
+  rtmor::testing::set_write_hook(hook);
   const std::string message = input_error_of([&] {
     rtmor::write_files_atomically({{dir / "M.hpp", "new header"},
                                    {dir / "M_c.h", "new C header"},
@@ -427,24 +432,47 @@ std::string commit_with_obstacle(const fs::path& dir, int nth) {
 
 TEST_CASE("output files: a rename that fails in the middle of a commit puts back what was there") {
   const TempDir dir;
-  const std::string message = commit_with_obstacle(dir.path(), 3);
-  CHECK(message ==
-        (dir / "M_c.cpp").string() + ": cannot put the new file in place: is a directory");
+  const std::string message =
+      commit_with_hook(dir.path(), lose_temporary_hook, 3, rtmor::temporary_path(dir / "M_c.cpp"));
+  CHECK(message == (dir / "M_c.cpp").string() +
+                       ": cannot put the new file in place: no such file or directory");
   CHECK(slurp(dir / "M.hpp") == "old header");
   CHECK(slurp(dir / "M_c.h") == "old C header");
-  CHECK(fs::exists(dir / "M_c.cpp" / "in-the-way"));
-  CHECK(hidden_entries(dir.path()).empty());
+  CHECK(entries(dir.path()) == std::set<std::string>{"M.hpp", "M_c.h"});
 }
 
-TEST_CASE("output files: a file replaced by something else during the commit is not moved aside") {
+namespace {
+void user_file_hook(rtmor::testing::WriteStage stage, const fs::path& output) {
+  if (stage == rtmor::testing::WriteStage::before_rename)
+    put(output / "added-meanwhile.txt", "the user's");
+}
+}  // namespace
+
+TEST_CASE(
+    "output folders: a file added to the folder during the write keeps it from being replaced") {
   const TempDir dir;
-  const std::string message = commit_with_obstacle(dir.path(), 2);
-  CHECK(message.find((dir / "M_c.h").string() + ": was replaced by something else") !=
-        std::string::npos);
-  CHECK(slurp(dir / "M.hpp") == "old header");
-  CHECK(fs::exists(dir / "M_c.h" / "in-the-way"));
-  CHECK(!fs::exists(dir / "M_c.cpp"));
-  CHECK(hidden_entries(dir.path()).empty());
+  rtmor::write_folder_atomically(dir / "model", kModelFiles);
+  rtmor::testing::set_write_hook(user_file_hook);
+  const std::string message =
+      input_error_of([&] { rtmor::write_folder_atomically(dir / "model", kModelFiles); });
+  rtmor::testing::set_write_hook(nullptr);
+  CHECK(message.find("'added-meanwhile.txt'") != std::string::npos);
+  CHECK(slurp(dir / "model" / "added-meanwhile.txt") == "the user's");
+  CHECK(entries(dir.path()) == std::set<std::string>{"model"});
+}
+
+TEST_CASE(
+    "output files: what appears at an output during the commit is neither replaced nor moved") {
+  for (const int nth : {2, 3}) {
+    CAPTURE(nth);
+    const TempDir dir;
+    const fs::path at = dir / (nth == 2 ? "M_c.h" : "M_c.cpp");
+    const std::string message = commit_with_hook(dir.path(), obstacle_hook, nth, at);
+    CHECK(message.find(at.string() + ": changed while rtmor was writing it") != std::string::npos);
+    CHECK(slurp(dir / "M.hpp") == "old header");
+    CHECK(fs::exists(at / "in-the-way"));
+    CHECK(hidden_entries(dir.path()).empty());
+  }
 }
 
 TEST_CASE("output files: SIGTERM between the renames of a commit puts back what was there") {
