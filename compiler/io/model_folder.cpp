@@ -11,6 +11,7 @@
 #include "support/errors.hpp"
 #include "support/file_io.hpp"
 #include "support/input_file.hpp"
+#include "support/output_files.hpp"
 #include "support/sha256.hpp"
 
 namespace rtmor {

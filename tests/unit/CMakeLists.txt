@@ -7,4 +7,5 @@ target_sources(rtmor_tests PRIVATE
   test_input_file.cpp
   test_two_mass_analysis.cpp
   test_identifiers.cpp
+  test_output_files.cpp
 )
