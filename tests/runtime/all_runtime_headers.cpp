@@ -6,6 +6,7 @@
 #include "rtmor/rt/cycle_record.hpp"
 #include "rtmor/rt/deadline_monitor.hpp"
 #include "rtmor/rt/fault_injection.hpp"
+#include "rtmor/rt/file_log_sink.hpp"
 #include "rtmor/rt/hil_loop.hpp"
 #include "rtmor/rt/latency_histogram.hpp"
 #include "rtmor/rt/little_endian.hpp"

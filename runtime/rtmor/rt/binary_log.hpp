@@ -9,16 +9,20 @@
 //    64 u32 skipped_periods 68 u8 overrun  69 u8 tripped  70 u8 new_trip  71 u8 reserved
 //    72 u64 reserved (0)
 // The reader rejects a wrong magic, version or record size, and a truncated last record.
+// Records are written by FileLogSink: a record counts as written once it is wholly in the file,
+// and the file never ends inside one (file_log_sink.hpp), so a log whose disk filled up still
+// reads back, with exactly the records counted as written.
 #pragma once
 
+#include <array>
 #include <cstdio>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "rtmor/rt/cycle_record.hpp"
+#include "rtmor/rt/file_log_sink.hpp"
 #include "rtmor/rt/little_endian.hpp"
-#include "rtmor/rt/log_writer.hpp"
 
 namespace rtmor::rt {
 
@@ -62,34 +66,28 @@ inline CycleRecord decode_record(const unsigned char* in) noexcept {
   return r;
 }
 
-class BinaryLogSink final : public LogSink {
+class BinaryLogSink final : public FileLogSink {
  public:
-  explicit BinaryLogSink(const std::string& path) : file_(std::fopen(path.c_str(), "wb")) {
-    if (file_ == nullptr)
-      throw std::runtime_error("cannot open log file " + path + " for writing");
-    unsigned char header[kBinaryLogHeaderSize];
-    for (std::size_t i = 0; i < 8; ++i)
-      header[i] = kBinaryLogMagic[i];
-    le::put<std::uint32_t>(header + 8, kBinaryLogVersion);
-    le::put<std::uint32_t>(header + 12, static_cast<std::uint32_t>(kBinaryLogRecordSize));
-    std::fwrite(header, 1, sizeof header, file_);
-  }
-  ~BinaryLogSink() override {
-    if (file_ != nullptr)
-      std::fclose(file_);
-  }
-  BinaryLogSink(const BinaryLogSink&) = delete;
-  BinaryLogSink& operator=(const BinaryLogSink&) = delete;
+  // Opens (truncates) `path` and writes the file header; throws std::runtime_error when it
+  // cannot.
+  explicit BinaryLogSink(const std::string& path)
+      : FileLogSink(path, file_header().data(), kBinaryLogHeaderSize) {}
 
   void write(const CycleRecord& record) override {
     unsigned char bytes[kBinaryLogRecordSize];
     encode_record(record, bytes);
-    std::fwrite(bytes, 1, sizeof bytes, file_);
+    append(bytes, sizeof bytes);
   }
-  void flush() override { std::fflush(file_); }
 
  private:
-  std::FILE* file_;
+  static std::array<unsigned char, kBinaryLogHeaderSize> file_header() noexcept {
+    std::array<unsigned char, kBinaryLogHeaderSize> header{};
+    for (std::size_t i = 0; i < 8; ++i)
+      header[i] = kBinaryLogMagic[i];
+    le::put<std::uint32_t>(header.data() + 8, kBinaryLogVersion);
+    le::put<std::uint32_t>(header.data() + 12, static_cast<std::uint32_t>(kBinaryLogRecordSize));
+    return header;
+  }
 };
 
 // Reads a whole binary log; throws std::runtime_error naming the file and byte offset of the

@@ -2,8 +2,9 @@
 // pops. A push never blocks and never allocates: when the ring is full the record is dropped
 // and counted, so the loop's timing never depends on the disk.
 //
-// Accounting: produced = pushed + dropped; the consumer counts what it writes, so after the
-// writer has drained the ring, produced == written + dropped exactly.
+// Accounting: produced = pushed + dropped; the consumer accounts for every record it pops
+// (LogWriter: written or failed), so after the writer has drained the ring,
+// produced == written + dropped + failed exactly.
 //
 // Method: Lamport's ring with monotonically increasing head (consumer) and tail (producer)
 // indices, masked by capacity - 1 (capacity a power of two). The producer publishes a slot
