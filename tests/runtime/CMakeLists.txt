@@ -8,6 +8,7 @@ target_sources(rtmor_tests PRIVATE
   test_pid_tuning.cpp
   test_safety.cpp
   test_log.cpp
+  test_log_full_disk.cpp
   test_udp.cpp
   test_udp_process.cpp
   test_hil_loop.cpp
