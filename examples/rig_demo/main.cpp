@@ -3,13 +3,15 @@
 // deadline statistics, safety, fault injection and a lossless log. See docs/runtime.md.
 //
 // Exit codes: 0 the run reached its end or stopped safely by policy (a trip ramped down);
-// 1 real-time setup refused in strict mode, or the log accounting did not balance;
+// 1 real-time setup refused in strict mode, or the log is incomplete (a write to it failed:
+// the summary's log.failed counts the records lost) or its accounting did not balance;
 // 2 usage or input error (nothing written).
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 #include <optional>
 #include <string>
@@ -129,10 +131,12 @@ int run(const RigConfig& config, const rt::FaultPlan& faults, const std::string&
     std::fprintf(stderr, "rtmor-rig-demo: real-time setup:\n%s", report.describe().c_str());
     if (config.realtime_mode == rt::RealtimeMode::strict) {
       std::fprintf(stderr, "rtmor-rig-demo: strict real-time mode: refusing to start\n");
-      if (writer) {  // no run, so no log: remove the header-only file
+      if (writer) {  // no run, so no log: remove the header-only file (never a device)
         writer->stop();
         sink.reset();
-        std::remove(config.log_path.c_str());
+        std::error_code ec;
+        if (std::filesystem::is_regular_file(std::filesystem::symlink_status(config.log_path, ec)))
+          std::filesystem::remove(config.log_path, ec);
       }
       return 1;
     }
@@ -168,23 +172,32 @@ int run(const RigConfig& config, const rt::FaultPlan& faults, const std::string&
       {"wake_latency_us", latency_json(monitor.wake_latency())},
       {"trips", trips},
       {"stopped_safely", result.stopped_safely},
-      {"log", {{"produced", log.produced}, {"written", log.written}, {"dropped", log.dropped}}},
+      {"log",
+       {{"produced", log.produced},
+        {"written", log.written},
+        {"dropped", log.dropped},
+        {"failed", log.failed},
+        {"error", log.failed == 0 ? nlohmann::json(nullptr) : nlohmann::json(log.failure())}}},
       {"tracking", {{"rms_m", hil.tracking().rms()}, {"peak_m", hil.tracking().peak}}},
       {"end_stop_hits", rig.end_stop_hits()},
   };
-  if (!summary_path.empty())
-    write_file_atomically(summary_path, summary.dump(2) + "\n");
   std::printf("%llu cycles, %llu overruns, wake latency p99 %.1f us, exec p99 %.1f us, %s\n",
               static_cast<unsigned long long>(monitor.cycles()),
               static_cast<unsigned long long>(monitor.overruns()),
               rt::summarize(monitor.wake_latency()).p99_us,
               rt::summarize(monitor.execution_time()).p99_us,
               result.stopped_safely ? "stopped safely" : "ran to the end");
-  if (log.produced != log.written + log.dropped) {
+  // Said before the summary is written, which may fail on the same full disk.
+  if (log.failed != 0)
+    std::fprintf(stderr, "rtmor-rig-demo: error: %s\n",
+                 log.describe_failure(config.log_path).c_str());
+  if (!summary_path.empty())
+    write_file_atomically(summary_path, summary.dump(2) + "\n");
+  if (!log.balances()) {
     std::fprintf(stderr, "rtmor-rig-demo: log accounting does not balance\n");
     return 1;
   }
-  return 0;
+  return log.failed == 0 ? 0 : 1;
 }
 
 }  // namespace

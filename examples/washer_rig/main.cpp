@@ -8,13 +8,15 @@
 // Usage: washer_rig [--duration S] [--rate HZ] [--controller none|pid]
 //                   [--realtime strict|best-effort] [--summary FILE.json] [--log FILE.csv|.bin]
 //                   [--unbalance KG_M] [--max-rpm RPM] [--ramp RPM_PER_S]
-// Exit codes: 0 the run reached its end or stopped safely; 1 strict real-time setup failed or
-// the log accounting did not balance; 2 usage or input error (nothing written).
+// Exit codes: 0 the run reached its end or stopped safely; 1 strict real-time setup failed, or
+// the log is incomplete (a write to it failed: the summary's log.failed counts the records
+// lost) or its accounting did not balance; 2 usage or input error (nothing written).
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -24,8 +26,8 @@
 #include "rtmor/rt/binary_log.hpp"
 #include "rtmor/rt/csv_log.hpp"
 #include "rtmor/rt/hil_loop.hpp"
-#include "rtmor/rt/pid_tuning.hpp"
 #include "rtmor/rt/log_writer.hpp"
+#include "rtmor/rt/pid_tuning.hpp"
 #include "rtmor/rt/realtime_setup.hpp"
 #include "rtmor/rt/simulated_rig.hpp"
 
@@ -145,6 +147,19 @@ std::string latency_json(const rt::LatencyHistogram& h) {
   return buffer;
 }
 
+// `text` as a JSON string literal, or null when it is empty.
+std::string json_string_or_null(const std::string& text) {
+  if (text.empty())
+    return "null";
+  std::string quoted = "\"";
+  for (const char c : text) {
+    if (c == '"' || c == '\\')
+      quoted += '\\';
+    quoted += c;
+  }
+  return quoted + "\"";
+}
+
 // Runs the loop with the options `o`; returns the exit code.
 int run(const Options& o) {
   rt::SimulatedRigParameters rig_parameters;  // Table 1 shaker, Eq. 5 strut (docs/runtime.md)
@@ -198,10 +213,12 @@ int run(const Options& o) {
     std::fprintf(stderr, "washer_rig: real-time setup:\n%s", report.describe().c_str());
     if (o.realtime == rt::RealtimeMode::strict) {
       std::fprintf(stderr, "washer_rig: strict real-time mode: refusing to start\n");
-      if (writer) {
+      if (writer) {  // no run, so no log: remove the header-only file (never a device)
         writer->stop();
         sink.reset();
-        std::remove(o.log.c_str());
+        std::error_code ec;
+        if (std::filesystem::is_regular_file(std::filesystem::symlink_status(o.log, ec)))
+          std::filesystem::remove(o.log, ec);
       }
       return 1;
     }
@@ -242,7 +259,8 @@ int run(const Options& o) {
       "  \"wake_latency_us\": %s,\n"
       "  \"trips\": %s,\n"
       "  \"stopped_safely\": %s,\n"
-      "  \"log\": {\"produced\": %llu, \"written\": %llu, \"dropped\": %llu},\n"
+      "  \"log\": {\"produced\": %llu, \"written\": %llu, \"dropped\": %llu, \"failed\": %llu, "
+      "\"error\": %s},\n"
       "  \"tracking\": {\"rms_m\": %.17g, \"peak_m\": %.17g},\n"
       "  \"end_stop_hits\": %llu\n"
       "}\n",
@@ -256,8 +274,12 @@ int run(const Options& o) {
       latency_json(monitor.execution_time()).c_str(), latency_json(monitor.wake_latency()).c_str(),
       trips.c_str(), result.stopped_safely ? "true" : "false",
       static_cast<unsigned long long>(log.produced), static_cast<unsigned long long>(log.written),
-      static_cast<unsigned long long>(log.dropped), hil.tracking().rms(), hil.tracking().peak,
+      static_cast<unsigned long long>(log.dropped), static_cast<unsigned long long>(log.failed),
+      json_string_or_null(log.failure()).c_str(), hil.tracking().rms(), hil.tracking().peak,
       static_cast<unsigned long long>(rig.end_stop_hits()));
+  // Said before the summary is written, which may fail on the same full disk.
+  if (log.failed != 0)
+    std::fprintf(stderr, "washer_rig: error: %s\n", log.describe_failure(o.log).c_str());
   if (!o.summary.empty()) {
     std::FILE* f = std::fopen(o.summary.c_str(), "w");
     if (f == nullptr || std::fputs(buffer, f) < 0 || std::fclose(f) != 0) {
@@ -270,7 +292,7 @@ int run(const Options& o) {
       "(reached %.0f)\n"
       "  cycles %llu, overruns %llu, exec p99 %.2f us, wake latency p99 %.1f us\n"
       "  X1 - X2: rms %.3e m, peak %.3e m\n"
-      "  log records: produced %llu, written %llu, dropped %llu\n"
+      "  log records: produced %llu, written %llu, dropped %llu, failed %llu%s\n"
       "  %s\n",
       Reduced::kStates, 1.0 / Reduced::kSamplePeriod,
       o.controller == rt::ControllerMode::pid ? "PID" : "no PID", o.unbalance.mass_radius_kg_m,
@@ -279,12 +301,13 @@ int run(const Options& o) {
       rt::summarize(monitor.execution_time()).p99_us, rt::summarize(monitor.wake_latency()).p99_us,
       hil.tracking().rms(), hil.tracking().peak, static_cast<unsigned long long>(log.produced),
       static_cast<unsigned long long>(log.written), static_cast<unsigned long long>(log.dropped),
+      static_cast<unsigned long long>(log.failed), log.failed == 0 ? "" : " (LOG INCOMPLETE)",
       result.stopped_safely ? "stopped safely (see trips)" : "ran to the end");
-  if (log.produced != log.written + log.dropped) {
+  if (!log.balances()) {
     std::fprintf(stderr, "washer_rig: log accounting does not balance\n");
     return 1;
   }
-  return 0;
+  return log.failed == 0 ? 0 : 1;
 }
 
 }  // namespace

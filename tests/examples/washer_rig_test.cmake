@@ -1,7 +1,7 @@
 # Runs as `cmake -P` (tests/examples/CMakeLists.txt): installs BUILD_DIR into a temporary
 # prefix, configures and builds SOURCE_DIR/examples/washer_rig against it with the check of the
-# committed generated sources, runs 1 s of the loop and checks its summary JSON; then checks
-# that an altered generated header fails the build.
+# committed generated sources, runs 1 s of the loop and checks its summary JSON, runs it again
+# with its log on a full disk; then checks that an altered generated header fails the build.
 cmake_minimum_required(VERSION 3.25)
 
 function(run_step what)
@@ -72,6 +72,38 @@ if(failures)
   list(JOIN failures "\n  " text)
   message(FATAL_ERROR "washer_rig summary:\n  ${text}\n${summary}")
 endif()
+
+# A log on a full disk (a 64 KiB file-size limit, `ulimit -f 128` in sh's 512-byte blocks, with
+# SIGXFSZ ignored so that writes past it fail with EFBIG): exit 1 with the reason, the loop run
+# to its end, the accounting exact, and the CSV holding exactly the rows counted written.
+set(full_summary_file ${WORK_DIR}/full_disk_summary.json)
+set(limited "trap '' XFSZ; ulimit -f 128; exec \"$0\" --duration 1 --summary \"$1\" --log \"$2\"")
+execute_process(COMMAND sh -c "${limited}" ${build}/washer_rig ${full_summary_file}
+                        ${WORK_DIR}/full_disk_log.csv
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+set(reason "is incomplete: [0-9]+ of [0-9]+ records were not written \\(write: File too large\\)")
+if(NOT rc EQUAL 1 OR NOT err MATCHES "${reason}")
+  message(FATAL_ERROR "washer_rig with its log on a full disk: exit ${rc}, expected 1 and the "
+                      "reason:\n${out}\n${err}")
+endif()
+file(READ ${full_summary_file} summary)
+string(JSON cycles GET "${summary}" cycles)
+string(JSON skipped GET "${summary}" skipped_periods)
+string(JSON produced GET "${summary}" log produced)
+string(JSON written GET "${summary}" log written)
+string(JSON dropped GET "${summary}" log dropped)
+string(JSON failed GET "${summary}" log failed)
+string(JSON error GET "${summary}" log error)
+file(STRINGS ${WORK_DIR}/full_disk_log.csv rows)
+list(LENGTH rows lines)
+math(EXPR records "${lines} - 1")
+math(EXPR periods "${cycles} + ${skipped}")
+math(EXPR accounted "${written} + ${dropped} + ${failed}")
+if(NOT periods EQUAL 5000 OR NOT produced EQUAL cycles OR NOT accounted EQUAL produced
+   OR failed EQUAL 0 OR NOT records EQUAL written OR NOT error STREQUAL "write: File too large")
+  message(FATAL_ERROR "washer_rig with its log on a full disk: ${records} CSV records\n${summary}")
+endif()
+message(STATUS "full disk: ${err}")
 
 # The check is real: a copy of the example whose generated header differs by one byte fails.
 set(copy ${WORK_DIR}/stale)

@@ -126,3 +126,41 @@ TEST_CASE("rig demo: strict real-time mode refuses to start when a setup step fa
   CHECK(r.err.find("best-effort mode: running without the steps above") != std::string::npos);
   CHECK(std::filesystem::exists(summary));
 }
+
+TEST_CASE("rig demo: a log that fills its disk makes the run exit 1, with exact accounting") {
+  // A 64 KiB file-size limit (`ulimit -f 128` in /bin/sh's 512-byte blocks) stands for a full
+  // disk: writes past it fail with EFBIG (SIGXFSZ ignored). 1 s at 5 kHz is 5000 rows, about
+  // 600 KB of CSV. The loop must run to its end all the same: the disk never stops it.
+  for (const char* name : {"log.csv", "log.bin"}) {
+    CAPTURE(name);
+    TempDir dir;
+    const auto summary = dir / "s.json", log = dir / name;
+    const auto r = run_command(std::string("trap '' XFSZ; ulimit -f 128; exec '") +
+                               RTMOR_RIG_DEMO_EXE + "' --rate 5000 --duration 1 --log '" +
+                               log.string() + "' --summary '" + summary.string() + "'");
+    CHECK(r.exit_code == 1);
+    CHECK(r.err.find("rtmor-rig-demo: error: the log " + log.string() + " is incomplete: ") !=
+          std::string::npos);
+    CHECK(r.err.find("records were not written (write: File too large); it holds the ") !=
+          std::string::npos);
+    const auto s = nlohmann::json::parse(slurp(summary));
+    const auto produced = s["log"]["produced"].get<std::uint64_t>();
+    const auto written = s["log"]["written"].get<std::uint64_t>();
+    const auto dropped = s["log"]["dropped"].get<std::uint64_t>();
+    const auto failed = s["log"]["failed"].get<std::uint64_t>();
+    CHECK(s["log"]["error"] == "write: File too large");
+    CHECK(produced == s["cycles"].get<std::uint64_t>());
+    CHECK(produced == written + dropped + failed);
+    CHECK(failed > 0);
+    CHECK(s["cycles"].get<std::uint64_t>() + s["skipped_periods"].get<std::uint64_t>() == 5000);
+    CHECK(s["stopped_safely"] == false);
+    const auto size = std::filesystem::file_size(log);
+    CHECK(size <= 65536);
+    if (log.extension() == ".csv") {
+      CHECK(count_lines(log) == 1 + written);  // header + exactly the rows counted written
+      CHECK(slurp(log).back() == '\n');        // and the last one whole
+    } else {
+      CHECK(size == 16 + 80 * written);
+    }
+  }
+}
