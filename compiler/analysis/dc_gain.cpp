@@ -4,6 +4,8 @@
 #include <Eigen/UmfPackSupport>
 #include <limits>
 
+#include "analysis/reciprocal_condition.hpp"
+
 namespace rtmor {
 
 std::optional<Matrix> dc_gain(const StateSpace& model) {
@@ -11,7 +13,7 @@ std::optional<Matrix> dc_gain(const StateSpace& model) {
   const Matrix M = model.is_discrete() ? Matrix(Matrix::Identity(n, n) - model.A) : model.A;
   const Eigen::PartialPivLU<Matrix> lu(M);
   const double threshold = static_cast<double>(n) * std::numeric_limits<double>::epsilon() * 100.0;
-  if (!(lu.rcond() > threshold))
+  if (!(reciprocal_condition(lu) > threshold))
     return std::nullopt;
   const Matrix x = lu.solve(model.B);
   return model.is_discrete() ? Matrix(model.D + model.C * x) : Matrix(model.D - model.C * x);

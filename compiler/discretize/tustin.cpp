@@ -1,6 +1,7 @@
 #include <Eigen/LU>
 #include <cmath>
 
+#include "analysis/reciprocal_condition.hpp"
 #include "discretize/discretize.hpp"
 #include "support/errors.hpp"
 
@@ -14,16 +15,21 @@ StateSpace discretize_tustin(const StateSpace& model, double sample_time, double
   const Matrix I = Matrix::Identity(n, n);
   const Eigen::PartialPivLU<Matrix> lu(I - model.A / alpha);
   // PartialPivLU does not flag singularity; the reciprocal condition estimate does.
-  if (n > 0 && !(lu.rcond() > 1e-14))
+  if (n > 0 && !(reciprocal_condition(lu) > 1e-14))
     throw NumericalError("tustin: I - A/alpha is singular (A has an eigenvalue at alpha = " +
                          std::to_string(alpha) + ")");
-  const Matrix MB = lu.solve(model.B);
+  // Eigen's triangular solve touches element (0,0) of a right-hand side without columns (a model
+  // without inputs or outputs; undefined behaviour that UBSan reports), so those are not solved.
+  const auto solve = [](const Eigen::PartialPivLU<Matrix>& factors, const Matrix& rhs) {
+    return rhs.cols() == 0 ? Matrix(rhs.rows(), 0) : Matrix(factors.solve(rhs));
+  };
+  const Matrix MB = solve(lu, model.B);
   StateSpace out = model;
   out.A = lu.solve(I + model.A / alpha);
   out.B = (2.0 / alpha) * MB;
   // C M = (Mᵀ Cᵀ)ᵀ, solved with a factorization of the transposed matrix.
   const Eigen::PartialPivLU<Matrix> lu_transposed((I - model.A / alpha).transpose());
-  out.C = lu_transposed.solve(model.C.transpose()).transpose();
+  out.C = solve(lu_transposed, model.C.transpose()).transpose();
   out.D = model.D + model.C * MB / alpha;
   out.sample_time = sample_time;
   return out;

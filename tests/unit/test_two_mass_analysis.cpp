@@ -69,6 +69,18 @@ TEST_CASE("DC gain from the sparse descriptor form: a lattice's static complianc
   CHECK_FALSE(rtmor::dc_gain(free).has_value());
 }
 
+TEST_CASE("an exact integrator next to a stable pole has no DC gain (not NaN)") {
+  // A = diag(-1, 0): the LU of A has an exact zero pivot, for which Eigen's rcond() estimate is
+  // 1; the DC gain used to come out as NaN (`rtmor info` printed "dc gain -nan").
+  rtmor::StateSpace s;
+  s.A = Matrix::Zero(2, 2);
+  s.A(0, 0) = -1.0;
+  s.B = Matrix::Ones(2, 1);
+  s.C = Matrix::Ones(1, 2);
+  s.D = Matrix::Zero(1, 1);
+  CHECK_FALSE(rtmor::dc_gain(s).has_value());
+}
+
 TEST_CASE("a free-floating mass has marginal poles and no DC gain") {
   // m x'' = F: a rigid-body mode, a double pole at s = 0.
   rtmor::StateSpace s;
