@@ -3,10 +3,13 @@
 #include <fmt/format.h>
 
 #include <Eigen/LU>
+#include <Eigen/QR>
 #include <Eigen/SparseLU>
 #include <cmath>
+#include <limits>
 #include <set>
 
+#include "analysis/reciprocal_condition.hpp"
 #include "support/errors.hpp"
 
 namespace rtmor {
@@ -141,14 +144,61 @@ void validate(const SparseStateSpace& model, const std::string& source) {
   check_common(model, source);
 }
 
+namespace {
+
+// The limit on the reciprocal condition number of the row-equilibrated E (model/state_space.hpp).
+constexpr double kMinRcondE = 0x1p-24;
+
+// E with each row scaled by a power of 2 that brings its largest entry into [1, 2): E x' = A x +
+// B u holds row by row, so the same scaling of A and B leaves the model unchanged (exactly, being
+// radix 2), and a mass matrix that is badly scaled only by its units (a rotational inertia of
+// 1e-6 kg m^2 beside a mass of 100 kg) is not mistaken for a badly conditioned one.
+Vector row_equilibration(const Matrix& E) {
+  Vector scale(E.rows());
+  for (Index i = 0; i < E.rows(); ++i) {
+    const double largest = E.row(i).cwiseAbs().maxCoeff();
+    scale(i) = largest > 0.0 ? std::exp2(-std::floor(std::log2(largest))) : 1.0;
+  }
+  return scale;
+}
+
+[[noreturn]] void refuse_E(const Matrix& scaled_E, double rcond, const std::string& source) {
+  const Index n = scaled_E.rows();
+  // A rank-revealing factorization tells a singular E (algebraic constraints, massless degrees of
+  // freedom) from one that is merely too badly conditioned; it runs only on this failure path.
+  const Eigen::ColPivHouseholderQR<Matrix> qr(scaled_E);
+  const Index rank = qr.rank();
+  const std::string dense_commands =
+      "the dense commands (info, convert, discretize, compile, compare; hsv and reduce on the "
+      "dense path) work with E^-1 A and E^-1 B and need a nonsingular E; descriptor models with "
+      "a singular E are not supported yet";
+  if (rank < n) {
+    throw InputError({source}, fmt::format("E is singular (numerical rank {} of {}): {}", rank, n,
+                                           dense_commands));
+  }
+  throw InputError(
+      {source}, fmt::format("E is too badly conditioned to invert (reciprocal condition "
+                            "number {:.2e} after row scaling, limit {:.2e}: E^-1 A would be "
+                            "accurate to about {:.0e} only): {}",
+                            rcond, kMinRcondE, std::numeric_limits<double>::epsilon() / 2.0 / rcond,
+                            dense_commands));
+}
+
+}  // namespace
+
 StateSpace to_dense(const SparseStateSpace& model) {
   StateSpace dense;
   dense.A = Matrix(model.A);
   dense.B = model.B;
   if (!model.has_identity_E()) {
-    const Eigen::PartialPivLU<Matrix> lu{Matrix(model.E)};
-    dense.A = lu.solve(dense.A);
-    dense.B = lu.solve(dense.B);
+    const Matrix E(model.E);
+    const Vector scale = row_equilibration(E);
+    const Eigen::PartialPivLU<Matrix> lu{scale.asDiagonal() * E};
+    const double rcond = reciprocal_condition(lu);
+    if (!(rcond >= kMinRcondE))
+      refuse_E(scale.asDiagonal() * E, rcond, model.provenance.source_path);
+    dense.A = lu.solve(scale.asDiagonal() * dense.A);
+    dense.B = dense.B.cols() == 0 ? dense.B : Matrix(lu.solve(scale.asDiagonal() * dense.B));
   }
   dense.C = model.C;
   dense.D = model.D;

@@ -4,6 +4,7 @@ target_sources(rtmor_tests PRIVATE
   test_matrix_market.cpp
   test_state_space_validation.cpp
   test_model_folder.cpp
+  test_descriptor_to_dense.cpp
   test_two_mass_analysis.cpp
   test_identifiers.cpp
 )
