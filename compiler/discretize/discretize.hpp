@@ -33,7 +33,7 @@ struct DiscretizationOptions {
 //   exp([[A, B], [0, 0]] T) = [[Ad, Bd], [0, I]]     (Van Loan, IEEE TAC 23(3), 1978),
 // which avoids inverting A (A is singular for rigid-body modes). The exponential is
 // balanced_exponential (discretize/matrix_exponential.hpp: Parlett–Reinsch balancing, then
-// Eigen's scaling and squaring Padé).
+// Eigen's scaling and squaring Padé; NumericalError beyond its accuracy limit or on overflow).
 StateSpace discretize_zoh(const StateSpace& model, double sample_time);
 
 // Triangle (non-causal first-order) hold. Method: with Φ, Γ₁, Γ₂ from one exponential
@@ -63,7 +63,10 @@ TriangleHold triangle_hold(const Matrix& A, const Matrix& B, double sample_time)
 StateSpace discretize_tustin(const StateSpace& model, double sample_time, double prewarp_rad_s);
 
 // Dispatches on options.method; checks that the model is continuous and the options valid
-// (InputError at `source`: "sample_time must be > 0", "prewarp_hz must be in (0, Nyquist)").
+// (InputError at `source`: "sample_time must be > 0", "prewarp_hz must be in (0, Nyquist)"),
+// and that the result is right: NumericalError when a zoh/foh exponential is beyond its
+// accuracy limit or overflows (discretize/matrix_exponential.hpp), or any entry of the result
+// is not finite, each message naming the method, the step, the matrix and what to try.
 StateSpace discretize(const StateSpace& model, const DiscretizationOptions& options,
                       const std::string& source);
 

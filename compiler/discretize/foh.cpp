@@ -10,7 +10,8 @@ TriangleHold triangle_hold(const Matrix& A, const Matrix& B, double sample_time)
   augmented.block(0, 0, n, n) = A * sample_time;
   augmented.block(0, n, n, m) = B * sample_time;
   augmented.block(n, n + m, m, m) = Matrix::Identity(m, m);  // (I/T)·T
-  const Matrix exponential = balanced_exponential(augmented);
+  const Matrix exponential =
+      balanced_exponential(augmented, {"foh", "[A B 0; 0 0 I/T; 0 0 0]*T", sample_time, n});
   return {exponential.block(0, 0, n, n), exponential.block(0, n, n, m),
           exponential.block(0, n + m, n, m)};
 }

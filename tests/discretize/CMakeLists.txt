@@ -1,1 +1,1 @@
-target_sources(rtmor_tests PRIVATE test_discretize.cpp)
+target_sources(rtmor_tests PRIVATE test_discretize.cpp test_discretize_refusals.cpp)
