@@ -63,6 +63,7 @@ ReductionOptions reduction_options(const ReduceCliOptions& o) {
   options.hsv_tolerance = o.hsv_tol;
   options.error_budget = o.error_budget;
   options.stability_margin = o.stability_margin;
+  options.where = {o.order ? "--order" : (o.hsv_tol ? "--hsv-tol" : "--error-budget")};
   return options;
 }
 

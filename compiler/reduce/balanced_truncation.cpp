@@ -5,6 +5,7 @@
 #include <Eigen/LU>
 #include <Eigen/QR>
 #include <Eigen/SVD>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -14,6 +15,7 @@
 #include "analysis/frequency_response.hpp"
 #include "analysis/gramian_factors.hpp"
 #include "analysis/hinf_norm.hpp"
+#include "analysis/reciprocal_condition.hpp"
 #include "analysis/upper_triangular_product.hpp"
 #include "support/errors.hpp"
 
@@ -28,16 +30,17 @@ void check_options(const ReductionOptions& options) {
   const int set = int(options.order.has_value()) + int(options.hsv_tolerance.has_value()) +
                   int(options.error_budget.has_value());
   if (set != 1) {
-    throw InputError({"reduce"}, "exactly one of order, hsv tolerance and error budget is needed");
+    throw InputError(options.where,
+                     "exactly one of order, hsv tolerance and error budget is needed");
   }
   if (options.order && *options.order < 0)
-    throw InputError({"reduce"}, "the order must be >= 0");
+    throw InputError(options.where, "the order must be >= 0");
   if (options.hsv_tolerance && !(*options.hsv_tolerance >= 0.0))
-    throw InputError({"reduce"}, "the HSV tolerance must be >= 0");
+    throw InputError(options.where, "the HSV tolerance must be >= 0");
   if (options.error_budget && !(*options.error_budget >= 0.0))
-    throw InputError({"reduce"}, "the error budget must be >= 0");
+    throw InputError(options.where, "the error budget must be >= 0");
   if (!(options.stability_margin >= 0.0))
-    throw InputError({"reduce"}, "the stability margin must be >= 0");
+    throw InputError(options.where, "the stability margin must be >= 0");
 }
 
 void add_note(std::string& notes, const std::string& note) {
@@ -110,7 +113,7 @@ Realization singular_perturbation(const Realization& bal, Index r, bool discrete
   if (discrete)
     A22 -= Matrix::Identity(k, k);
   const Eigen::PartialPivLU<Matrix> lu(A22);
-  if (!(lu.rcond() > std::numeric_limits<double>::epsilon())) {
+  if (!(reciprocal_condition(lu) > std::numeric_limits<double>::epsilon())) {
     throw NumericalError("singular perturbation: the eliminated block A22 is numerically singular");
   }
   // Eigen's triangular solve touches element (0,0) of its right-hand side even when that has no
@@ -131,6 +134,48 @@ double largest_singular_value(const Eigen::MatrixXcd& M) {
 }
 
 }  // namespace
+
+void require_a_kept_state(const ReductionOptions& options, const Vector& hsv, Index minimal_order,
+                          Index stable_order, Index kept_unstable) {
+  if (stable_order + kept_unstable > 0)
+    return;
+  const std::string feedthrough =
+      "the reduced model would be the feedthrough D alone, and an rtmor model needs at least one "
+      "state";
+  if (minimal_order == 0) {
+    throw InputError(
+        options.where,
+        fmt::format("the reduction keeps no state: the model's input-output behaviour has no "
+                    "dynamics to keep, {} (no state is both reachable from the inputs and seen "
+                    "at the outputs: no inputs or outputs, or B or C zero); {}",
+                    hsv.size() == 0 || hsv(0) == 0.0
+                        ? std::string("all Hankel singular values are 0")
+                        : fmt::format("every Hankel singular value is below the round-off floor "
+                                      "(sigma_1 = {:.3e})",
+                                      hsv(0)),
+                    feedthrough));
+  }
+  if (options.hsv_tolerance) {
+    throw InputError(
+        options.where,
+        fmt::format("HSV tolerance {:g} keeps no state: it keeps sigma_i > {:g} * "
+                    "sigma_1, and sigma_1 = {:.3e} is the largest; {}. Give a "
+                    "tolerance below 1, which keeps sigma_1 at least",
+                    *options.hsv_tolerance, *options.hsv_tolerance, hsv(0), feedthrough));
+  }
+  if (options.error_budget) {
+    const double whole = 2.0 * hsv.sum();
+    throw InputError(options.where,
+                     fmt::format("error budget {:g} keeps no state: the bound 2*sum(sigma) of "
+                                 "discarding every state is {:.3e} (sigma_1 = {:.3e}), within "
+                                 "the budget; {}. Give a budget below {:.3e}",
+                                 *options.error_budget, whole, hsv(0), feedthrough, whole));
+  }
+  throw InputError(options.where,
+                   fmt::format("order 0 keeps no state (sigma_1 = {:.3e}); {}. Give an order "
+                               ">= 1",
+                               hsv(0), feedthrough));
+}
 
 ReductionResult reduce_balanced(const StateSpace& model, const ReductionOptions& options) {
   check_options(options);
@@ -165,6 +210,7 @@ ReductionResult reduce_balanced(const StateSpace& model, const ReductionOptions&
     ++minimal;
   result.minimal_order = minimal;
   Index rs = requested_stable_order(options, svd.sigma, nu, result.notes);
+  require_a_kept_state(options, svd.sigma, minimal, std::min(rs, minimal), nu);
   if (rs > minimal) {
     add_note(result.notes,
              fmt::format("stable order clipped from {} to the numerically minimal {}: sigma_{} = "

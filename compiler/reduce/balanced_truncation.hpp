@@ -50,6 +50,7 @@
 
 #include "analysis/poles.hpp"
 #include "model/state_space.hpp"
+#include "support/errors.hpp"
 
 namespace rtmor {
 
@@ -69,6 +70,9 @@ struct ReductionOptions {
   // ‖G − Gr‖∞ costs O((n_s + r_s)³) per iteration; above this many states of the error system
   // it is not computed (hinf_error stays empty and a note says so).
   Index hinf_error_max_states = 600;
+  // Where the options were given (the spec's reduce section, the CLI option), for the
+  // InputErrors about them.
+  SourceLocation where{"reduce"};
 };
 
 struct ReductionResult {
@@ -82,6 +86,17 @@ struct ReductionResult {
   std::optional<double> hinf_error;  // ‖G − Gr‖∞ (= ‖Gs − Gsr‖∞), relative accuracy 1e-9
   std::optional<double> dc_gain_error;  // σ_max(Gs(0) − Gsr(0)) (discrete: at z = 1)
 };
+
+// Throws InputError at options.where when the options keep no state at all: r_s = 0 stable
+// states and no marginal/unstable one. A reduced model of order 0 is its feedthrough D alone,
+// which rtmor neither writes (a model folder, like every model rtmor reads, has at least one
+// state) nor emits (the generated code's arrays have kStates entries); the message says why no
+// state is kept and which request would keep one. Called by reduce_balanced after choosing r_s,
+// and by the sparse path (reduce/sparse_balanced_truncation.hpp) with its resolved HSVs;
+// `minimal_order` is the number of σ_i above the round-off floor (all nonzero ones on the sparse
+// path). A stable order 0 with kept unstable states (order = kept_unstable) is legitimate.
+void require_a_kept_state(const ReductionOptions& options, const Vector& hsv, Index minimal_order,
+                          Index stable_order, Index kept_unstable);
 
 ReductionResult reduce_balanced(const StateSpace& model, const ReductionOptions& options);
 

@@ -82,6 +82,7 @@ ReductionResult reduce_balanced_sparse(const SparseStateSpace& model,
     ++nonzero;
   result.hsv.conservativeResize(nonzero);
   const Index r = choose_order(result.hsv, options, result.notes);
+  require_a_kept_state(options, result.hsv, result.hsv.size(), r, 0);
 
   Matrix right, left;  // T_R, T_L (n x r)
   if (options.method == TruncationMethod::kSquareRoot) {

@@ -246,7 +246,9 @@ TEST_CASE("order selection: HSV tolerance and error budget pick the documented o
   const StateSpace g = slicot_ab09ad_example();
   const Vector h = hankel_singular_values(g, kDefaultStabilityMargin).hsv;
   ReductionOptions options;
-  for (const double budget : {0.01, 0.0499, 0.05, 0.1, 1.0, 100.0}) {
+  // A budget of 2*sum(sigma) = 15.8 or more keeps no state: an InputError
+  // (test_no_state_kept.cpp).
+  for (const double budget : {0.01, 0.0499, 0.05, 0.1, 1.0, 15.0}) {
     options.error_budget = budget;
     const ReductionResult r = reduce_balanced(g, options);
     CAPTURE(budget);
