@@ -106,7 +106,10 @@ void print_text(const ModelSummary& s) {
     fmt::print("poles        not computed: {} states is beyond the dense eigensolver's range\n",
                s.states);
   }
-  if (s.dc_gain) {
+  if (s.dc_gain && s.dc_gain->size() == 0) {
+    fmt::print("dc gain      {}x{} (no {})\n", s.dc_gain->rows(), s.dc_gain->cols(),
+               s.inputs == 0 ? "inputs" : "outputs");
+  } else if (s.dc_gain) {
     fmt::print("dc gain      ");
     for (Index i = 0; i < s.dc_gain->rows(); ++i) {
       if (i > 0)

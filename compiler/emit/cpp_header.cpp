@@ -7,6 +7,7 @@
 
 #include "emit/number_format.hpp"
 #include "model/identifiers.hpp"
+#include "support/errors.hpp"
 
 namespace rtmor {
 namespace {
@@ -321,8 +322,14 @@ void output_function(Writer& w, Index n, bool has_d) {
 std::string emit_cpp_header(const Realization& realization, const EmitOptions& options,
                             const HeaderProvenance& provenance) {
   const StateSpace& model = realization.model;
+  // compile_model refuses such models first, with the reason in the user's terms; this guard
+  // keeps any other caller from emitting arrays of length 0 (not C++) or a continuous model.
   if (!model.is_discrete() || model.inputs() < 1 || model.outputs() < 1 || model.states() < 1)
-    throw std::logic_error("emit_cpp_header needs a discrete model with states, inputs, outputs");
+    throw InputError({}, fmt::format("the generated code needs a discrete model with at least "
+                                     "one state, one input and one output; this one has {} "
+                                     "states, {} inputs, {} outputs{}",
+                                     model.states(), model.inputs(), model.outputs(),
+                                     model.is_discrete() ? "" : " and is continuous"));
   const Index n = model.states(), m = model.inputs(), p = model.outputs();
   const bool has_d = !model.D.isZero(0.0);
 

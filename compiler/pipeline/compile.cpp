@@ -29,6 +29,20 @@ std::vector<Index> indices_of(const std::vector<std::string>& wanted,
   return out;
 }
 
+// The generated code's arrays have kInputs and kOutputs entries, and C++ has no arrays of
+// length 0; a model without inputs (an autonomous system, which from x = 0 stays at 0) or
+// without outputs has nothing for a rig to drive or read anyway.
+void require_inputs_and_outputs(const StateSpace& model, const std::string& source) {
+  if (model.inputs() > 0 && model.outputs() > 0)
+    return;
+  throw InputError({source},
+                   fmt::format("the model has {} inputs and {} outputs (B is {}x{}, C is {}x{}): "
+                               "compile generates code for a rig to drive and read, which needs "
+                               "at least one input and one output",
+                               model.inputs(), model.outputs(), model.B.rows(), model.B.cols(),
+                               model.C.rows(), model.C.cols()));
+}
+
 }  // namespace
 
 StateSpace select_signals(const StateSpace& model,
@@ -57,6 +71,7 @@ CompileOutput compile_model(const CompileSpec& spec) {
   load_options.units = spec.units;
   StateSpace model = load_model(spec.model, load_options);
   fill_default_names(model);
+  require_inputs_and_outputs(model, spec.model.string());
   CompileOutput result;
   result.summary += fmt::format("model        {} ({} states, {} inputs, {} outputs)\n",
                                 spec.model_name, model.states(), model.inputs(), model.outputs());
@@ -76,7 +91,9 @@ CompileOutput compile_model(const CompileSpec& spec) {
                        "reduce: the model is already discrete; give the "
                        "continuous model and a discretize section");
     }
-    const ReductionResult reduction = reduce_balanced(model, *spec.reduce);
+    ReductionOptions reduce_options = *spec.reduce;
+    reduce_options.where = spec.reduce_at;
+    const ReductionResult reduction = reduce_balanced(model, reduce_options);
     provenance.hsv = reduction.hsv;
     provenance.error_bound = reduction.error_bound;
     provenance.reduction_notes = reduction.notes;

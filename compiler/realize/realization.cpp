@@ -65,6 +65,12 @@ Realization schur_realization(const StateSpace& model) {
 }  // namespace
 
 Realization realize(const StateSpace& model, RealizationForm form, double max_condition) {
+  // Eigen's real Schur and eigen solvers crash on a 0 x 0 matrix; compile_model never gets here
+  // with one (reduce_balanced refuses a reduction that keeps no state), other callers learn why.
+  if (model.states() == 0)
+    throw InputError({},
+                     "realize: the model has no states; an implementation form needs at "
+                     "least one");
   Realization out;
   out.requested = form;
   if (form == RealizationForm::kDense) {

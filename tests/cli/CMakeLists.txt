@@ -1,1 +1,1 @@
-target_sources(rtmor_tests PRIVATE test_cli_info.cpp test_cli_sparse_path.cpp)
+target_sources(rtmor_tests PRIVATE test_cli_info.cpp test_cli_sparse_path.cpp test_empty_models.cpp)
