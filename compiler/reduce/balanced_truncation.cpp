@@ -142,18 +142,15 @@ void require_a_kept_state(const ReductionOptions& options, const Vector& hsv, In
   const std::string feedthrough =
       "the reduced model would be the feedthrough D alone, and an rtmor model needs at least one "
       "state";
+  // The floor ns*eps*sigma_1 is below sigma_1 whenever sigma_1 > 0, and the sparse path counts
+  // the nonzero HSVs, so a minimal order 0 means sigma_1 = 0.
   if (minimal_order == 0) {
-    throw InputError(
-        options.where,
-        fmt::format("the reduction keeps no state: the model's input-output behaviour has no "
-                    "dynamics to keep, {} (no state is both reachable from the inputs and seen "
-                    "at the outputs: no inputs or outputs, or B or C zero); {}",
-                    hsv.size() == 0 || hsv(0) == 0.0
-                        ? std::string("all Hankel singular values are 0")
-                        : fmt::format("every Hankel singular value is below the round-off floor "
-                                      "(sigma_1 = {:.3e})",
-                                      hsv(0)),
-                    feedthrough));
+    throw InputError(options.where,
+                     fmt::format("the reduction keeps no state: the model's input-output "
+                                 "behaviour has no dynamics to keep, all Hankel singular values "
+                                 "are 0 (no state is both reachable from the inputs and seen at "
+                                 "the outputs: no inputs or outputs, or B or C zero); {}",
+                                 feedthrough));
   }
   if (options.hsv_tolerance) {
     throw InputError(
