@@ -5,6 +5,7 @@
 #include <algorithm>
 
 #include "io/number_token.hpp"
+#include "model/identifiers.hpp"
 #include "support/ascii.hpp"
 
 namespace rtmor {
@@ -577,8 +578,17 @@ void append_matrix(fmt::memory_buffer& out, const char* name, const Matrix& m) {
   fmt::format_to(std::back_inserter(out), "];\n");
 }
 
+// A cell array of single-quoted strings: a quote is doubled, every other character is itself
+// (MATLAB and Octave have no escapes in single quotes). A line break cannot be written that
+// way; the names a model holds never have one (validate refuses control characters), and a
+// name that does anyway is refused rather than written into a script that does not parse.
 void append_names(fmt::memory_buffer& out, const char* name,
                   const std::vector<std::string>& names) {
+  for (const auto& n : names) {
+    if (const auto problem = signal_name_problem(n))
+      throw InputError({}, fmt::format("the name '{}' cannot be written into a MATLAB script: {}",
+                                       printable_name(n), *problem));
+  }
   fmt::format_to(std::back_inserter(out), "{} = {{", name);
   for (std::size_t i = 0; i < names.size(); ++i) {
     std::string quoted;

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
+#include "model/identifiers.hpp"
 #include "support/errors.hpp"
 
 namespace rtmor {
@@ -25,6 +26,14 @@ std::vector<std::string> read_names(const YAML::Node& node, const std::string& k
     if (!item.IsScalar()) {
       throw InputError(location(file, item.Mark()),
                        fmt::format("each entry of '{}' must be a name", key));
+    }
+    // The rule validate() applies to every model (model/identifiers.hpp), checked here too
+    // because here the line is known.
+    if (const auto problem = signal_name_problem(item.Scalar())) {
+      throw InputError(location(file, item.Mark()),
+                       fmt::format("the name '{}' in '{}' is not UTF-8 text without control "
+                                   "characters: {}",
+                                   printable_name(item.Scalar()), key, *problem));
     }
     names.push_back(item.Scalar());
   }

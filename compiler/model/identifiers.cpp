@@ -1,5 +1,9 @@
 #include "model/identifiers.hpp"
+
+#include <fmt/format.h>
+
 #include "support/ascii.hpp"
+#include "support/utf8.hpp"
 
 #include <algorithm>
 #include <array>
@@ -51,6 +55,35 @@ bool is_word_char(char c) {
 }
 
 }  // namespace
+
+std::optional<std::string> signal_name_problem(std::string_view name) {
+  if (const auto bad = first_invalid_utf8(name)) {
+    return fmt::format("byte {} (0x{:02x}) is not part of well-formed UTF-8", *bad + 1,
+                       static_cast<unsigned char>(name[*bad]));
+  }
+  for (std::size_t i = 0; i < name.size(); ++i) {
+    const auto byte = static_cast<unsigned char>(name[i]);
+    if (byte < 0x20 || byte == 0x7f)
+      return fmt::format("byte {} is the control character 0x{:02x}", i + 1, byte);
+  }
+  return std::nullopt;
+}
+
+std::string printable_name(std::string_view text) {
+  std::string out;
+  for (std::size_t at = 0; at < text.size();) {
+    const std::size_t length = utf8_sequence_length(text, at);
+    const auto byte = static_cast<unsigned char>(text[at]);
+    if (length == 0 || byte < 0x20 || byte == 0x7f) {
+      out += fmt::format("\\x{:02x}", byte);
+      ++at;
+      continue;
+    }
+    out.append(text.substr(at, length));
+    at += length;
+  }
+  return out;
+}
 
 std::string to_identifier(std::string_view name) {
   std::string out;

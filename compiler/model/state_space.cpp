@@ -7,6 +7,7 @@
 #include <cmath>
 #include <set>
 
+#include "model/identifiers.hpp"
 #include "support/errors.hpp"
 
 namespace rtmor {
@@ -67,9 +68,17 @@ void check_names(const std::vector<std::string>& names, Index count, const char*
                      fmt::format("{} {} names for {} {}", names.size(), kind, count, kind_plural));
   }
   std::set<std::string> seen;
-  for (const auto& name : names) {
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    const std::string& name = names[i];
     if (name.empty())
       throw InputError({source}, fmt::format("an {} name is empty", kind));
+    // Names travel into JSON, YAML, MATLAB scripts and generated code: refused here, once,
+    // rather than escaped (or replaced by U+FFFD) differently by each of them.
+    if (const auto problem = signal_name_problem(name)) {
+      throw InputError({source}, fmt::format("{} name {} ('{}') is not UTF-8 text without control "
+                                             "characters: {}",
+                                             kind, i + 1, printable_name(name), *problem));
+    }
     if (!seen.insert(name).second) {
       throw InputError({source}, fmt::format("{} name '{}' appears twice", kind, name));
     }

@@ -1,9 +1,12 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <numbers>
+#include <string>
+#include <vector>
 
 #include "support/run_command.hpp"
 #include "support/two_mass.hpp"
@@ -100,4 +103,27 @@ TEST_CASE("exit codes: 0 for help and version, 2 for usage and input errors") {
   CHECK(bad.err == "rtmor: error: " + (dir / "bad" / "A.mtx").string() +
                        ":3:1: expected a real number, found 'oops'\n");
   CHECK(bad.out.empty());
+}
+
+TEST_CASE("a name that is not UTF-8 is an input error, not a JSON error, in every command") {
+  // Issue 17: `info --json` ended with "internal error: [json.exception.type_error.316] invalid
+  // UTF-8 byte", exit 3; `convert --to matlab` wrote a script that does not parse.
+  rtmor::test::TempDir dir;
+  const auto script = dir / "model.m";
+  std::ofstream(script, std::ios::binary)
+      << "A = [-1 0; 0 -2];\nB = [1; 1];\nC = [1 0; 0 1];\nD = [0; 0];\nsample_time = 0;\n"
+         "input_names = {'f\xffo'};\noutput_names = {'y1'; 'y2'};\n"
+         "state_names = {'x1'; 'x2'};\n";
+  const std::vector<std::string> commands = {"info --json", "info", "hsv",
+                                             "convert --to matlab -o " + (dir / "out.m").string()};
+  for (const auto& command : commands) {
+    const auto result = run_rtmor(command + " '" + script.string() + "'");
+    INFO(command);
+    CHECK(result.exit_code == 2);
+    CHECK(result.err == "rtmor: error: " + script.string() +
+                            ": input name 1 ('f\\xffo') is not UTF-8 text without control "
+                            "characters: byte 2 (0xff) is not part of well-formed UTF-8\n");
+    CHECK(result.out.empty());
+  }
+  CHECK_FALSE(std::filesystem::exists(dir / "out.m"));
 }

@@ -2,10 +2,13 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <fstream>
 #include <string>
 
 #include "io/expect_input_error.hpp"
 #include "io/matlab_script.hpp"
+#include "support/run_command.hpp"
+#include "support/temp_dir.hpp"
 
 using namespace rtmor;
 
@@ -131,4 +134,49 @@ TEST_CASE("MATLAB script writer: 17 digits, read back exactly, names with quotes
   CHECK(e.matrices[1]->rows() == 2);
   CHECK(e.matrices[1]->cols() == 0);
   CHECK(e.matrices[2]->cols() == 2);
+}
+
+TEST_CASE("MATLAB script writer: hostile names read back, and a line break is refused") {
+  // Issue 17: an output named "y\nz" gave a script that does not parse. Names are refused at
+  // load (model/identifiers.hpp); every other name the writer must write so that the reader (and
+  // Octave) read it back as it was.
+  StateSpace model;
+  model.A = Matrix::Identity(2, 2);
+  model.B = Matrix::Ones(2, 6);
+  model.C = Matrix::Ones(7, 2);
+  model.D = Matrix::Zero(7, 6);
+  model.input_names = {"it's", "''", "50% load", "a...b", "{x}; y, z", "C:\\dir\\"};
+  model.output_names = {"\"q\"",
+                        "F\xc3\xbc\xc3\x9f"
+                        "e [N]",
+                        "?\?/",
+                        " lead",
+                        "trail ",
+                        "%{",
+                        "%}"};
+  model.state_names = {"x1", "...%"};
+  const std::string text = format_matlab_script(model);
+  const SourceContent back = script(text);
+  CHECK(back.input_names == model.input_names);
+  CHECK(back.output_names == model.output_names);
+  CHECK(back.state_names == model.state_names);
+  // Octave, when installed (the dev machine, not CI), reads the same names.
+  if (test::run_command("command -v octave-cli").exit_code == 0) {
+    test::TempDir dir;
+    std::ofstream(dir / "model.m", std::ios::binary) << text;
+    std::string expected;
+    for (const auto* names : {&model.input_names, &model.output_names, &model.state_names}) {
+      for (const auto& name : *names)
+        expected += "<" + name + ">\n";
+    }
+    const auto octave = test::run_command(
+        "cd '" + dir.path().string() +
+        "' && octave-cli --no-gui --quiet --eval \"source('model.m'); "
+        "for c = [input_names; output_names; state_names]', printf('<%s>\\n', c{1}); end\"");
+    REQUIRE_MESSAGE(octave.exit_code == 0, octave.err);
+    CHECK(octave.out == expected);
+  }
+  model.output_names[0] = "y\nz";
+  test::expect_input_error([&] { (void)format_matlab_script(model); }, "",
+                           {0, 0, "the name 'y\\x0az' cannot be written into a MATLAB script"});
 }

@@ -123,6 +123,27 @@ TEST_CASE("signals.yaml errors name the file and line") {
     CHECK(e.where().line == 1);
     CHECK(e.message() == "'inputs' must be a list of names, e.g. [name1, name2]");
   }
+  // A name that is not UTF-8 text without control characters (model/identifiers.hpp), at its
+  // line and column.
+  write_text(dir / "m" / "signals.yaml", "inputs: [force]\noutputs: [a, \"y\\nz\"]\n");
+  try {
+    rtmor::read_model_folder(dir / "m");
+    FAIL("expected an error");
+  } catch (const rtmor::InputError& e) {
+    CHECK(e.where().line == 2);
+    CHECK(e.where().column == 14);
+    CHECK(e.message() ==
+          "the name 'y\\x0az' in 'outputs' is not UTF-8 text without control characters: byte 2 "
+          "is the control character 0x0a");
+  }
+  write_text(dir / "m" / "signals.yaml", "inputs: [\"f\xffo\"]\noutputs: [a, b]\n");
+  try {
+    rtmor::read_model_folder(dir / "m");
+    FAIL("expected an error");
+  } catch (const rtmor::InputError& e) {
+    CHECK(e.where().line == 1);
+    CHECK(e.message().find("byte 2 (0xff) is not part of well-formed UTF-8") != std::string::npos);
+  }
 }
 
 TEST_CASE("a folder without C.mtx is refused and writing replaces stale files") {

@@ -80,6 +80,29 @@ TEST_CASE("names must match the dimensions and be unique") {
   CHECK(validation_error(s) == "model.m: an input name is empty");
 }
 
+TEST_CASE("names must be UTF-8 text without control characters") {
+  // Issue 17: such names reached JSON (an internal nlohmann error), MATLAB scripts that do not
+  // parse, and generated comments; they are refused when the model is loaded.
+  StateSpace s = rtmor::test::TwoMass{}.model();
+  s.input_names = {"f\xffo"};
+  CHECK(validation_error(s) ==
+        "model.m: input name 1 ('f\\xffo') is not UTF-8 text without control characters: byte 2 "
+        "(0xff) is not part of well-formed UTF-8");
+  s = rtmor::test::TwoMass{}.model();
+  s.output_names[1] = "y\nz";
+  CHECK(validation_error(s) ==
+        "model.m: output name 2 ('y\\x0az') is not UTF-8 text without control characters: byte 2 "
+        "is the control character 0x0a");
+  s = rtmor::test::TwoMass{}.model();
+  s.state_names[3] = "v\xed\xa0\x80";  // a UTF-16 surrogate encoded as UTF-8
+  CHECK(validation_error(s).find("model.m: state name 4 ('v\\xed\\xa0\\x80')") == 0);
+  s = rtmor::test::TwoMass{}.model();
+  s.input_names = {
+      "F\xc3\xbc\xc3\x9f"
+      "e ?\?/ \\ \"x\""};  // UTF-8, trigraphs, quotes: fine
+  CHECK(validation_error(s) == "valid");
+}
+
 TEST_CASE("the sample time must be finite and non-negative") {
   StateSpace s = rtmor::test::TwoMass{}.model();
   s.sample_time = -1e-3;
