@@ -43,9 +43,13 @@ std::string float_literal(double value) {
 
 std::string string_literal(const std::string& text) {
   std::string out = "\"";
-  for (const char c : text) {
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
     const auto byte = static_cast<unsigned char>(c);
-    if (c == '"' || c == '\\')
+    // \? for a '?' after a '?': no "??" and so no trigraph (??/ would be a backslash in C and
+    // with -trigraphs, and a -Wtrigraphs warning elsewhere).
+    const bool second_question_mark = c == '?' && i > 0 && text[i - 1] == '?';
+    if (c == '"' || c == '\\' || second_question_mark)
       out += std::string("\\") + c;
     else if (byte < 0x20 || byte == 0x7f)
       out += fmt::format("\\{:03o}", byte);

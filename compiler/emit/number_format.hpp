@@ -19,8 +19,9 @@ std::string double_literal(double value);
 // rounded value is not finite (|value| beyond the float range).
 std::string float_literal(double value);
 
-// A string literal holding `text`, valid in C and C++: quotes and backslashes escaped, control
-// characters as three-digit octal escapes (a name from a model file may carry any byte).
+// A string literal holding `text`, valid in C and C++: quotes and backslashes escaped, a
+// '?' after a '?' as \? (so that no trigraph forms), control characters as three-digit
+// octal escapes (a name from a model file may carry any byte).
 std::string string_literal(const std::string& text);
 
 }  // namespace rtmor
