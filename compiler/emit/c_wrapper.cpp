@@ -2,22 +2,24 @@
 
 #include <fmt/format.h>
 
+#include <set>
 #include <stdexcept>
 
+#include "emit/generated_identifiers.hpp"
 #include "emit/number_format.hpp"
-#include "model/identifiers.hpp"
 #include "support/ascii.hpp"
 
 namespace rtmor {
 namespace {
 
-std::string index_enum(const std::string& macro, const std::string& kind,
-                       const std::vector<std::string>& names) {
-  const std::vector<std::string> ids = to_unique_identifiers(names);
+// P_INPUT_<IDENTIFIER> or P_OUTPUT_<IDENTIFIER> of each signal; `enumerators` collects them.
+std::string index_enum(const std::string& macro, std::string_view infix,
+                       const std::vector<std::string>& ids, std::set<std::string>& enumerators) {
   std::string out = "enum {\n";
   for (std::size_t i = 0; i < ids.size(); ++i) {
-    out += fmt::format("  {}_{}_{} = {}{}\n", macro, kind, ascii_upper(ids[i]), i,
-                       i + 1 < ids.size() ? "," : "");
+    const std::string enumerator = macro + std::string(infix) + ascii_upper(ids[i]);
+    out += fmt::format("  {} = {}{}\n", enumerator, i, i + 1 < ids.size() ? "," : "");
+    enumerators.insert(enumerator);
   }
   return out + "};\n";
 }
@@ -32,19 +34,24 @@ std::string name_table(const std::string& symbol, const std::vector<std::string>
 }  // namespace
 
 std::string c_prefix(const EmitOptions& options) {
+  // In the global namespace the struct P cannot be the class's name: a C++ file that includes
+  // both headers (the wrapper's own source does) would declare the name twice.
+  if (options.name_space.empty())
+    return options.name + "_c";
   std::string prefix;
-  std::string_view rest = options.name_space;
-  while (!rest.empty()) {
-    const std::size_t colons = rest.find("::");
-    prefix += std::string(rest.substr(0, colons)) + "_";
-    rest = colons == std::string_view::npos ? std::string_view() : rest.substr(colons + 2);
-  }
+  for (const auto& part : namespace_components(options.name_space))
+    prefix += part + "_";
   return prefix + options.name;
 }
 
 CWrapperFiles emit_c_wrapper(const StateSpace& model, const EmitOptions& options) {
   if (!model.is_discrete() || model.states() < 1 || model.inputs() < 1 || model.outputs() < 1)
     throw std::logic_error("emit_c_wrapper needs a discrete model with states, inputs, outputs");
+  for (const auto& problem : {class_name_problem(options.name),
+                              namespace_problem(options.name_space), c_prefix_problem(options)}) {
+    if (problem)
+      throw std::logic_error("emit_c_wrapper: " + *problem);
+  }
   const std::string p = c_prefix(options);
   const std::string macro = ascii_upper(p);
   const std::string scalar = to_string(options.scalar);
@@ -69,8 +76,10 @@ CWrapperFiles emit_c_wrapper(const StateSpace& model, const EmitOptions& options
   h += fmt::format("#define {}_SAMPLE_PERIOD {} /* s */\n\n", macro,
                    double_literal(model.sample_time));
   h += "/* Indices into u and y by signal name. */\n";
-  h += index_enum(macro, "INPUT", model.input_names);
-  h += index_enum(macro, "OUTPUT", model.output_names);
+  const ModelIdentifiers identifiers = model_identifiers(model);
+  std::set<std::string> derived;
+  h += index_enum(macro, kCInputInfix, identifiers.inputs, derived);
+  h += index_enum(macro, kCOutputInfix, identifiers.outputs, derived);
   h += fmt::format(
       "\n/* The model's state, owned by the caller (static or on the stack); opaque. */\n"
       "typedef struct {0} {{\n  {1} state_[{2}];\n}} {0};\n\n",
@@ -135,6 +144,18 @@ CWrapperFiles emit_c_wrapper(const StateSpace& model, const EmitOptions& options
   s += fmt::format("extern \"C\" const char* {}_output_name(int index) {{\n", p);
   s += fmt::format(
       "  return index >= 0 && index < {}_OUTPUTS ? kOutputNames[index] : nullptr;\n}}\n", macro);
+
+  // The names made from the user's: P and its functions, the macros, the class and namespace.
+  derived.insert(p);
+  for (const auto suffix : kCFunctionSuffixes)
+    derived.insert(p + std::string(suffix));
+  for (const auto suffix : kCMacroSuffixes)
+    derived.insert(macro + std::string(suffix));
+  derived.insert(options.name);
+  for (const auto& part : namespace_components(options.name_space))
+    derived.insert(part);
+  check_emitted_identifiers(files.header, derived, files.header_name);
+  check_emitted_identifiers(files.source, derived, files.source_name);
   return files;
 }
 

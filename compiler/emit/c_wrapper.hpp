@@ -1,12 +1,15 @@
 // The optional C interface to a generated model header, for C toolchains (DSP boards, rig
 // frameworks written in C): a C header and a C++17 source that implements it with the class.
 //
-// For the class rig::washer::Washer1Dof in Washer1Dof.hpp, with P = rig_washer_Washer1Dof:
+// For the class rig::washer::Washer1Dof in Washer1Dof.hpp, with P = rig_washer_Washer1Dof
+// (a class in the global namespace, Washer1Dof, has P = Washer1Dof_c: the struct P cannot have
+// the class's name, as a C++ file may include both headers):
 //
 //   Washer1Dof_c.h    (C99 and C++; includes nothing)
 //     enum { P_STATES = n, P_INPUTS = m, P_OUTPUTS = p };
 //     #define P_SAMPLE_PERIOD <seconds>
-//     enum { P_INPUT_<name> = index, ... };  enum { P_OUTPUT_<name> = index, ... };
+//     enum { P_INPUT_<ID> = index, ... };  enum { P_OUTPUT_<ID> = index, ... };
+//                              // ID: the class's Input::/Output:: identifier, upper-cased
 //     typedef struct P { Scalar state_[n]; } P;    // the model's state; the caller owns it
 //     void P_reset(P* model);                      // x = 0; call it before any other function
 //     void P_output(const P* model, const Scalar* u, Scalar* y);
@@ -35,7 +38,8 @@ struct CWrapperFiles {
   std::string source_name, source;  // "<Name>_c.cpp" and its text
 };
 
-// The C prefix P: the namespace's identifiers and the class name joined by '_'.
+// The C prefix P: the namespace's identifiers and the class name joined by '_'; in the global
+// namespace the class name and "_c".
 std::string c_prefix(const EmitOptions& options);
 
 // The two files for the model whose C++ header emit_cpp_header produced as "<Name>.hpp".

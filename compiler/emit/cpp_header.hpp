@@ -9,8 +9,8 @@
 //     static constexpr int kStates, kInputs, kOutputs;
 //     static constexpr double kSamplePeriod;                       // seconds
 //     static constexpr const char* kInputNames[kInputs], kOutputNames[kOutputs];
-//     struct Input  { static constexpr int <identifier> = index; ... };
-//     struct Output { static constexpr int <identifier> = index; ... };
+//     struct Input  { static constexpr int <identifier> = index; ... };  // emit/
+//     struct Output { static constexpr int <identifier> = index; ... };  // generated_identifiers
 //     void reset() noexcept;                                       // x = 0
 //     void output(const Scalar* u, Scalar* y) const noexcept;     // y = C x + D u
 //     void update(const Scalar* u) noexcept;                       // x = A x + B u
@@ -32,6 +32,10 @@
 // runs each column down to its last nonzero row. A D of zeros is left out entirely.
 //
 // Output is deterministic: no timestamp, no absolute path, literals from emit/number_format.hpp.
+// The user's text reaches the header only as string literals (number_format.hpp) and comment
+// text (comment_text.hpp), and identifiers only as emit/generated_identifiers.hpp derives them,
+// so that every header compiles; the provenance comment lists the signals whose identifier is
+// not their name.
 #pragma once
 
 #include <optional>

@@ -6,7 +6,9 @@
 
 #include "emit/c_wrapper.hpp"
 #include "emit/cpp_header.hpp"
+#include "emit/generated_identifiers.hpp"
 #include "io/load_model.hpp"
+#include "model/identifiers.hpp"
 
 namespace rtmor {
 namespace {
@@ -126,6 +128,9 @@ CompileOutput compile_model(const CompileSpec& spec) {
 
   result.summary +=
       fmt::format("selected     {} inputs, {} outputs\n", model.inputs(), model.outputs());
+  // The same notes are in the header's provenance comment.
+  for (const auto& note : model_identifiers(model).notes)
+    result.summary += "identifier   " + printable_name(note) + "\n";
   result.summary +=
       fmt::format("discrete     {} states, period {} s\n", model.states(), model.sample_time);
   result.summary +=

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <functional>
 
+#include "emit/generated_identifiers.hpp"
 #include "io/number_token.hpp"
 #include "model/identifiers.hpp"
 #include "support/file_io.hpp"
@@ -101,14 +102,6 @@ class SpecReader {
     }
     return out;
   }
-  std::string identifier(const YAML::Node& node, const std::string& key) const {
-    const std::string value = text(node, key);
-    if (to_identifier(value) != value)
-      fail(node, fmt::format("'{}' must be a C++ identifier (letters, digits, _; not a keyword), "
-                             "e.g. {}",
-                             key, to_identifier(value)));
-    return value;
-  }
 
  private:
   std::string file_;
@@ -197,24 +190,21 @@ CompileSpec load_compile_spec(const std::filesystem::path& file) {
   const std::vector<SpecReader::Key> emit_keys = {
       {"name",
        [&](const YAML::Node& v) {
-         spec.name = in.identifier(v, "emit.name");
+         spec.name = in.text(v, "emit.name");
+         if (const auto problem = class_name_problem(spec.name))
+           in.fail(v, fmt::format("'emit.name' must be an identifier the generated code can use "
+                                  "as its class and file name (docs/spec.md): {}",
+                                  printable_name(*problem)));
          has_emit_name = true;
        }},
       {"namespace",
        [&](const YAML::Node& v) {
          spec.name_space = in.text(v, "emit.namespace");
-         std::string rest = spec.name_space;
-         while (true) {
-           const auto cut = rest.find("::");
-           const std::string part = rest.substr(0, cut);
-           if (part.empty() || to_identifier(part) != part)
-             in.fail(v, fmt::format("emit.namespace must be C++ identifiers joined by ::, e.g. "
-                                    "rig::washer; '{}' is not one",
-                                    part));
-           if (cut == std::string::npos)
-             break;
-           rest = rest.substr(cut + 2);
-         }
+         if (const auto problem = namespace_problem(spec.name_space))
+           in.fail(v, fmt::format("'emit.namespace' must be identifiers joined by ::, e.g. "
+                                  "rig::washer, that the generated code can use (docs/spec.md): "
+                                  "{}",
+                                  printable_name(*problem)));
        }},
       {"scalar",
        [&](const YAML::Node& v) {
@@ -380,7 +370,19 @@ CompileSpec load_compile_spec(const std::filesystem::path& file) {
          if (prewarp != (spec.discretize->prewarp_hz > 0.0))
            in.fail(v, "discretize.prewarp_hz is required with method prewarp, and only there");
        }},
-      {"emit", [&](const YAML::Node& v) { in.mapping(v, "emit", emit_keys); }},
+      {"emit",
+       [&](const YAML::Node& v) {
+         in.mapping(v, "emit", emit_keys);
+         EmitOptions options;
+         options.name = spec.name;
+         options.name_space = spec.name_space;
+         if (spec.c_wrapper && has_emit_name) {
+           if (const auto problem = c_prefix_problem(options))
+             in.fail(v, fmt::format("emit.c_wrapper: {}; choose another emit.name or "
+                                    "emit.namespace",
+                                    *problem));
+         }
+       }},
       {"verify",
        [&](const YAML::Node& v) {
          spec.verify.emplace();

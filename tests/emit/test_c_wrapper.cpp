@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -48,53 +49,66 @@ TEST_CASE("C wrapper: prefix from namespace and class name") {
   options.name = "Washer1Dof";
   options.name_space = "rig::washer";
   CHECK(c_prefix(options) == "rig_washer_Washer1Dof");
+  // In the global namespace the struct must not take the class's name (both are global there).
   options.name_space.clear();
-  CHECK(c_prefix(options) == "Washer1Dof");
+  CHECK(c_prefix(options) == "Washer1Dof_c");
 }
 
-TEST_CASE("C wrapper: a C99 program steps the model bit for bit like the C++ class") {
+namespace {
+
+// Compiles the 1-DOF washer with `emit` (c_wrapper: true), then a C99 program that steps it
+// through the C interface with prefix `p` and a C++ program that steps the class `qualified`,
+// and checks that both print the same outputs. The C++ program includes the C header too,
+// which a C++ user of both interfaces may do.
+void check_c_steps_like_cpp(const std::string& emit, const std::string& p,
+                            const std::string& qualified) {
   const test::TempDir temp;
   const fs::path& dir = temp.path();
   const fs::path spec_file = dir / "spec.yaml";
-  write_washer_spec(spec_file,
-                    "{name: Washer1Dof, namespace: rig::washer, scalar: double, c_wrapper: true}");
+  write_washer_spec(spec_file, emit);
   compile_into(spec_file, dir);
   REQUIRE(fs::exists(dir / "Washer1Dof_c.h"));
   REQUIRE(fs::exists(dir / "Washer1Dof_c.cpp"));
+  std::string macro = p;
+  for (char& c : macro)
+    c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
 
-  std::ofstream(dir / "main_c.c") << R"(#include <stdio.h>
+  std::ofstream(dir / "main_c.c") << fmt::format(R"(#include <stdio.h>
 #include <string.h>
 #include "Washer1Dof_c.h"
-int main(void) {
-  rig_washer_Washer1Dof model;
-  double u[RIG_WASHER_WASHER1DOF_INPUTS], y[RIG_WASHER_WASHER1DOF_OUTPUTS];
+int main(void) {{
+  {0} model;
+  double u[{1}_INPUTS], y[{1}_OUTPUTS];
   int k, i;
-  if (strcmp(rig_washer_Washer1Dof_input_name(0), "strut_force") != 0) return 3;
-  if (rig_washer_Washer1Dof_output_name(RIG_WASHER_WASHER1DOF_OUTPUTS) != NULL) return 4;
-  rig_washer_Washer1Dof_reset(&model);
-  for (k = 0; k < 2000; ++k) {
-    u[RIG_WASHER_WASHER1DOF_INPUT_STRUT_FORCE] = k < 1000 ? 50.0 : -20.0;
-    rig_washer_Washer1Dof_step(&model, u, y);
-    for (i = 0; i < RIG_WASHER_WASHER1DOF_OUTPUTS; ++i) printf("%.17g\n", y[i]);
-  }
+  if (strcmp({0}_input_name(0), "strut_force") != 0) return 3;
+  if ({0}_output_name({1}_OUTPUTS) != NULL) return 4;
+  {0}_reset(&model);
+  for (k = 0; k < 2000; ++k) {{
+    u[{1}_INPUT_STRUT_FORCE] = k < 1000 ? 50.0 : -20.0;
+    {0}_step(&model, u, y);
+    for (i = 0; i < {1}_OUTPUTS; ++i) printf("%.17g\n", y[i]);
+  }}
   return 0;
-}
-)";
-  std::ofstream(dir / "main_cpp.cpp") << R"(#include <cstdio>
+}}
+)",
+                                                 p, macro);
+  std::ofstream(dir / "main_cpp.cpp") << fmt::format(R"(#include <cstdio>
 #include "Washer1Dof.hpp"
-int main() {
-  using Model = rig::washer::Washer1Dof;
+#include "Washer1Dof_c.h"
+int main() {{
+  using Model = {};
   Model model;
   double u[Model::kInputs], y[Model::kOutputs];
   model.reset();
-  for (int k = 0; k < 2000; ++k) {
+  for (int k = 0; k < 2000; ++k) {{
     u[Model::Input::strut_force] = k < 1000 ? 50.0 : -20.0;
     model.step(u, y);
     for (int i = 0; i < Model::kOutputs; ++i) std::printf("%.17g\n", y[i]);
-  }
+  }}
   return 0;
-}
-)";
+}}
+)",
+                                                     qualified);
   const std::string d = quoted(dir);
   const std::string cxx_flags =
       "-std=c++17 -O2 -Wall -Wextra -Wpedantic -Wconversion -Wshadow -Wsign-conversion -Werror "
@@ -116,6 +130,22 @@ int main() {
   REQUIRE(via_cpp.exit_code == 0);
   CHECK(via_c.out.size() > 2000 * 2);
   CHECK(via_c.out == via_cpp.out);
+}
+
+}  // namespace
+
+TEST_CASE("C wrapper: a C99 program steps the model bit for bit like the C++ class") {
+  check_c_steps_like_cpp(
+      "{name: Washer1Dof, namespace: rig::washer, scalar: double, c_wrapper: true}",
+      "rig_washer_Washer1Dof", "rig::washer::Washer1Dof");
+}
+
+TEST_CASE(
+    "C wrapper: without a namespace it builds (struct Washer1Dof_c) and steps like the class") {
+  // Issue 17: the struct took the class's name, so Washer1Dof_c.cpp (which includes both
+  // headers) redefined the class.
+  check_c_steps_like_cpp("{name: Washer1Dof, scalar: double, c_wrapper: true}", "Washer1Dof_c",
+                         "Washer1Dof");
 }
 
 TEST_CASE("C wrapper: emit.c_wrapper must be a boolean, and is off by default") {

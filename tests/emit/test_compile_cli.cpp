@@ -113,7 +113,7 @@ TEST_CASE("compile spec errors name the file, line and key and exit 2 without ou
       "emit: {name: M}\n");
   CHECK(method.err.find("bad.yaml:2:43") != std::string::npos);
   const auto name = run_spec(base + "emit: {name: 3way}\n");
-  CHECK(name.err.find("C++ identifier") != std::string::npos);
+  CHECK(name.err.find("'3way' is not an identifier") != std::string::npos);
   const auto reduce = run_spec(base +
                                "reduce: {method: bfsr, order: 2, hsv_tol: 1e-3}\n"
                                "emit: {name: M}\n");
