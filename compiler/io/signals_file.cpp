@@ -4,6 +4,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "io/yaml_mapping.hpp"
+#include "model/identifiers.hpp"
 #include "support/errors.hpp"
 
 namespace rtmor {
@@ -20,6 +21,14 @@ std::vector<std::string> read_names(const YAML::Node& node, const std::string& k
     if (!item.IsScalar()) {
       throw InputError(yaml_location(file, item.Mark()),
                        fmt::format("each entry of '{}' must be a name", key));
+    }
+    // The rule validate() applies to every model (model/identifiers.hpp), checked here too
+    // because here the line is known.
+    if (const auto problem = signal_name_problem(item.Scalar())) {
+      throw InputError(yaml_location(file, item.Mark()),
+                       fmt::format("the name '{}' in '{}' is not UTF-8 text without control "
+                                   "characters: {}",
+                                   printable_name(item.Scalar()), key, *problem));
     }
     names.push_back(item.Scalar());
   }
