@@ -4,8 +4,14 @@
 
 #include <cstdio>
 
+#include "cli/option_checks.hpp"
+
 namespace rtmor::cli {
 namespace {
+
+// Each ADI step adds a block of columns to both factors; the default is 400, and far beyond
+// this many steps the factors no longer fit in memory for any model worth the sparse path.
+constexpr long long kMaxAdiIterations = 100000;
 
 nlohmann::ordered_json factor_json(const LowRankFactor& factor) {
   nlohmann::ordered_json out;
@@ -21,11 +27,11 @@ void add_adi_options(CLI::App* app, AdiCliOptions& options) {
   app->add_option("--adi-tol", options.tolerance,
                   "Sparse path: stop ADI at this relative Lyapunov residual")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(finite_positive(1.0, UpperLimit::kExcluded));
   app->add_option("--adi-max-iterations", options.max_iterations,
                   "Sparse path: fail (exit 3) beyond this many ADI shifts")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(integer_in(1, kMaxAdiIterations));
   app->add_option("--shifts", options.shifts,
                   "Sparse path: ADI shifts, auto (wachspress for a symmetric pencil, else "
                   "projection), projection (adaptive), penzl or wachspress (cyclic sets)")

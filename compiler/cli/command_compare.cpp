@@ -20,6 +20,7 @@
 #include <memory>
 
 #include "cli/command.hpp"
+#include "cli/option_checks.hpp"
 #include "pipeline/compile.hpp"
 #include "support/file_io.hpp"
 #include "verify/comparison.hpp"
@@ -103,9 +104,12 @@ Command add_compare_command(CLI::App& parent) {
       "compare",
       "Check reduced, discrete and emitted responses against the full model (spec's verify:)");
   app->add_option("spec", options->spec, "The compile spec with a verify section (YAML)")
-      ->required();
-  app->add_option("--json", options->json, "Write the metrics as JSON to FILE");
-  app->add_option("--report", options->report, "Write the standalone HTML report to FILE");
+      ->required()
+      ->check(non_empty("file name"));
+  app->add_option("--json", options->json, "Write the metrics as JSON to FILE")
+      ->check(non_empty("file name"));
+  app->add_option("--report", options->report, "Write the standalone HTML report to FILE")
+      ->check(non_empty("file name"));
   app->add_flag("--no-emitted", options->no_emitted,
                 "Do not compile and run the generated header (model d)");
   return {app, [options] {

@@ -12,6 +12,7 @@
 #include <memory>
 
 #include "cli/command.hpp"
+#include "cli/option_checks.hpp"
 #include "pipeline/compile.hpp"
 #include "support/file_io.hpp"
 
@@ -62,12 +63,15 @@ Command add_compile_command(CLI::App& parent) {
   auto options = std::make_shared<CompileOptions>();
   CLI::App* app = parent.add_subcommand(
       "compile", "Compile a model to a fixed-size C++ header from a YAML spec (docs/spec.md)");
-  app->add_option("spec", options->spec, "The compile spec (YAML)")->required();
+  app->add_option("spec", options->spec, "The compile spec (YAML)")
+      ->required()
+      ->check(non_empty("file name"));
   app->add_flag("--check", options->check,
                 "Compare the generated files with those on disk instead of writing");
   app->add_flag("--strict", options->strict,
                 "Fail (exit 3) when the precision analysis finds the scalar type unsafe");
-  app->add_option("-o,--output", options->out, "Output folder (overrides emit.dir)");
+  app->add_option("-o,--output", options->out, "Output folder (overrides emit.dir)")
+      ->check(non_empty("folder name"));
   return {app, [options] {
             const CompileSpec spec = load_compile_spec(options->spec);
             const CompileOutput output = compile_model(spec);

@@ -8,6 +8,7 @@
 
 #include "cli/command.hpp"
 #include "cli/load_options.hpp"
+#include "cli/option_checks.hpp"
 #include "io/load_model.hpp"
 #include "io/matlab_script.hpp"
 #include "io/model_folder.hpp"
@@ -30,9 +31,11 @@ Command add_convert_command(CLI::App& parent) {
   CLI::App* app = parent.add_subcommand(
       "convert", "Convert a model to a MatrixMarket folder or a MATLAB/Octave script");
   app->add_option("model", options->model, "Model: a MatrixMarket folder or an Adams export")
-      ->required();
+      ->required()
+      ->check(non_empty("path"));
   app->add_option("-o,--output", options->output, "Output folder (mtx) or file (matlab)")
-      ->required();
+      ->required()
+      ->check(non_empty("path"));
   app->add_option("--to", options->to, "Output format")
       ->capture_default_str()
       ->check(CLI::IsMember({"mtx", "matlab"}));

@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "cli/command.hpp"
+#include "cli/option_checks.hpp"
 #include "discretize/discretize.hpp"
 #include "io/load_model.hpp"
 #include "io/model_folder.hpp"
@@ -13,6 +14,10 @@
 
 namespace rtmor::cli {
 namespace {
+
+// The longest sample period accepted (s): about 11.6 days, the rig YAML's longest run; only
+// absurd periods (1e300 s) are refused here, the discretization judges its own accuracy.
+constexpr double kMaxSamplePeriod = 1e6;
 
 struct DiscretizeOptions {
   std::string model, method = "zoh", out;
@@ -26,17 +31,20 @@ Command add_discretize_command(CLI::App& parent) {
   CLI::App* app = parent.add_subcommand(
       "discretize", "Discretize a continuous model (zoh, foh, tustin, prewarp) into a folder");
   app->add_option("model", options->model, "Model: a MatrixMarket folder or an Adams export")
-      ->required();
+      ->required()
+      ->check(non_empty("path"));
   app->add_option("--sample-time", options->sample_time, "Sample period T in seconds")
       ->required()
-      ->check(CLI::PositiveNumber);
+      ->check(finite_positive(kMaxSamplePeriod));
   app->add_option("--method", options->method, "zoh, foh, tustin or prewarp")
       ->capture_default_str()
       ->check(CLI::IsMember({"zoh", "foh", "tustin", "prewarp"}));
   app->add_option("--prewarp-hz", options->prewarp_hz,
-                  "Frequency (Hz) where prewarp matches the continuous response exactly");
+                  "Frequency (Hz) where prewarp matches the continuous response exactly")
+      ->check(finite_positive());
   app->add_option("-o,--output", options->out, "Output folder (MatrixMarket model folder)")
-      ->required();
+      ->required()
+      ->check(non_empty("folder name"));
   return {app, [options] {
             DiscretizationOptions d;
             parse_discretization_method(options->method, d.method);

@@ -13,6 +13,7 @@
 #include "cli/adi_options.hpp"
 #include "cli/command.hpp"
 #include "cli/load_options.hpp"
+#include "cli/option_checks.hpp"
 #include "cli/reduction_path.hpp"
 #include "io/load_model.hpp"
 #include "reduce/sparse_balanced_truncation.hpp"
@@ -90,13 +91,14 @@ Command add_hsv_command(CLI::App& parent) {
   CLI::App* app = parent.add_subcommand(
       "hsv", "Hankel singular values of the stable part (marginal/unstable states set aside)");
   app->add_option("model", options->model, "Model: a MatrixMarket folder or an Adams export")
-      ->required();
+      ->required()
+      ->check(non_empty("path"));
   app->add_flag("--json", options->json,
                 "Print {\"hsv\": [...], \"unstable_states\": k, \"path\": ...}");
   app->add_option("--stability-margin", options->stability_margin,
                   "Dense path: poles with |Re p| <= margin*max(1,|p|) count as marginal")
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+      ->check(finite_non_negative(1.0, UpperLimit::kExcluded));
   add_path_options(app, options->path);
   add_adi_options(app, options->adi);
   add_load_options(app, options->load);

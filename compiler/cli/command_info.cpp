@@ -10,6 +10,7 @@
 #include "analysis/model_summary.hpp"
 #include "cli/command.hpp"
 #include "cli/load_options.hpp"
+#include "cli/option_checks.hpp"
 #include "io/load_model.hpp"
 
 namespace rtmor::cli {
@@ -128,12 +129,13 @@ Command add_info_command(CLI::App& parent) {
                                         "Describe a model: sizes, names, poles, modes, "
                                         "DC gain");
   app->add_option("model", options->model, "Model: a MatrixMarket folder or an Adams export")
-      ->required();
+      ->required()
+      ->check(non_empty("path"));
   app->add_flag("--json", options->json, "Print one JSON object instead of text");
   app->add_option("--stability-margin", options->stability_margin,
                   "Poles with |Re p| <= margin*max(1,|p|) count as marginal")
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+      ->check(finite_non_negative(1.0, UpperLimit::kExcluded));
   add_load_options(app, options->load);
   return {app, [options] {
             SummaryOptions summary_options;

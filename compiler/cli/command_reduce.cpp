@@ -18,6 +18,7 @@
 #include "cli/adi_options.hpp"
 #include "cli/command.hpp"
 #include "cli/load_options.hpp"
+#include "cli/option_checks.hpp"
 #include "cli/reduction_path.hpp"
 #include "io/load_model.hpp"
 #include "io/model_folder.hpp"
@@ -168,14 +169,16 @@ Command add_reduce_command(CLI::App& parent) {
   auto o = std::make_shared<ReduceCliOptions>();
   CLI::App* app = parent.add_subcommand(
       "reduce", "Balanced truncation of the stable part; marginal/unstable part kept exactly");
-  app->add_option("model", o->model, "Model: a MatrixMarket folder or an Adams export")->required();
+  app->add_option("model", o->model, "Model: a MatrixMarket folder or an Adams export")
+      ->required()
+      ->check(non_empty("path"));
   auto* order = app->add_option("--order", o->order, "Total order (counts kept unstable states)")
-                    ->check(CLI::NonNegativeNumber);
+                    ->check(integer_in(0, kMaxStateCount));
   auto* tol = app->add_option("--hsv-tol", o->hsv_tol, "Keep sigma_i > T*sigma_1")
-                  ->check(CLI::NonNegativeNumber);
+                  ->check(finite_non_negative(1.0, UpperLimit::kExcluded));
   auto* budget = app->add_option("--error-budget", o->error_budget,
                                  "Smallest order with 2*sum(discarded sigma) <= E")
-                     ->check(CLI::NonNegativeNumber);
+                     ->check(finite_non_negative());
   order->excludes(tol)->excludes(budget);
   tol->excludes(budget);
   app->add_option("--method", o->method, "sr, bfsr (balancing-free) or spa (dense path only)")
@@ -184,8 +187,10 @@ Command add_reduce_command(CLI::App& parent) {
   app->add_option("--stability-margin", o->stability_margin,
                   "Dense path: poles with |Re p| <= margin*max(1,|p|) count as marginal")
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
-  app->add_option("-o,--output", o->out, "Output folder (MatrixMarket)")->required();
+      ->check(finite_non_negative(1.0, UpperLimit::kExcluded));
+  app->add_option("-o,--output", o->out, "Output folder (MatrixMarket)")
+      ->required()
+      ->check(non_empty("folder name"));
   app->add_flag("--json", o->json, "Print one JSON object instead of text");
   add_path_options(app, o->path);
   add_adi_options(app, o->adi);

@@ -5,15 +5,45 @@
 #include <cstdio>
 #include <map>
 
+#include "cli/option_checks.hpp"
+#include "model/unit_scaling.hpp"
+
 namespace rtmor::cli {
+namespace {
+
+// Adams statement ids (PINPUT/id, adams_id) are positive Fortran integers.
+constexpr long long kMaxElementId = 2147483647;
+
+// Accepts the unit names `per_unit` knows (seconds_per, meters_per), so that a misspelt unit is
+// refused with the option's name before the model is read; `kind` is "time" or "length",
+// `expected` lists the names.
+CLI::Validator known_unit(std::optional<double> (*per_unit)(const std::string&),
+                          const std::string& kind, const std::string& expected) {
+  const auto check = [=](std::string& text) -> std::string {
+    if (per_unit(text))
+      return {};
+    return fmt::format("unknown {} unit '{}'; expected {}", kind, text, expected);
+  };
+  return CLI::Validator(check, "");
+}
+
+}  // namespace
 
 void add_load_options(CLI::App* app, LoadOptions& options) {
   app->add_option("--time-unit", options.units.time,
                   "Time unit of the model (s, ms, us, min, h); A and B are rescaled to seconds. "
-                  "Default: the .adm UNITS, else the .cmd defaults units, else s");
+                  "Default: the .adm UNITS, else the .cmd defaults units, else s")
+      ->check(non_empty("unit name"))
+      ->check(known_unit(&seconds_per, "time",
+                         "s, ms, us, min, h (or SECOND, MILLISECOND, MICROSECOND, MINUTE, HOUR, "
+                         "sec; any case)"));
   app->add_option("--length-unit", options.units.length,
                   "Length unit of the outputs (m, cm, mm, km, in, ft); C and D are rescaled to "
-                  "meters. Default: the .adm UNITS, else the .cmd defaults units, else m");
+                  "meters. Default: the .adm UNITS, else the .cmd defaults units, else m")
+      ->check(non_empty("unit name"))
+      ->check(known_unit(&meters_per, "length",
+                         "m, cm, mm, um, km, in, ft (or METER, CENTIMETER, MILLIMETER, "
+                         "KILOMETER, INCH, FOOT, MILE; any case)"));
   const std::map<std::string, ValueOrder> orders = {{"column", ValueOrder::kColumnMajor},
                                                     {"row", ValueOrder::kRowMajor}};
   app->add_option("--fsave-order", options.reader.fsave_order,
@@ -23,10 +53,12 @@ void add_load_options(CLI::App* app, LoadOptions& options) {
                 "Numeric tables start with a 'rows cols' line");
   app->add_option("--pinput-id", options.reader.pinput_id,
                   "plant input id (PINPUT/id, adams_id, XML id) to take from an .adm, .cmd or .xml "
-                  "holding several");
+                  "holding several")
+      ->check(integer_in(1, kMaxElementId));
   app->add_option("--poutput-id", options.reader.poutput_id,
                   "plant output id (POUTPUT/id, adams_id, XML id) to take from an .adm, .cmd or "
-                  ".xml holding several");
+                  ".xml holding several")
+      ->check(integer_in(1, kMaxElementId));
   app->add_flag("--lenient", options.reader.lenient,
                 "Accept near misses (a 'MATRIXX' header in another case) with a warning");
 }

@@ -2,6 +2,7 @@
 
 #include <fmt/core.h>
 
+#include "cli/option_checks.hpp"
 #include "support/errors.hpp"
 
 namespace rtmor::cli {
@@ -15,7 +16,7 @@ void add_path_options(CLI::App* app, PathOptions& options) {
   auto* above = app->add_option("--sparse-above", options.sparse_above,
                                 "Take the sparse path above this many states")
                     ->capture_default_str()
-                    ->check(CLI::NonNegativeNumber);
+                    ->check(integer_in(0, kMaxStateCount));
   dense->excludes(sparse);
   above->excludes(dense)->excludes(sparse);
 }

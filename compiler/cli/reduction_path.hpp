@@ -23,6 +23,10 @@ namespace rtmor::cli {
 
 inline constexpr Index kDefaultSparseAbove = 2000;
 
+// The largest state count an option may name (--sparse-above, --order): far above any model
+// that can be held in memory, so only absurd values are refused.
+inline constexpr Index kMaxStateCount = 1000000000;
+
 struct PathOptions {
   bool dense = false;   // --dense
   bool sparse = false;  // --sparse
