@@ -1,14 +1,33 @@
 // rtmor: the command line. It reads options and calls the pipeline stages in order; every
-// failure becomes one message on stderr and the exit code of design.md (0, 1, 2, 3).
+// failure becomes one message on stderr and the exit code of design.md (0, 1, 2, 3). No
+// exception leaves main: each is told as what it means for the user's input
+// (support/failure_report.hpp), a library's own text never stands alone.
 #include <fmt/core.h>
 
 #include <cstdio>
 #include <exception>
+#include <string>
 #include <vector>
 
 #include "cli/command.hpp"
 #include "support/allocator.hpp"
 #include "support/errors.hpp"
+#include "support/failure_report.hpp"
+
+namespace {
+
+// The first positional argument of the chosen subcommand (its MODEL or SPEC), named in messages
+// about a failure that carries no file name of its own.
+std::string primary_input(CLI::App& subcommand) {
+  for (const CLI::Option* option :
+       subcommand.get_options([](const CLI::Option* o) { return o->get_positional(); })) {
+    if (!option->results().empty())
+      return option->results().front();
+  }
+  return {};
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   rtmor::keep_freed_memory_for_reuse();
@@ -24,27 +43,28 @@ int main(int argc, char** argv) {
       rtmor::cli::add_compare_command(app),
   };
 
+  std::string activity = "read the command line", input;
   try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);  // prints help, version or the usage error
-    return code == 0 ? 0 : static_cast<int>(ExitCode::kInputError);
-  }
-
-  try {
+    try {
+      app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+      const int code = app.exit(e);  // prints help, version or the usage error
+      return code == 0 ? 0 : static_cast<int>(ExitCode::kInputError);
+    }
     for (const auto& command : commands) {
-      if (command.app->parsed())
+      if (command.app->parsed()) {
+        activity = fmt::format("finish `rtmor {}`", command.app->get_name());
+        input = primary_input(*command.app);
         return command.run();
+      }
     }
     return static_cast<int>(ExitCode::kInputError);
-  } catch (const rtmor::InputError& e) {
-    fmt::print(stderr, "rtmor: error: {}\n", e.what());
-    return static_cast<int>(ExitCode::kInputError);
-  } catch (const rtmor::NumericalError& e) {
-    fmt::print(stderr, "rtmor: numerical failure: {}\n", e.what());
-    return static_cast<int>(ExitCode::kNumerical);
   } catch (const std::exception& e) {
-    fmt::print(stderr, "rtmor: internal error: {}\n", e.what());
+    const rtmor::FailureReport report = rtmor::describe_failure(e, activity, input);
+    fmt::print(stderr, "rtmor: {}\n", report.message);
+    return static_cast<int>(report.code);
+  } catch (...) {
+    fmt::print(stderr, "rtmor: {}\n", rtmor::unknown_failure_message());
     return static_cast<int>(ExitCode::kNumerical);
   }
 }

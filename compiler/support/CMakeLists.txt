@@ -1,1 +1,1 @@
-target_sources(rtmor_compiler PRIVATE errors.cpp sha256.cpp file_io.cpp allocator.cpp)
+target_sources(rtmor_compiler PRIVATE errors.cpp failure_report.cpp sha256.cpp file_io.cpp allocator.cpp)

@@ -6,4 +6,7 @@ target_sources(rtmor_tests PRIVATE
   test_model_folder.cpp
   test_two_mass_analysis.cpp
   test_identifiers.cpp
+  test_failure_report.cpp
 )
+# test_failure_report.cpp throws yaml-cpp's exceptions itself.
+target_link_libraries(rtmor_tests PRIVATE yaml-cpp)
