@@ -1,3 +1,5 @@
+#include <fmt/format.h>
+
 #include <Eigen/LU>
 #include <cmath>
 
@@ -15,8 +17,8 @@ StateSpace discretize_tustin(const StateSpace& model, double sample_time, double
   const Eigen::PartialPivLU<Matrix> lu(I - model.A / alpha);
   // PartialPivLU does not flag singularity; the reciprocal condition estimate does.
   if (n > 0 && !(lu.rcond() > 1e-14))
-    throw NumericalError("tustin: I - A/alpha is singular (A has an eigenvalue at alpha = " +
-                         std::to_string(alpha) + ")");
+    throw NumericalError(
+        fmt::format("tustin: I - A/alpha is singular (A has an eigenvalue at alpha = {})", alpha));
   const Matrix MB = lu.solve(model.B);
   StateSpace out = model;
   out.A = lu.solve(I + model.A / alpha);

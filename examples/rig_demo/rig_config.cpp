@@ -1,5 +1,6 @@
 #include "rig_config.hpp"
 
+#include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
@@ -109,13 +110,9 @@ class Reader {
   const std::string& file() const { return file_; }
 
  private:
-  static std::string fmt_number(double x) {
-    std::string s = std::to_string(x);
-    s.erase(s.find_last_not_of('0') + 1);
-    if (!s.empty() && s.back() == '.')
-      s.pop_back();
-    return s;
-  }
+  // Shortest round-trip form (1e+06, 1.7976931348623157e+308), never std::to_string's fixed
+  // notation, which printed the unbounded limit DBL_MAX as 309 digits.
+  static std::string fmt_number(double x) { return fmt::format("{}", x); }
   std::string file_;
 };
 
