@@ -9,45 +9,84 @@
 #include <fmt/core.h>
 #include <CLI/CLI.hpp>
 
-#include <iostream>
-
+#include "cli/option_checks.hpp"
 #include "io/model_folder.hpp"
 #include "model/lattice_model.hpp"
 #include "support/allocator.hpp"
 #include "support/errors.hpp"
+#include "support/failure_report.hpp"
+
+namespace {
+
+// The largest lattice accepted, nx * ny nodes: 2e7 states of the structural form, twenty times
+// the largest model of docs/performance.md; beyond it only the memory would tell.
+constexpr long long kMaxNodes = 10000000;
+
+}  // namespace
 
 int main(int argc, char** argv) {
   rtmor::keep_freed_memory_for_reuse();
+  using rtmor::cli::finite_non_negative, rtmor::cli::finite_positive, rtmor::cli::integer_in,
+      rtmor::cli::non_empty;
   CLI::App app{"Writes a damped mass-spring (or heat) lattice model as MatrixMarket files"};
   rtmor::LatticeParameters p;
   std::string folder;
   std::string kind = "structural";
-  app.add_option("folder", folder, "output model folder (written atomically)")->required();
+  app.add_option("folder", folder, "output model folder (written atomically)")
+      ->required()
+      ->check(non_empty("folder name"));
   app.add_option("--kind", kind, "structural (E = diag(I, M), A = [0 I; -K -D]) or heat")
       ->check(CLI::IsMember({"structural", "heat"}));
-  app.add_option("--nx", p.nx, "nodes per row")->capture_default_str();
-  app.add_option("--ny", p.ny, "nodes per column")->capture_default_str();
-  app.add_option("--mass", p.mass, "node mass m")->capture_default_str();
+  app.add_option("--nx", p.nx, "nodes per row")
+      ->capture_default_str()
+      ->check(integer_in(1, kMaxNodes));
+  app.add_option("--ny", p.ny, "nodes per column")
+      ->capture_default_str()
+      ->check(integer_in(1, kMaxNodes));
+  app.add_option("--mass", p.mass, "node mass m")->capture_default_str()->check(finite_positive());
   app.add_option("--mass-gradient", p.mass_gradient, "mass grows by this fraction along x")
-      ->capture_default_str();
-  app.add_option("--stiffness", p.stiffness, "neighbour spring k")->capture_default_str();
+      ->capture_default_str()
+      ->check(finite_non_negative());
+  app.add_option("--stiffness", p.stiffness, "neighbour spring k")
+      ->capture_default_str()
+      ->check(finite_non_negative());
   app.add_option("--ground-stiffness", p.ground_stiffness, "spring to ground k0")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(finite_positive());
   app.add_option("--alpha", p.alpha, "Rayleigh damping D = alpha M + beta K")
-      ->capture_default_str();
-  app.add_option("--beta", p.beta, "Rayleigh damping D = alpha M + beta K")->capture_default_str();
-  app.add_option("--inputs", p.inputs, "force inputs")->capture_default_str();
-  app.add_option("--outputs", p.outputs, "displacement outputs")->capture_default_str();
-  CLI11_PARSE(app, argc, argv);
+      ->capture_default_str()
+      ->check(finite_non_negative());
+  app.add_option("--beta", p.beta, "Rayleigh damping D = alpha M + beta K")
+      ->capture_default_str()
+      ->check(finite_non_negative());
+  app.add_option("--inputs", p.inputs, "force inputs")
+      ->capture_default_str()
+      ->check(integer_in(1, kMaxNodes));
+  app.add_option("--outputs", p.outputs, "displacement outputs")
+      ->capture_default_str()
+      ->check(integer_in(1, kMaxNodes));
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);  // help, or the usage error (CLI11's own codes are not ours)
+    return code == 0 ? 0 : static_cast<int>(rtmor::ExitCode::kInputError);
+  }
   p.kind = kind == "heat" ? rtmor::LatticeKind::kHeat : rtmor::LatticeKind::kStructural;
+  if (p.nx * p.ny > kMaxNodes) {
+    fmt::print(stderr, "rtmor-generate: error: --nx {} --ny {}: {} nodes; expected at most {}\n",
+               p.nx, p.ny, p.nx * p.ny, kMaxNodes);
+    return static_cast<int>(rtmor::ExitCode::kInputError);
+  }
   try {
     const rtmor::SparseStateSpace model = rtmor::lattice_model(p);
     rtmor::write_model_folder(model, folder);
     fmt::print("{}: n = {}, nnz(A) = {}, nnz(E) = {}, m = {}, p = {}\n", folder, model.states(),
                model.A.nonZeros(), model.E.nonZeros(), model.inputs(), model.outputs());
-  } catch (const rtmor::InputError& e) {
-    std::cerr << rtmor::to_string(e.where()) << ": error: " << e.message() << "\n";
-    return 2;
+  } catch (const std::exception& e) {
+    const rtmor::FailureReport report =
+        rtmor::describe_failure(e, "generate the lattice model", folder);
+    fmt::print(stderr, "rtmor-generate: {}\n", report.message);
+    return static_cast<int>(report.code);
   }
   return 0;
 }

@@ -3,4 +3,4 @@
 add_executable(rtmor-paper-validation main.cpp svg_chart.cpp)
 target_include_directories(rtmor-paper-validation PRIVATE ${PROJECT_SOURCE_DIR}/examples)
 target_link_libraries(rtmor-paper-validation PRIVATE rtmor_rig_config rtmor_demo_washer_models
-                      fmt::fmt rtmor_warnings)
+                      fmt::fmt CLI11::CLI11 rtmor_warnings)

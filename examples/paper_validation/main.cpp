@@ -26,21 +26,26 @@
 //          [--fraction F] [--pid-limit A] [--no-preview] [--force-gain G] [--friction F0] [--sweep]
 //          [--figures DIR]
 //          [--figures-khz 1|5|10]
+// Exit codes: 0 done; 1 a figure could not be written; 2 an option value out of its range
+// (cli/option_checks.hpp); 3 not enough memory, or an internal error.
+#include <CLI/CLI.hpp>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <string>
 #include <vector>
 
+#include "cli/option_checks.hpp"
 #include "paper_validation/svg_chart.hpp"
 #include "rig_demo/demo_washer_model.hpp"
 #include "rig_demo/rig_config.hpp"
 #include "rtmor/rt/hil_loop.hpp"
 #include "rtmor/rt/pid_tuning.hpp"
 #include "rtmor/rt/simulated_rig.hpp"
+#include "support/errors.hpp"
+#include "support/failure_report.hpp"
 
 namespace {
 
@@ -235,34 +240,10 @@ void figures(const std::string& dir, double step_seconds, double runup_seconds,
   }
 }
 
-// The value of option `name` in argv, or `fallback`.
-const char* option(int argc, char** argv, const char* name, const char* fallback) {
-  for (int i = 1; i + 1 < argc; ++i)
-    if (std::strcmp(argv[i], name) == 0)
-      return argv[i + 1];
-  return fallback;
-}
-
-bool flag(int argc, char** argv, const char* name) {
-  for (int i = 1; i < argc; ++i)
-    if (std::strcmp(argv[i], name) == 0)
-      return true;
-  return false;
-}
-
-}  // namespace
-
-int main(int argc, char** argv) {
-  const double step_seconds = std::atof(option(argc, argv, "--step-seconds", "2"));
-  const double runup_seconds = std::atof(option(argc, argv, "--runup-seconds", "10"));
-  Settings settings;
-  settings.pole_placement = std::strcmp(option(argc, argv, "--gains", "pole"), "demo") != 0;
-  settings.fraction = std::atof(option(argc, argv, "--fraction", "0.2"));
-  settings.preview = !flag(argc, argv, "--no-preview");
-  settings.force_gain = std::atof(option(argc, argv, "--force-gain", "1"));
-  settings.friction_n = std::atof(option(argc, argv, "--friction", "15"));
-  settings.pid_limit_a = std::atof(option(argc, argv, "--pid-limit", "0.01"));
-  if (flag(argc, argv, "--sweep")) {
+// The tables (or the sweep, or the figures into `dir` at `khz`) for the options given.
+int run(double step_seconds, double runup_seconds, const Settings& settings, bool sweep,
+        const std::string& dir, int khz) {
+  if (sweep) {
     const std::vector<double> fractions = {0.05, 0.1, 0.15, 0.2, 0.3, 0.4, 0.6};
     std::printf("| kHz |");
     for (double f : fractions)
@@ -276,10 +257,9 @@ int main(int argc, char** argv) {
     sweep_row<10000>(step_seconds, settings, fractions);
     return 0;
   }
-  if (const char* dir = option(argc, argv, "--figures", nullptr)) {
+  if (!dir.empty()) {
     std::error_code ec;
     std::filesystem::create_directories(dir, ec);  // a failure shows when the file is written
-    const int khz = std::atoi(option(argc, argv, "--figures-khz", "5"));
     if (khz == 1)
       figures<1000>(dir, step_seconds, runup_seconds, settings);
     else if (khz == 10)
@@ -296,4 +276,65 @@ int main(int argc, char** argv) {
   rows<5000>(step_seconds, runup_seconds, settings);
   rows<10000>(step_seconds, runup_seconds, settings);
   return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "rtmor-paper-validation: the paper's Fig. 8 (X1 - X2 with and without the PID) in "
+      "the simulated rig at 1, 5 and 10 kHz"};
+  using cli::finite_non_negative, cli::finite_positive, cli::non_empty;
+  // Runs take their length in wall-clock time (and a figure holds every cycle in memory): an
+  // hour is the longest accepted.
+  constexpr double kMaxRunSeconds = 3600;
+  double step_seconds = 2, runup_seconds = 10;
+  std::string gains = "pole", figures_dir;
+  int figures_khz = 5;
+  bool sweep = false, no_preview = false;
+  Settings settings;
+  app.add_option("--step-seconds", step_seconds, "length of the step run (s)")
+      ->capture_default_str()
+      ->check(finite_positive(kMaxRunSeconds));
+  app.add_option("--runup-seconds", runup_seconds, "length of the run-up run (s); 0: none")
+      ->capture_default_str()
+      ->check(finite_non_negative(kMaxRunSeconds));
+  app.add_option("--gains", gains, "pole (pole placement at w = fraction / T) or demo")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"pole", "demo"}));
+  // The rig YAML's bandwidth_fraction range ends at 1 as well (rig_config.cpp).
+  app.add_option("--fraction", settings.fraction, "w T of the pole placement")
+      ->capture_default_str()
+      ->check(finite_positive(1.0));
+  app.add_flag("--no-preview", no_preview, "the feedforward aims at this period, not the next");
+  app.add_option("--force-gain", settings.force_gain, "gain of the measured-force feedforward")
+      ->capture_default_str()
+      ->check(finite_non_negative());
+  app.add_option("--friction", settings.friction_n, "the strut's friction F_0 (N, Eq. 5)")
+      ->capture_default_str()
+      ->check(finite_non_negative());
+  app.add_option("--pid-limit", settings.pid_limit_a, "the PID's share of the command (A)")
+      ->capture_default_str()
+      ->check(finite_non_negative());
+  app.add_flag("--sweep", sweep, "the step's tracking RMS for a range of fractions at every rate");
+  app.add_option("--figures", figures_dir, "write the Fig. 8 charts as SVG files into DIR")
+      ->check(non_empty("folder name"));
+  app.add_option("--figures-khz", figures_khz, "loop rate of the figures (kHz)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({1, 5, 10}));
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : static_cast<int>(ExitCode::kInputError);
+  }
+  settings.pole_placement = gains == "pole";
+  settings.preview = !no_preview;
+  try {
+    return run(step_seconds, runup_seconds, settings, sweep, figures_dir, figures_khz);
+  } catch (const std::exception& e) {
+    const FailureReport report = describe_failure(e, "run the validation", "");
+    std::fprintf(stderr, "rtmor-paper-validation: %s\n", report.message.c_str());
+    return static_cast<int>(report.code);
+  }
 }

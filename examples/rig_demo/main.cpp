@@ -4,17 +4,24 @@
 //
 // Exit codes: 0 the run reached its end or stopped safely by policy (a trip ramped down);
 // 1 real-time setup refused in strict mode, or the log accounting did not balance;
-// 2 usage or input error (nothing written).
+// 2 usage or input error (nothing written); 3 not enough memory, or an internal error. Every
+// option value is checked before the run (cli/option_checks.hpp), every exception is told as
+// what it means for the input (support/failure_report.hpp).
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include <fmt/format.h>
+
+#include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "cli/option_checks.hpp"
 #include "demo_washer_model.hpp"
 #include "rig_config.hpp"
 #include "rtmor/rt/binary_log.hpp"
@@ -25,6 +32,7 @@
 #include "rtmor/rt/realtime_setup.hpp"
 #include "rtmor/rt/simulated_rig.hpp"
 #include "support/errors.hpp"
+#include "support/failure_report.hpp"
 #include "support/file_io.hpp"
 
 namespace {
@@ -48,18 +56,24 @@ double sine_excitation(double t, const void* context) noexcept {
   return s->amplitude * std::sin(s->omega * t);
 }
 
-std::uint64_t parse_count(const std::string& text, const std::string& spec) {
-  std::size_t used = 0;
-  unsigned long long value = 0;
-  try {
-    value = std::stoull(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
+// The longest injected overrun (us): one second, far beyond any deadline of the 1-10 kHz loop.
+constexpr std::uint64_t kMaxOverrunMicroseconds = 1000000;
+
+// The decimal integer `text` (a field of the --inject value `spec`), at most `max` (no limit
+// but the type's when max is kAnyCount).
+constexpr std::uint64_t kAnyCount = std::numeric_limits<std::uint64_t>::max();
+std::uint64_t parse_count(const std::string& text, const std::string& spec, std::uint64_t max) {
+  std::uint64_t value = 0;
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+  const bool whole = !text.empty() && end == text.data() + text.size();
+  if (!whole || error != std::errc() || value > max) {
+    const std::string expected =
+        max == kAnyCount ? "a non-negative integer" : fmt::format("an integer in [0, {}]", max);
+    throw InputError({"--inject", 0, 0},
+                     fmt::format("'{}' in '{}' is not {}; expected "
+                                 "overrun:CYCLE:MICROSECONDS[:COUNT] or nan:CYCLE",
+                                 text, spec, expected));
   }
-  if (used != text.size() || text.empty() || text[0] == '-')
-    throw InputError({"--inject", 0, 0}, "'" + text + "' in '" + spec +
-                                             "' is not a non-negative integer; expected "
-                                             "overrun:CYCLE:MICROSECONDS[:COUNT] or nan:CYCLE");
   return value;
 }
 
@@ -74,11 +88,12 @@ void parse_inject(const std::string& spec, rt::FaultPlan& plan) {
     start = colon + 1;
   }
   if (parts[0] == "overrun" && (parts.size() == 3 || parts.size() == 4)) {
-    plan.overrun_cycle = parse_count(parts[1], spec);
-    plan.overrun_extra = static_cast<rt::Nanoseconds>(parse_count(parts[2], spec) * 1000);
-    plan.overrun_count = parts.size() == 4 ? parse_count(parts[3], spec) : 1;
+    plan.overrun_cycle = parse_count(parts[1], spec, kAnyCount);
+    plan.overrun_extra =
+        static_cast<rt::Nanoseconds>(parse_count(parts[2], spec, kMaxOverrunMicroseconds) * 1000);
+    plan.overrun_count = parts.size() == 4 ? parse_count(parts[3], spec, kAnyCount) : 1;
   } else if (parts[0] == "nan" && parts.size() == 2) {
-    plan.nan_cycle = parse_count(parts[1], spec);
+    plan.nan_cycle = parse_count(parts[1], spec, kAnyCount);
   } else {
     throw InputError({"--inject", 0, 0}, "'" + spec +
                                              "' is not a fault; expected "
@@ -192,17 +207,23 @@ int run(const RigConfig& config, const rt::FaultPlan& faults, const std::string&
 int main(int argc, char** argv) {
   CLI::App app{"rtmor-rig-demo: the paper's 1-DOF washer model in the simulated HIL rig"};
   Options o;
-  app.add_option("--rate", o.rate_hz, "loop rate in Hz (1000, 2000, 5000 or 10000)");
-  app.add_option("--duration", o.duration_s, "run length in seconds")
-      ->check(CLI::NonNegativeNumber);
+  using cli::finite_non_negative, cli::finite_positive, cli::non_empty;
+  // The same ranges as the rig YAML's rate_hz and duration_s (rig_config.cpp).
+  app.add_option("--rate", o.rate_hz, "loop rate in Hz (1000, 2000, 5000 or 10000)")
+      ->check(finite_positive(100000));
+  app.add_option("--duration", o.duration_s, "run length in seconds, at most 1e6")
+      ->check(finite_non_negative(1e6));
   app.add_option("--controller", o.controller, "none|pid")->check(CLI::IsMember({"none", "pid"}));
   app.add_option("--realtime", o.realtime, "strict|best-effort")
       ->check(CLI::IsMember({"strict", "best-effort"}));
   app.add_option("--inject", o.injects,
-                 "overrun:CYCLE:MICROSECONDS[:COUNT] or nan:CYCLE (repeatable)");
-  app.add_option("--log", o.log, "per-cycle log (CSV; binary when the name ends in .bin)");
-  app.add_option("--summary", o.summary, "summary JSON file");
-  app.add_option("--rig", o.rig, "rig YAML file (defaults: docs/runtime.md)");
+                 "overrun:CYCLE:MICROSECONDS[:COUNT] or nan:CYCLE (repeatable)")
+      ->check(non_empty("fault specification"));
+  app.add_option("--log", o.log, "per-cycle log (CSV; binary when the name ends in .bin)")
+      ->check(non_empty("file name"));
+  app.add_option("--summary", o.summary, "summary JSON file")->check(non_empty("file name"));
+  app.add_option("--rig", o.rig, "rig YAML file (defaults: docs/runtime.md)")
+      ->check(non_empty("file name"));
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -242,12 +263,13 @@ int main(int argc, char** argv) {
       return run<examples::WasherModel<5000>>(config, faults, o.summary);
     if (rate == 10000 && config.rate_hz == 10000.0)
       return run<examples::WasherModel<10000>>(config, faults, o.summary);
-    throw InputError({"--rate", 0, 0},
-                     "the washer model is compiled for 1000, 2000, 5000 and "
-                     "10000 Hz; got " +
-                         std::to_string(config.rate_hz));
-  } catch (const InputError& e) {
-    std::fprintf(stderr, "rtmor-rig-demo: error: %s\n", e.what());
-    return 2;
+    throw InputError({o.rate_hz ? "--rate" : o.rig, 0, 0},
+                     fmt::format("the washer model is compiled for 1000, 2000, 5000 and 10000 Hz; "
+                                 "got {}",
+                                 config.rate_hz));
+  } catch (const std::exception& e) {
+    const FailureReport report = describe_failure(e, "run the rig demo", o.rig);
+    std::fprintf(stderr, "rtmor-rig-demo: %s\n", report.message.c_str());
+    return static_cast<int>(report.code);
   }
 }

@@ -9,23 +9,26 @@
 //                   [--realtime strict|best-effort] [--summary FILE.json] [--log FILE.csv|.bin]
 //                   [--unbalance KG_M] [--max-rpm RPM] [--ramp RPM_PER_S]
 // Exit codes: 0 the run reached its end or stopped safely; 1 strict real-time setup failed or
-// the log accounting did not balance; 2 usage or input error (nothing written).
+// the log accounting did not balance; 2 usage or input error (nothing written), including every
+// option value outside its range; 3 not enough memory, or an internal error.
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <memory>
+#include <new>
 #include <stdexcept>
 #include <string>
+#include <system_error>
 
 #include "WasherRigModel.hpp"
 #include "machine_model.hpp"
 #include "rtmor/rt/binary_log.hpp"
 #include "rtmor/rt/csv_log.hpp"
 #include "rtmor/rt/hil_loop.hpp"
-#include "rtmor/rt/pid_tuning.hpp"
 #include "rtmor/rt/log_writer.hpp"
+#include "rtmor/rt/pid_tuning.hpp"
 #include "rtmor/rt/realtime_setup.hpp"
 #include "rtmor/rt/simulated_rig.hpp"
 
@@ -48,15 +51,34 @@ struct UsageError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// The number in `text` (all of it), or a UsageError naming the option.
-double parse_number(const char* option, const char* text) {
+// The number in `text` (all of it), finite and within [min, max]; otherwise a UsageError naming
+// the option, the value and the range (NaN, which every comparison lets through, included).
+double parse_number(const char* option, const char* text, double min, double max) {
   errno = 0;
   char* end = nullptr;
   const double value = std::strtod(text, &end);
-  if (end == text || *end != '\0' || errno != 0 || !std::isfinite(value))
-    throw UsageError(std::string(option) + ": '" + text + "' is not a number");
+  const bool number = end != text && *end == '\0' && errno == 0;
+  if (!number || !std::isfinite(value) || value < min || value > max) {
+    char range[96];
+    std::snprintf(range, sizeof range, "a finite number in [%g, %g]", min, max);
+    throw UsageError(std::string(option) + ": '" + text + "' is " +
+                     (number && std::isfinite(value) ? "out of range" : "not a finite number") +
+                     "; expected " + range);
+  }
   return value;
 }
+
+// `text` unless it is empty (a file name), otherwise a UsageError naming the option.
+std::string non_empty(const char* option, const char* text) {
+  if (*text == '\0')
+    throw UsageError(std::string(option) + ": the value is empty; expected a file name");
+  return text;
+}
+
+// The option ranges: the rig YAML's for durations and rates (docs/runtime.md); an unbalance,
+// speed and ramp well beyond any washing machine's.
+constexpr double kMaxDurationS = 1e6, kMaxRateHz = 1e5;
+constexpr double kMaxUnbalanceKgM = 10, kMaxRpm = 10000, kMaxRampRpmS = 10000;
 
 // The options of argv; throws UsageError.
 Options parse_options(int argc, char** argv) {
@@ -74,11 +96,9 @@ Options parse_options(int argc, char** argv) {
       throw UsageError(option + ": a value is required (see --help)");
     const char* value = argv[++i];
     if (option == "--duration") {
-      o.duration_s = parse_number("--duration", value);
-      if (o.duration_s < 0)
-        throw UsageError("--duration: must be >= 0");
+      o.duration_s = parse_number("--duration", value, 0, kMaxDurationS);
     } else if (option == "--rate") {
-      o.rate_hz = parse_number("--rate", value);
+      o.rate_hz = parse_number("--rate", value, 1, kMaxRateHz);
     } else if (option == "--controller") {
       if (std::strcmp(value, "pid") == 0)
         o.controller = rt::ControllerMode::pid;
@@ -95,28 +115,29 @@ Options parse_options(int argc, char** argv) {
         throw UsageError("--realtime: expected strict or best-effort, got '" + std::string(value) +
                          "'");
     } else if (option == "--summary") {
-      o.summary = value;
+      o.summary = non_empty("--summary", value);
     } else if (option == "--log") {
-      o.log = value;
+      o.log = non_empty("--log", value);
     } else if (option == "--unbalance") {
-      o.unbalance.mass_radius_kg_m = parse_number("--unbalance", value);
+      o.unbalance.mass_radius_kg_m = parse_number("--unbalance", value, 0, kMaxUnbalanceKgM);
     } else if (option == "--max-rpm") {
-      o.unbalance.max_rpm = parse_number("--max-rpm", value);
+      o.unbalance.max_rpm = parse_number("--max-rpm", value, 0, kMaxRpm);
     } else if (option == "--ramp") {
-      o.unbalance.ramp_rate_rpm_s = parse_number("--ramp", value);
+      o.unbalance.ramp_rate_rpm_s = parse_number("--ramp", value, 0, kMaxRampRpmS);
     } else {
       throw UsageError("unknown option '" + option + "' (see --help)");
     }
   }
   // The model's period is a compile-time constant of the generated class: the rate can only
   // be the one the spec was compiled for.
-  if (std::fabs(o.rate_hz * Reduced::kSamplePeriod - 1.0) > 1e-12)
-    throw UsageError(
-        "--rate: the model is compiled for " + std::to_string(1.0 / Reduced::kSamplePeriod) +
-        " Hz (washer_rig.yaml, discretize.sample_time); got " + std::to_string(o.rate_hz));
-  if (o.unbalance.mass_radius_kg_m < 0 || o.unbalance.max_rpm < 0 ||
-      o.unbalance.ramp_rate_rpm_s < 0)
-    throw UsageError("--unbalance, --max-rpm and --ramp must be >= 0");
+  if (std::fabs(o.rate_hz * Reduced::kSamplePeriod - 1.0) > 1e-12) {
+    char message[160];
+    std::snprintf(message, sizeof message,
+                  "--rate: the model is compiled for %g Hz (washer_rig.yaml, "
+                  "discretize.sample_time); got %g",
+                  1.0 / Reduced::kSamplePeriod, o.rate_hz);
+    throw UsageError(message);
+  }
   return o;
 }
 
@@ -302,5 +323,18 @@ int main(int argc, char** argv) {
   } catch (const UsageError& e) {
     std::fprintf(stderr, "washer_rig: error: %s\n", e.what());
     return 2;
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "washer_rig: error: not enough memory to run the rig loop\n");
+    return 3;
+  } catch (const std::system_error& e) {  // e.g. the log writer's thread could not start
+    std::fprintf(stderr, "washer_rig: error: the operating system refused: %s\n",
+                 e.code().message().c_str());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr,
+                 "washer_rig: internal error: %s; this is a bug, please report it with the "
+                 "command line\n",
+                 e.what());
+    return 3;
   }
 }

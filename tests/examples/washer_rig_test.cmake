@@ -73,6 +73,29 @@ if(failures)
   message(FATAL_ERROR "washer_rig summary:\n  ${text}\n${summary}")
 endif()
 
+# Option values that mean nothing are usage errors (exit 2) before the loop starts, naming the
+# option, the value and the range; a NaN duration once passed the ">= 0" check. The timeout
+# fails the test instead of hanging it should one slip through into a run.
+function(expect_refused fragment)
+  execute_process(COMMAND ${build}/washer_rig ${ARGN} RESULT_VARIABLE rc ERROR_VARIABLE err
+                  OUTPUT_QUIET TIMEOUT 60)
+  if(NOT rc EQUAL 2 OR NOT err MATCHES "${fragment}")
+    message(FATAL_ERROR "washer_rig ${ARGN}: exit ${rc}, expected 2 and '${fragment}':\n${err}")
+  endif()
+endfunction()
+expect_refused("--duration: 'nan' is not a finite number; expected a finite number in \\[0, 1e\\+06\\]"
+               --duration nan)
+expect_refused("--duration: '1e30' is out of range" --duration 1e30)
+expect_refused("--rate: '-5000' is out of range" --rate -5000)
+expect_refused("--max-rpm: 'inf' is not a finite number" --max-rpm inf)
+expect_refused("--unbalance: '1e9' is out of range" --unbalance 1e9)
+expect_refused("--rate: the model is compiled for 5000 Hz [^\n]*; got 1234\n" --rate 1234)
+execute_process(COMMAND ${build}/washer_rig --summary "" RESULT_VARIABLE rc ERROR_VARIABLE err
+                OUTPUT_QUIET TIMEOUT 60)
+if(NOT rc EQUAL 2 OR NOT err MATCHES "--summary: the value is empty")
+  message(FATAL_ERROR "washer_rig --summary '': exit ${rc}, expected 2:\n${err}")
+endif()
+
 # The check is real: a copy of the example whose generated header differs by one byte fails.
 set(copy ${WORK_DIR}/stale)
 file(COPY ${SOURCE_DIR}/examples/washer_rig/ DESTINATION ${copy}/examples/washer_rig)
