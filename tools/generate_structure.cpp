@@ -29,6 +29,7 @@ int main(int argc, char** argv) {
   using rtmor::cli::finite_non_negative, rtmor::cli::finite_positive, rtmor::cli::integer_in,
       rtmor::cli::non_empty;
   CLI::App app{"Writes a damped mass-spring (or heat) lattice model as MatrixMarket files"};
+  rtmor::cli::report_usage_errors_as(app, "rtmor-generate");
   rtmor::LatticeParameters p;
   std::string folder;
   std::string kind = "structural";

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "cli/command.hpp"
+#include "cli/option_checks.hpp"
 #include "support/allocator.hpp"
 #include "support/errors.hpp"
 #include "support/failure_report.hpp"
@@ -35,6 +36,7 @@ int main(int argc, char** argv) {
   CLI::App app{"rtmor: model reduction compiler and real-time runtime for HIL rigs"};
   app.set_version_flag("--version", std::string("rtmor ") + RTMOR_VERSION);
   app.require_subcommand(1);
+  rtmor::cli::report_usage_errors_as(app, "rtmor");
 
   const std::vector<rtmor::cli::Command> commands = {
       rtmor::cli::add_info_command(app),       rtmor::cli::add_convert_command(app),

@@ -161,4 +161,13 @@ inline CLI::Validator non_empty(const std::string& what) {
   return CLI::Validator(check, "non-empty");
 }
 
+// Prints CLI11's usage errors (a refused value, an unknown or missing option) as
+// `PROGRAM: error: --option: ...`, the form of the program's other errors, followed by CLI11's
+// pointer to --help.
+inline void report_usage_errors_as(CLI::App& app, const std::string& program) {
+  app.failure_message([program](const CLI::App* failed, const CLI::Error& e) {
+    return program + ": error: " + CLI::FailureMessage::simple(failed, e);
+  });
+}
+
 }  // namespace rtmor::cli

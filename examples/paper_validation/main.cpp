@@ -285,6 +285,7 @@ int main(int argc, char** argv) {
       "rtmor-paper-validation: the paper's Fig. 8 (X1 - X2 with and without the PID) in "
       "the simulated rig at 1, 5 and 10 kHz"};
   using cli::finite_non_negative, cli::finite_positive, cli::non_empty;
+  cli::report_usage_errors_as(app, "rtmor-paper-validation");
   // Runs take their length in wall-clock time (and a figure holds every cycle in memory): an
   // hour is the longest accepted.
   constexpr double kMaxRunSeconds = 3600;

@@ -208,6 +208,7 @@ int main(int argc, char** argv) {
   CLI::App app{"rtmor-rig-demo: the paper's 1-DOF washer model in the simulated HIL rig"};
   Options o;
   using cli::finite_non_negative, cli::finite_positive, cli::non_empty;
+  cli::report_usage_errors_as(app, "rtmor-rig-demo");
   // The same ranges as the rig YAML's rate_hz and duration_s (rig_config.cpp).
   app.add_option("--rate", o.rate_hz, "loop rate in Hz (1000, 2000, 5000 or 10000)")
       ->check(finite_positive(100000));

@@ -32,14 +32,17 @@ struct BadValue {
   std::string message;    // a fragment stderr must hold
 };
 
-// Runs `program` with each row's arguments; each must exit 2 with its message.
-void check_refused(const std::string& program, const std::vector<BadValue>& rows) {
+// Runs `program` (`name` in its messages) with each row's arguments; each must exit 2 with its
+// message, in the form of the program's other errors.
+void check_refused(const std::string& program, const std::string& name,
+                   const std::vector<BadValue>& rows) {
   for (const BadValue& row : rows) {
     const std::string command = "'" + program + "' " + row.arguments;
     const auto r = run_command(command, kTimeoutSeconds);
     CAPTURE(command);
     CAPTURE(r.err);
     CHECK(r.exit_code == 2);
+    CHECK(r.err.rfind(name + ": error: ", 0) == 0);
     CHECK(r.err.find(row.message) != std::string::npos);
     // Bounds and values print shortest round-trip: no DBL_MAX in 309 digits, no "1234.000000".
     CHECK(r.err.find("179769313486231570814527") == std::string::npos);
@@ -51,7 +54,7 @@ void check_refused(const std::string& program, const std::vector<BadValue>& rows
 
 TEST_CASE("rtmor: NaN, Inf, negative, empty and absurd option values are exit 2, naming each") {
   check_refused(
-      RTMOR_EXE,
+      RTMOR_EXE, "rtmor",
       {
           // info and the shared load options
           {"info --stability-margin nan " + kModel, "--stability-margin: nan is not finite"},
@@ -136,7 +139,7 @@ TEST_CASE("rtmor-rig-demo: bad option values are exit 2 at once; --duration nan 
   TempDir dir;
   const std::string summary = "'" + (dir / "s.json").string() + "'";
   check_refused(
-      RTMOR_RIG_DEMO_EXE,
+      RTMOR_RIG_DEMO_EXE, "rtmor-rig-demo",
       {
           {"--duration nan --summary " + summary,
            "--duration: nan is not finite; expected a finite number in [0, 1000000]"},
@@ -181,7 +184,7 @@ TEST_CASE("rtmor-rig-demo: a rig YAML range message prints DBL_MAX in shortest f
 }
 
 TEST_CASE("rtmor-paper-validation: bad option values are exit 2 before any run") {
-  check_refused(RTMOR_PAPER_VALIDATION_EXE,
+  check_refused(RTMOR_PAPER_VALIDATION_EXE, "rtmor-paper-validation",
                 {
                     {"--step-seconds nan",
                      "--step-seconds: nan is not finite; expected a finite number in (0, 3600]"},
