@@ -1,3 +1,5 @@
+#include <fmt/format.h>
+
 #include <Eigen/LU>
 #include <cmath>
 
@@ -16,8 +18,8 @@ StateSpace discretize_tustin(const StateSpace& model, double sample_time, double
   const Eigen::PartialPivLU<Matrix> lu(I - model.A / alpha);
   // PartialPivLU does not flag singularity; the reciprocal condition estimate does.
   if (n > 0 && !(reciprocal_condition(lu) > 1e-14))
-    throw NumericalError("tustin: I - A/alpha is singular (A has an eigenvalue at alpha = " +
-                         std::to_string(alpha) + ")");
+    throw NumericalError(
+        fmt::format("tustin: I - A/alpha is singular (A has an eigenvalue at alpha = {})", alpha));
   // Eigen's triangular solve touches element (0,0) of a right-hand side without columns (a model
   // without inputs or outputs; undefined behaviour that UBSan reports), so those are not solved.
   const auto solve = [](const Eigen::PartialPivLU<Matrix>& factors, const Matrix& rhs) {
