@@ -9,9 +9,9 @@
 #include <limits>
 #include <set>
 
-#include "model/shape_rules.hpp"
 #include "analysis/reciprocal_condition.hpp"
 #include "model/identifiers.hpp"
+#include "model/shape_rules.hpp"
 #include "support/errors.hpp"
 
 namespace rtmor {

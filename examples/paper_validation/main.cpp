@@ -46,8 +46,8 @@
 #include "rtmor/rt/pid_tuning.hpp"
 #include "rtmor/rt/simulated_rig.hpp"
 #include "support/errors.hpp"
-#include "support/output_files.hpp"
 #include "support/failure_report.hpp"
+#include "support/output_files.hpp"
 
 namespace {
 

@@ -34,9 +34,9 @@
 #include "rtmor/rt/realtime_setup.hpp"
 #include "rtmor/rt/simulated_rig.hpp"
 #include "support/errors.hpp"
-#include "support/output_files.hpp"
 #include "support/failure_report.hpp"
 #include "support/file_io.hpp"
+#include "support/output_files.hpp"
 
 namespace {
 

@@ -208,7 +208,7 @@ TEST_CASE("rtmor-generate: bad lattice options are exit 2 before anything is wri
   TempDir dir;
   const std::string out = "'" + (dir / "lattice").string() + "'";
   check_refused(
-      RTMOR_GENERATE_EXE,
+      RTMOR_GENERATE_EXE, "rtmor-generate",
       {
           {out + " --nx 0", "--nx: 0 is out of range; expected an integer in [1, 10000000]"},
           {out + " --nx 1e12", "--nx: 1e12 is out of range"},

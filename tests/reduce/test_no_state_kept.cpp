@@ -122,8 +122,9 @@ TEST_CASE("rtmor reduce exits 2 naming the option when no state is kept, on both
   for (const std::string path : {"--dense", "--sparse"}) {
     CAPTURE(path);
     for (const auto& [option, expected] :
-         {std::pair<std::string, std::string>{"--hsv-tol 2",
-                                              "--hsv-tol: HSV tolerance 2 keeps no state"},
+         // The option check refuses a relative tolerance >= 1 before any reduction (every
+         // tolerance below 1 keeps sigma_1); the library's own message for it is tested above.
+         {std::pair<std::string, std::string>{"--hsv-tol 2", "--hsv-tol: 2 is out of range"},
           {"--error-budget 100", "--error-budget: error budget 100 keeps no state"},
           {"--order 0", "--order: order 0 keeps no state"}}) {
       CAPTURE(option);
