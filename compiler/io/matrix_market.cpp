@@ -215,12 +215,12 @@ SparseMatrix read_coordinate(LineReader& reader, std::string_view text,
   // Checked before anything is allocated (the sparse matrix allocates one index per column, the
   // entries their triplets): the declared sizes against the limit, the entry count against the
   // positions the matrix has (entries are distinct) and against the lines the file has left.
-  const long long largest_dimension =
-      std::min<long long>(max_elements, std::numeric_limits<int>::max());
+  const long long largest_dimension = std::min(max_elements, kMaxCoordinateDimension);
   if (rows > largest_dimension || cols > largest_dimension) {
     reader.fail(size_line[rows > largest_dimension ? 0 : 1].column,
                 fmt::format("the size line declares a {}x{} matrix; a dimension above {} is "
-                            "beyond the limit",
+                            "beyond the limit (a model of that many states cannot be reduced "
+                            "in memory)",
                             rows, cols, largest_dimension));
   }
   if (entries > max_elements) {

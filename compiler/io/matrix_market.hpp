@@ -26,13 +26,18 @@ struct MatrixMarketMatrix {
   SparseMatrix to_sparse() const;
 };
 
+// The most rows or columns a coordinate matrix may declare: 125 times the largest benchmark
+// model (rail, n = 79 841). Eigen allocates an index per column before any entry is read, and
+// a model that size (10^8 states declared in 50 bytes) took 9 GB before the first check.
+inline constexpr long long kMaxCoordinateDimension = 10'000'000;
+
 // Parses the text of a MatrixMarket file; `file` names it in errors (InputError with line and
 // column of the offending token). The size line is checked before anything is allocated: an
 // array holds at most `max_elements` values (ReaderOptions::max_matrix_elements), a coordinate
-// matrix at most that many entries and rows or columns, and no more entries than it has
-// positions; and the declared values or entry lines must fit in the rest of the file. A
-// coordinate file that lists a position twice is refused (naming both lines): the format gives
-// a repeated entry no meaning.
+// matrix at most that many entries and at most kMaxCoordinateDimension rows or columns, and no more
+// entries than it has positions; and the declared values or entry lines must fit in the rest of the
+// file. A coordinate file that lists a position twice is refused (naming both lines): the format
+// gives a repeated entry no meaning.
 MatrixMarketMatrix parse_matrix_market(
     std::string_view text, const std::string& file,
     long long max_elements = ReaderOptions{}.max_matrix_elements);

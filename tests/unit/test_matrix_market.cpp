@@ -203,8 +203,13 @@ TEST_CASE("declared sizes are checked against the limit and the file before any 
         "m.mtx:2:15: the size line declares 500000 entries, but the rest of the file (6 bytes) "
         "cannot hold that many lines");
   CHECK(error_of("%%MatrixMarket matrix coordinate real general\n3000000000 1 0\n") ==
-        "m.mtx:2:1: the size line declares a 3000000000x1 matrix; a dimension above 100000000 "
-        "is beyond the limit");
+        "m.mtx:2:1: the size line declares a 3000000000x1 matrix; a dimension above 10000000 "
+        "is beyond the limit (a model of that many states cannot be reduced in memory)");
+  // Before: a consistent 1e8-state model of no entries took 9 GB while its column pointers
+  // were allocated.
+  CHECK(error_of("%%MatrixMarket matrix coordinate real general\n1 100000000 0\n") ==
+        "m.mtx:2:3: the size line declares a 1x100000000 matrix; a dimension above 10000000 "
+        "is beyond the limit (a model of that many states cannot be reduced in memory)");
   // A large sparse matrix with few entries is fine: its size is not its storage.
   const auto big = parse_matrix_market(
       "%%MatrixMarket matrix coordinate real general\n100000 100000 1\n100000 1 2.5\n", "m.mtx");
