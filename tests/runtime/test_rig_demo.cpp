@@ -134,10 +134,15 @@ TEST_CASE("rig demo: a log that fills its disk makes the run exit 1, with exact 
   for (const char* name : {"log.csv", "log.bin"}) {
     CAPTURE(name);
     TempDir dir;
-    const auto summary = dir / "s.json", log = dir / name;
-    const auto r = run_command(std::string("trap '' XFSZ; ulimit -f 128; exec '") +
-                               RTMOR_RIG_DEMO_EXE + "' --rate 5000 --duration 1 --log '" +
-                               log.string() + "' --summary '" + summary.string() + "'");
+    const auto summary = dir / "s.json", log = dir / name, rig = dir / "rig.yaml";
+    // Overruns on a loaded test machine must not stop the run early (the test is about the
+    // log): the overrun policy is widened to the whole run.
+    std::ofstream(rig) << "overrun_policy: {max_consecutive: 5000, max_in_window: 5000, "
+                          "window_s: 1}\n";
+    const auto r =
+        run_command(std::string("trap '' XFSZ; ulimit -f 128; exec '") + RTMOR_RIG_DEMO_EXE +
+                    "' --rate 5000 --duration 1 --log '" + log.string() + "' --summary '" +
+                    summary.string() + "' --rig '" + rig.string() + "'");
     CHECK(r.exit_code == 1);
     CHECK(r.err.find("rtmor-rig-demo: error: the log " + log.string() + " is incomplete: ") !=
           std::string::npos);
