@@ -14,6 +14,7 @@
 #include "cli/adi_options.hpp"
 #include "cli/command.hpp"
 #include "cli/load_options.hpp"
+#include "cli/option_checks.hpp"
 #include "cli/reduction_path.hpp"
 #include "cli/reduction_report.hpp"
 #include "io/load_model.hpp"
@@ -120,11 +121,16 @@ Command add_reduce_command(CLI::App& parent) {
   auto o = std::make_shared<ReduceCliOptions>();
   CLI::App* app = parent.add_subcommand(
       "reduce", "Balanced truncation of the stable part; marginal/unstable part kept exactly");
-  app->add_option("model", o->model, "Model: a MatrixMarket folder or an Adams export")->required();
-  auto* order = app->add_option("--order", o->order, "Total order (counts kept unstable states)");
-  auto* tol = app->add_option("--hsv-tol", o->hsv_tol, "Keep sigma_i > T*sigma_1");
+  app->add_option("model", o->model, "Model: a MatrixMarket folder or an Adams export")
+      ->required()
+      ->check(non_empty("path"));
+  auto* order = app->add_option("--order", o->order, "Total order (counts kept unstable states)")
+                    ->check(integer_in(0, kMaxStateCount));
+  auto* tol = app->add_option("--hsv-tol", o->hsv_tol, "Keep sigma_i > T*sigma_1")
+                  ->check(finite_non_negative(1.0, UpperLimit::kExcluded));
   auto* budget = app->add_option("--error-budget", o->error_budget,
-                                 "Smallest order with 2*sum(discarded sigma) <= E");
+                                 "Smallest order with 2*sum(discarded sigma) <= E")
+                     ->check(finite_non_negative());
   order->excludes(tol)->excludes(budget);
   tol->excludes(budget);
   app->add_option("--method", o->method,
@@ -133,8 +139,11 @@ Command add_reduce_command(CLI::App& parent) {
       ->check(CLI::IsMember({"sr", "bfsr", "spa"}));
   app->add_option("--stability-margin", o->stability_margin,
                   "Poles with |Re p| <= margin*max(1,|p|) count as marginal")
-      ->capture_default_str();
-  app->add_option("-o,--output", o->out, "Output folder (MatrixMarket)")->required();
+      ->capture_default_str()
+      ->check(finite_non_negative(1.0, UpperLimit::kExcluded));
+  app->add_option("-o,--output", o->out, "Output folder (MatrixMarket)")
+      ->required()
+      ->check(non_empty("folder name"));
   app->add_flag("--json", o->json, "Print one JSON object instead of text");
   add_path_options(app, o->path);
   add_adi_options(app, o->adi);

@@ -1,5 +1,7 @@
 #include "cli/reduction_path.hpp"
 
+#include "cli/option_checks.hpp"
+
 namespace rtmor::cli {
 
 void add_path_options(CLI::App* app, PathOptions& options) {
@@ -11,7 +13,7 @@ void add_path_options(CLI::App* app, PathOptions& options) {
   auto* above = app->add_option("--sparse-above", options.sparse_above,
                                 "Take the sparse path above this many states (default: by the "
                                 "estimated cost of each path)")
-                    ->check(CLI::NonNegativeNumber);
+                    ->check(integer_in(0, kMaxStateCount));
   dense->excludes(sparse);
   above->excludes(dense)->excludes(sparse);
 }

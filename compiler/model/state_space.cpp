@@ -3,39 +3,19 @@
 #include <fmt/format.h>
 
 #include <Eigen/LU>
+#include <Eigen/QR>
 #include <Eigen/SparseLU>
 #include <cmath>
+#include <limits>
 #include <set>
 
+#include "analysis/reciprocal_condition.hpp"
+#include "model/identifiers.hpp"
+#include "model/shape_rules.hpp"
 #include "support/errors.hpp"
 
 namespace rtmor {
 namespace {
-
-std::string shape(Index rows, Index cols) {
-  return fmt::format("{}x{}", rows, cols);
-}
-
-// Shape rules of §9.3 of adams-formats.md: n from A, m from B (or D), p from C (or D); the first
-// inconsistent matrix is named with both shapes.
-void check_shapes(Index a_rows, Index a_cols, Index b_rows, Index b_cols, Index c_rows,
-                  Index c_cols, Index d_rows, Index d_cols, const std::string& source) {
-  const SourceLocation where{source};
-  if (a_rows != a_cols)
-    throw InputError(where, "A is " + shape(a_rows, a_cols) + " but must be square");
-  if (a_rows < 1)
-    throw InputError(where, "A is empty; a model needs at least one state");
-  const std::string a = shape(a_rows, a_cols);
-  if (b_rows != a_rows)
-    throw InputError(where, "B is " + shape(b_rows, b_cols) + " but A is " + a);
-  if (c_cols != a_rows)
-    throw InputError(where, "C is " + shape(c_rows, c_cols) + " but A is " + a);
-  if (d_rows != c_rows || d_cols != b_cols) {
-    throw InputError(where, "D is " + shape(d_rows, d_cols) + " but C is " + shape(c_rows, c_cols) +
-                                " and B is " + shape(b_rows, b_cols) + " (D must be " +
-                                shape(c_rows, b_cols) + ")");
-  }
-}
 
 void check_finite(const Matrix& m, const char* name, const std::string& source) {
   for (Index j = 0; j < m.cols(); ++j) {
@@ -67,9 +47,17 @@ void check_names(const std::vector<std::string>& names, Index count, const char*
                      fmt::format("{} {} names for {} {}", names.size(), kind, count, kind_plural));
   }
   std::set<std::string> seen;
-  for (const auto& name : names) {
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    const std::string& name = names[i];
     if (name.empty())
       throw InputError({source}, fmt::format("an {} name is empty", kind));
+    // Names travel into JSON, YAML, MATLAB scripts and generated code: refused here, once,
+    // rather than escaped (or replaced by U+FFFD) differently by each of them.
+    if (const auto problem = signal_name_problem(name)) {
+      throw InputError({source}, fmt::format("{} name {} ('{}') is not UTF-8 text without control "
+                                             "characters: {}",
+                                             kind, i + 1, printable_name(name), *problem));
+    }
     if (!seen.insert(name).second) {
       throw InputError({source}, fmt::format("{} name '{}' appears twice", kind, name));
     }
@@ -116,8 +104,8 @@ void fill_default_names(SparseStateSpace& model) {
 }
 
 void validate(const StateSpace& model, const std::string& source) {
-  check_shapes(model.A.rows(), model.A.cols(), model.B.rows(), model.B.cols(), model.C.rows(),
-               model.C.cols(), model.D.rows(), model.D.cols(), source);
+  validate_shapes(model.A.rows(), model.A.cols(), model.B.rows(), model.B.cols(), model.C.rows(),
+                  model.C.cols(), model.D.rows(), model.D.cols(), source);
   check_finite(model.A, "A", source);
   check_finite(model.B, "B", source);
   check_finite(model.C, "C", source);
@@ -126,12 +114,12 @@ void validate(const StateSpace& model, const std::string& source) {
 }
 
 void validate(const SparseStateSpace& model, const std::string& source) {
-  check_shapes(model.A.rows(), model.A.cols(), model.B.rows(), model.B.cols(), model.C.rows(),
-               model.C.cols(), model.D.rows(), model.D.cols(), source);
+  validate_shapes(model.A.rows(), model.A.cols(), model.B.rows(), model.B.cols(), model.C.rows(),
+                  model.C.cols(), model.D.rows(), model.D.cols(), source);
   if (!model.has_identity_E() &&
       (model.E.rows() != model.A.rows() || model.E.cols() != model.A.cols())) {
-    throw InputError({source}, "E is " + shape(model.E.rows(), model.E.cols()) + " but A is " +
-                                   shape(model.A.rows(), model.A.cols()));
+    throw InputError({source}, "E is " + shape_text(model.E.rows(), model.E.cols()) + " but A is " +
+                                   shape_text(model.A.rows(), model.A.cols()));
   }
   check_finite(model.E, "E", source);
   check_finite(model.A, "A", source);
@@ -141,14 +129,61 @@ void validate(const SparseStateSpace& model, const std::string& source) {
   check_common(model, source);
 }
 
+namespace {
+
+// The limit on the reciprocal condition number of the row-equilibrated E (model/state_space.hpp).
+constexpr double kMinRcondE = 0x1p-24;
+
+// E with each row scaled by a power of 2 that brings its largest entry into [1, 2): E x' = A x +
+// B u holds row by row, so the same scaling of A and B leaves the model unchanged (exactly, being
+// radix 2), and a mass matrix that is badly scaled only by its units (a rotational inertia of
+// 1e-6 kg m^2 beside a mass of 100 kg) is not mistaken for a badly conditioned one.
+Vector row_equilibration(const Matrix& E) {
+  Vector scale(E.rows());
+  for (Index i = 0; i < E.rows(); ++i) {
+    const double largest = E.row(i).cwiseAbs().maxCoeff();
+    scale(i) = largest > 0.0 ? std::exp2(-std::floor(std::log2(largest))) : 1.0;
+  }
+  return scale;
+}
+
+[[noreturn]] void refuse_E(const Matrix& scaled_E, double rcond, const std::string& source) {
+  const Index n = scaled_E.rows();
+  // A rank-revealing factorization tells a singular E (algebraic constraints, massless degrees of
+  // freedom) from one that is merely too badly conditioned; it runs only on this failure path.
+  const Eigen::ColPivHouseholderQR<Matrix> qr(scaled_E);
+  const Index rank = qr.rank();
+  const std::string dense_commands =
+      "the dense commands (info, convert, discretize, compile, compare; hsv and reduce on the "
+      "dense path) work with E^-1 A and E^-1 B and need a nonsingular E; descriptor models with "
+      "a singular E are not supported yet";
+  if (rank < n) {
+    throw InputError({source}, fmt::format("E is singular (numerical rank {} of {}): {}", rank, n,
+                                           dense_commands));
+  }
+  throw InputError(
+      {source}, fmt::format("E is too badly conditioned to invert (reciprocal condition "
+                            "number {:.2e} after row scaling, limit {:.2e}: E^-1 A would be "
+                            "accurate to about {:.0e} only): {}",
+                            rcond, kMinRcondE, std::numeric_limits<double>::epsilon() / 2.0 / rcond,
+                            dense_commands));
+}
+
+}  // namespace
+
 StateSpace to_dense(const SparseStateSpace& model) {
   StateSpace dense;
   dense.A = Matrix(model.A);
   dense.B = model.B;
   if (!model.has_identity_E()) {
-    const Eigen::PartialPivLU<Matrix> lu{Matrix(model.E)};
-    dense.A = lu.solve(dense.A);
-    dense.B = lu.solve(dense.B);
+    const Matrix E(model.E);
+    const Vector scale = row_equilibration(E);
+    const Eigen::PartialPivLU<Matrix> lu{scale.asDiagonal() * E};
+    const double rcond = reciprocal_condition(lu);
+    if (!(rcond >= kMinRcondE))
+      refuse_E(scale.asDiagonal() * E, rcond, model.provenance.source_path);
+    dense.A = lu.solve(scale.asDiagonal() * dense.A);
+    dense.B = dense.B.cols() == 0 ? dense.B : Matrix(lu.solve(scale.asDiagonal() * dense.B));
   }
   dense.C = model.C;
   dense.D = model.D;

@@ -93,7 +93,7 @@ StateSpace signals_of(const ModelForms& forms) {
 }
 
 ReductionResult reduce(ModelForms& forms, const PathChoice& choice,
-                       const ReductionOptions& options) {
+                       const ReductionOptions& options, const ReductionOptionSources& sources) {
   ReductionResult result;
   result.path = choice;
   const std::unique_ptr<BalancingPath> path =
@@ -118,6 +118,7 @@ ReductionResult reduce(ModelForms& forms, const PathChoice& choice,
 
   // Steps 4-6.
   const Index rs = choose_stable_order(hsv, options, kept.states(), result.notes);
+  require_a_kept_state(hsv, options, sources, rs, kept.states());
   result.error_bound = truncation_error_bound(hsv.sigma, rs);
   const StateSpace gsr = path->reduce_stable_part(rs, options.method);
   result.reduced = assemble(gsr, kept, signals_of(forms));
@@ -165,7 +166,7 @@ ReductionResult reduce_balanced(const SparseStateSpace& model, const ReductionOp
   validate(model, model.provenance.source_path);
   ModelForms forms;
   forms.sparse = &model;
-  return reduce(forms, choose_reduction_path(model, options), options);
+  return reduce(forms, choose_reduction_path(model, options), options, sources);
 }
 
 ReductionResult reduce_balanced(const StateSpace& model, const ReductionOptions& options,
@@ -177,11 +178,11 @@ ReductionResult reduce_balanced(const StateSpace& model, const ReductionOptions&
   if (options.path != ReductionPath::kSparse) {
     PathChoice dense;
     dense.reason = "a dense model";
-    return reduce(forms, dense, options);
+    return reduce(forms, dense, options, sources);
   }
   const SparseStateSpace sparse = to_sparse(model);
   forms.sparse = &sparse;
-  return reduce(forms, choose_reduction_path(sparse, options), options);
+  return reduce(forms, choose_reduction_path(sparse, options), options, sources);
 }
 
 HsvResult balanced_hsv(const SparseStateSpace& model, const ReductionOptions& options,

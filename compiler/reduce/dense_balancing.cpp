@@ -8,6 +8,7 @@
 #include "analysis/dense_svd.hpp"
 #include "analysis/equilibration.hpp"
 #include "analysis/gramian_factors.hpp"
+#include "analysis/reciprocal_condition.hpp"
 #include "analysis/upper_triangular_product.hpp"
 #include "support/errors.hpp"
 
@@ -51,7 +52,7 @@ StateSpace singular_perturbation(const StateSpace& bal, Index r) {
   if (bal.is_discrete())
     A22 -= Matrix::Identity(k, k);
   const Eigen::PartialPivLU<Matrix> lu(A22);
-  if (!(lu.rcond() > std::numeric_limits<double>::epsilon())) {
+  if (!(reciprocal_condition(lu) > std::numeric_limits<double>::epsilon())) {
     throw NumericalError(
         "singular perturbation (spa): the eliminated block A22 of the balanced stable part is "
         "numerically singular; use --method bfsr or sr");

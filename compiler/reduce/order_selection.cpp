@@ -3,6 +3,9 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <string>
+
+#include "support/errors.hpp"
 
 namespace rtmor {
 
@@ -58,6 +61,47 @@ Index choose_stable_order(const HsvSet& hsv, const ReductionOptions& options, In
     rs = minimal;
   }
   return rs;
+}
+
+void require_a_kept_state(const HsvSet& hsv, const ReductionOptions& options,
+                          const ReductionOptionSources& sources, Index stable_order, Index kept) {
+  if (stable_order + kept > 0)
+    return;
+  const std::string feedthrough =
+      "the reduced model would be the feedthrough D alone, and an rtmor model needs at least one "
+      "state";
+  const Vector& sigma = hsv.sigma;
+  const double sigma1 = sigma.size() > 0 ? sigma(0) : 0.0;
+  const SourceLocation& where = options.order           ? sources.order
+                                : options.hsv_tolerance ? sources.hsv_tolerance
+                                : options.error_budget  ? sources.error_budget
+                                                        : sources.selection;
+  if (!(sigma1 > 0.0)) {
+    throw InputError(where, fmt::format("the reduction keeps no state: the model's input-output "
+                                        "behaviour has no dynamics to keep, all Hankel singular "
+                                        "values are 0 (no state is both reachable from the "
+                                        "inputs and seen at the outputs: B or C zero); {}",
+                                        feedthrough));
+  }
+  if (options.hsv_tolerance) {
+    throw InputError(where, fmt::format("HSV tolerance {:g} keeps no state: it keeps sigma_i > "
+                                        "{:g} * sigma_1, and sigma_1 = {:.3e} is the largest; "
+                                        "{}. Give a tolerance below 1, which keeps sigma_1 at "
+                                        "least",
+                                        *options.hsv_tolerance, *options.hsv_tolerance, sigma1,
+                                        feedthrough));
+  }
+  if (options.error_budget) {
+    const double whole = truncation_error_bound(sigma, 0);
+    throw InputError(where, fmt::format("error budget {:g} keeps no state: the bound "
+                                        "2*sum(sigma) of discarding every state is {:.3e} "
+                                        "(sigma_1 = {:.3e}), within the budget; {}. Give a "
+                                        "budget below {:.3e}",
+                                        *options.error_budget, whole, sigma1, feedthrough, whole));
+  }
+  throw InputError(where, fmt::format("order 0 keeps no state (sigma_1 = {:.3e}); {}. Give an "
+                                      "order >= 1",
+                                      sigma1, feedthrough));
 }
 
 }  // namespace rtmor

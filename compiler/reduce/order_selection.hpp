@@ -35,6 +35,15 @@ struct HsvSet {
 Index choose_stable_order(const HsvSet& hsv, const ReductionOptions& options, Index kept,
                           ReductionNotes& notes);
 
+// Throws InputError at the source of the option that chose the order when it keeps no state at
+// all (r_s = 0 and no marginal/unstable state kept): the reduced model would be its feedthrough
+// D alone, which rtmor neither writes (every model it reads has a state) nor emits (the
+// generated arrays have kStates entries). The message says why nothing is kept (all σ = 0: no
+// state both reachable and observable; or the tolerance, budget or order) and what would keep
+// a state. A stable order 0 beside kept states is legitimate (the rigid-body modes alone).
+void require_a_kept_state(const HsvSet& hsv, const ReductionOptions& options,
+                          const ReductionOptionSources& sources, Index stable_order, Index kept);
+
 // 2·Σ_{i>r_s} σ_i over the resolved σ.
 double truncation_error_bound(const Vector& sigma, Index stable_order);
 

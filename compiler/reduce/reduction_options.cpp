@@ -62,10 +62,12 @@ void check_reduction_options(const ReductionOptions& o, const ReductionOptionSou
   }
   if (o.order && *o.order < 0)
     throw InputError(where.order, fmt::format("the order must be >= 0, got {}", *o.order));
-  if (o.hsv_tolerance && !(*o.hsv_tolerance >= 0.0 && *o.hsv_tolerance < 1.0)) {
+  // A tolerance of 1 or more keeps no stable state: legitimate beside a kept marginal part
+  // (the rigid-body modes alone), refused with its reason otherwise (require_a_kept_state).
+  if (o.hsv_tolerance && !(*o.hsv_tolerance >= 0.0 && std::isfinite(*o.hsv_tolerance))) {
     throw InputError(where.hsv_tolerance,
-                     fmt::format("the HSV tolerance T keeps sigma_i > T*sigma_1 and must be in "
-                                 "[0, 1) (at 1 or above no state is kept), got {}",
+                     fmt::format("the HSV tolerance T keeps sigma_i > T*sigma_1 and must be "
+                                 "finite and >= 0, got {}",
                                  *o.hsv_tolerance));
   }
   if (o.error_budget && !(*o.error_budget >= 0.0 && std::isfinite(*o.error_budget))) {
