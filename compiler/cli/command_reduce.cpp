@@ -127,7 +127,7 @@ Command add_reduce_command(CLI::App& parent) {
   auto* order = app->add_option("--order", o->order, "Total order (counts kept unstable states)")
                     ->check(integer_in(0, kMaxStateCount));
   auto* tol = app->add_option("--hsv-tol", o->hsv_tol, "Keep sigma_i > T*sigma_1")
-                  ->check(finite_non_negative(1.0, UpperLimit::kExcluded));
+                  ->check(finite_non_negative());
   auto* budget = app->add_option("--error-budget", o->error_budget,
                                  "Smallest order with 2*sum(discarded sigma) <= E")
                      ->check(finite_non_negative());

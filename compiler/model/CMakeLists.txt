@@ -1,1 +1,2 @@
-target_sources(rtmor_compiler PRIVATE state_space.cpp shape_rules.cpp identifiers.cpp unit_scaling.cpp lattice_model.cpp)
+target_sources(rtmor_compiler PRIVATE state_space.cpp shape_rules.cpp identifiers.cpp unit_scaling.cpp lattice_model.cpp
+  algebraic_elimination.cpp)

@@ -10,6 +10,7 @@
 #include <set>
 
 #include "analysis/reciprocal_condition.hpp"
+#include "model/algebraic_elimination.hpp"
 #include "model/identifiers.hpp"
 #include "model/shape_rules.hpp"
 #include "support/errors.hpp"
@@ -155,8 +156,8 @@ Vector row_equilibration(const Matrix& E) {
   const Index rank = qr.rank();
   const std::string dense_commands =
       "the dense commands (info, convert, discretize, compile, compare; hsv and reduce on the "
-      "dense path) work with E^-1 A and E^-1 B and need a nonsingular E; descriptor models with "
-      "a singular E are not supported yet";
+      "dense path) work with E^-1 A and E^-1 B, or with an index-1 model of order rank E when E "
+      "is singular";
   if (rank < n) {
     throw InputError({source}, fmt::format("E is singular (numerical rank {} of {}): {}", rank, n,
                                            dense_commands));
@@ -180,8 +181,24 @@ StateSpace to_dense(const SparseStateSpace& model) {
     const Vector scale = row_equilibration(E);
     const Eigen::PartialPivLU<Matrix> lu{scale.asDiagonal() * E};
     const double rcond = reciprocal_condition(lu);
-    if (!(rcond >= kMinRcondE))
-      refuse_E(scale.asDiagonal() * E, rcond, model.provenance.source_path);
+    if (!(rcond >= kMinRcondE)) {
+      // Singular (rank below n): an index-1 pencil is eliminated to order rank E; merely badly
+      // conditioned: refused, since E^-1 A would be inaccurate.
+      const Matrix scaled_E = scale.asDiagonal() * E;
+      AlgebraicElimination reduced =
+          eliminate_algebraic_part(scaled_E, scale.asDiagonal() * dense.A,
+                                   scale.asDiagonal() * dense.B, model.C, model.D,
+                                   model.provenance.source_path);
+      if (reduced.algebraic == 0)
+        refuse_E(scaled_E, rcond, model.provenance.source_path);
+      StateSpace& out = reduced.model;
+      out.sample_time = model.sample_time;
+      out.input_names = model.input_names;
+      out.output_names = model.output_names;
+      out.units = model.units;
+      out.provenance = model.provenance;
+      return out;
+    }
     dense.A = lu.solve(scale.asDiagonal() * dense.A);
     dense.B = dense.B.cols() == 0 ? dense.B : Matrix(lu.solve(scale.asDiagonal() * dense.B));
   }

@@ -79,11 +79,11 @@ void validate(const SparseStateSpace& model, const std::string& source);
 // The sparse model as a dense one: E^{-1}A, E^{-1}B (E the identity: A, B). E is inverted
 // through an LU factorization with partial pivoting of E with its rows scaled by powers of 2
 // (largest entry of each row in [1, 2); the model is unchanged by it, A's and B's rows scaled
-// alike), and refused (InputError at the model's source) when that LU's reciprocal condition
-// estimate is below 2^-24: E^{-1}A would then be accurate to less than float's unit roundoff.
-// The message tells a singular E, "E is singular (numerical rank r of n)" (column-pivoting QR,
-// Eigen's default threshold n*eps relative to the largest pivot), from a badly conditioned one,
-// and says that the dense commands need a nonsingular E.
+// alike). When that LU's reciprocal condition estimate is below 2^-24 (E^{-1}A would be accurate
+// to less than float's unit roundoff): a singular E of index 1 gives the model of order rank E
+// with the same transfer function (model/algebraic_elimination.hpp: states xd1.., the algebraic
+// part in D); a higher index, and an E that is nonsingular but that badly conditioned, are
+// refused (InputError at the model's source, with E's numerical rank or condition).
 StateSpace to_dense(const SparseStateSpace& model);
 
 // The dense model in sparse form (E = I; exact zeros of A dropped).

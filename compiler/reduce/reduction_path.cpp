@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "model/algebraic_elimination.hpp"
 #include "reduce/shifted_solver.hpp"
 #include "support/errors.hpp"
 
@@ -37,12 +38,21 @@ PathChoice choose_reduction_path(const SparseStateSpace& model, const ReductionO
       throw InputError({where}, fmt::format("the sparse low-rank path solves continuous-time "
                                             "Lyapunov equations, but this model is discrete "
                                             "(sample time {:g} s); use the dense path (O(n^3), "
-                                            "n = {})",
+                                            "n = {}: --dense, or reduce.path: dense in a spec)",
                                             model.sample_time, n));
     }
     if (options.method == TruncationMethod::kSingularPerturbation) {
-      throw InputError({where}, "singular perturbation (spa) needs the dense path; use the "
-                                "method sr or bfsr on the sparse path");
+      throw InputError({where}, "singular perturbation (spa) needs the dense path (--dense, or "
+                                "reduce.path: dense in a spec); or use the method sr or bfsr on "
+                                "the sparse path");
+    }
+    if (has_singular_E(model)) {
+      throw InputError({where}, fmt::format("E is singular (a row or column of E without entries, "
+                                            "or a zero pivot of its LU): the sparse low-rank "
+                                            "path needs a nonsingular E; the dense path "
+                                            "eliminates an index-1 algebraic part (O(n^3), n = "
+                                            "{}: --dense, or reduce.path: dense in a spec)",
+                                            n));
     }
     choice.path = ReductionPath::kSparse;
     choice.reason = "requested";
@@ -50,6 +60,12 @@ PathChoice choose_reduction_path(const SparseStateSpace& model, const ReductionO
   }
   if (options.path == ReductionPath::kDense) {
     choice.reason = "requested";
+    return choice;
+  }
+  if (has_singular_E(model)) {
+    choice.reason = fmt::format("n = {}: E is singular, and only the dense path eliminates an "
+                                "index-1 algebraic part",
+                                n);
     return choice;
   }
   if (options.sparse_above) {

@@ -118,7 +118,8 @@ TEST_CASE("compile spec errors name the file, line and key and exit 2 without ou
                                "reduce: {method: bfsr, order: 2, hsv_tol: 1e-3}\n"
                                "emit: {name: M}\n");
   CHECK(reduce.exit_code == 2);
-  CHECK(reduce.err.find("exactly one of order, error_budget, hsv_tol") != std::string::npos);
+  CHECK(reduce.err.find("exactly one of order, hsv tolerance and error budget") !=
+        std::string::npos);
   const auto model = run_spec(
       "model: nowhere\ndiscretize: {sample_time: 1.0e-4, method: zoh}\n"
       "emit: {name: M}\n");

@@ -46,9 +46,12 @@ TEST_CASE("rtmor hsv --json prints the HSVs of the stable part and the unstable 
   const auto result = run_rtmor("hsv --json '" + folder.string() + "'");
   REQUIRE(result.exit_code == 0);
   const auto json = nlohmann::json::parse(result.out);
-  CHECK(json.size() == 3);
+  CHECK(json.size() == 6);
   CHECK(json["unstable_states"] == 1);
   CHECK(json["path"] == "dense");
+  CHECK(json["path_reason"].get<std::string>().find("n = 8: ") == 0);
+  CHECK(json["separation"]["kept"] == 1);
+  CHECK(json["notes"].is_array());
   REQUIRE(json["hsv"].size() == 7);
   // The integrator is split off exactly; the stable part is SLICOT's example.
   CHECK(json["hsv"][0].get<double>() == doctest::Approx(2.5139).epsilon(2e-5));
