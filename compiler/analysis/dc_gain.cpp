@@ -15,7 +15,9 @@ std::optional<Matrix> dc_gain(const StateSpace& model) {
   const double threshold = static_cast<double>(n) * std::numeric_limits<double>::epsilon() * 100.0;
   if (!(reciprocal_condition(lu) > threshold))
     return std::nullopt;
-  const Matrix x = lu.solve(model.B);
+  // Eigen's triangular solve touches element (0,0) of a right-hand side without columns (a
+  // model without inputs; undefined behaviour that UBSan reports), so that one is not solved.
+  const Matrix x = model.B.cols() == 0 ? Matrix(n, 0) : Matrix(lu.solve(model.B));
   return model.is_discrete() ? Matrix(model.D + model.C * x) : Matrix(model.D - model.C * x);
 }
 
@@ -32,6 +34,8 @@ std::optional<Matrix> dc_gain(const SparseStateSpace& model) {
   lu.compute(M);
   if (lu.info() != Eigen::Success)
     return std::nullopt;
+  if (model.B.cols() == 0)
+    return Matrix(model.D);
   const Matrix x = lu.solve(model.B);
   if (lu.info() != Eigen::Success || !x.allFinite())
     return std::nullopt;
