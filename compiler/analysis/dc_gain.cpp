@@ -4,6 +4,8 @@
 #include <Eigen/UmfPackSupport>
 #include <limits>
 
+#include "analysis/reciprocal_condition.hpp"
+
 namespace rtmor {
 
 std::optional<Matrix> dc_gain(const StateSpace& model) {
@@ -11,9 +13,11 @@ std::optional<Matrix> dc_gain(const StateSpace& model) {
   const Matrix M = model.is_discrete() ? Matrix(Matrix::Identity(n, n) - model.A) : model.A;
   const Eigen::PartialPivLU<Matrix> lu(M);
   const double threshold = static_cast<double>(n) * std::numeric_limits<double>::epsilon() * 100.0;
-  if (!(lu.rcond() > threshold))
+  if (!(reciprocal_condition(lu) > threshold))
     return std::nullopt;
-  const Matrix x = lu.solve(model.B);
+  // Eigen's triangular solve touches element (0,0) of a right-hand side without columns (a
+  // model without inputs; undefined behaviour that UBSan reports), so that one is not solved.
+  const Matrix x = model.B.cols() == 0 ? Matrix(n, 0) : Matrix(lu.solve(model.B));
   return model.is_discrete() ? Matrix(model.D + model.C * x) : Matrix(model.D - model.C * x);
 }
 
@@ -30,6 +34,8 @@ std::optional<Matrix> dc_gain(const SparseStateSpace& model) {
   lu.compute(M);
   if (lu.info() != Eigen::Success)
     return std::nullopt;
+  if (model.B.cols() == 0)
+    return Matrix(model.D);
   const Matrix x = lu.solve(model.B);
   if (lu.info() != Eigen::Success || !x.allFinite())
     return std::nullopt;

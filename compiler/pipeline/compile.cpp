@@ -6,7 +6,9 @@
 
 #include "emit/c_wrapper.hpp"
 #include "emit/cpp_header.hpp"
+#include "emit/generated_identifiers.hpp"
 #include "io/load_model.hpp"
+#include "model/identifiers.hpp"
 
 namespace rtmor {
 namespace {
@@ -27,6 +29,20 @@ std::vector<Index> indices_of(const std::vector<std::string>& wanted,
     out.push_back(static_cast<Index>(it - available.begin()));
   }
   return out;
+}
+
+// The generated code's arrays have kInputs and kOutputs entries, and C++ has no arrays of
+// length 0; a model without inputs (an autonomous system, which from x = 0 stays at 0) or
+// without outputs has nothing for a rig to drive or read anyway.
+void require_inputs_and_outputs(const StateSpace& model, const std::string& source) {
+  if (model.inputs() > 0 && model.outputs() > 0)
+    return;
+  throw InputError({source},
+                   fmt::format("the model has {} inputs and {} outputs (B is {}x{}, C is {}x{}): "
+                               "compile generates code for a rig to drive and read, which needs "
+                               "at least one input and one output",
+                               model.inputs(), model.outputs(), model.B.rows(), model.B.cols(),
+                               model.C.rows(), model.C.cols()));
 }
 
 }  // namespace
@@ -57,6 +73,7 @@ CompileOutput compile_model(const CompileSpec& spec) {
   load_options.units = spec.units;
   StateSpace model = load_model(spec.model, load_options);
   fill_default_names(model);
+  require_inputs_and_outputs(model, spec.model.string());
   CompileOutput result;
   result.summary += fmt::format("model        {} ({} states, {} inputs, {} outputs)\n",
                                 spec.model_name, model.states(), model.inputs(), model.outputs());
@@ -76,7 +93,9 @@ CompileOutput compile_model(const CompileSpec& spec) {
                        "reduce: the model is already discrete; give the "
                        "continuous model and a discretize section");
     }
-    const ReductionResult reduction = reduce_balanced(model, *spec.reduce);
+    ReductionOptions reduce_options = *spec.reduce;
+    reduce_options.where = spec.reduce_at;
+    const ReductionResult reduction = reduce_balanced(model, reduce_options);
     provenance.hsv = reduction.hsv;
     provenance.error_bound = reduction.error_bound;
     provenance.reduction_notes = reduction.notes;
@@ -126,6 +145,9 @@ CompileOutput compile_model(const CompileSpec& spec) {
 
   result.summary +=
       fmt::format("selected     {} inputs, {} outputs\n", model.inputs(), model.outputs());
+  // The same notes are in the header's provenance comment.
+  for (const auto& note : model_identifiers(model).notes)
+    result.summary += "identifier   " + printable_name(note) + "\n";
   result.summary +=
       fmt::format("discrete     {} states, period {} s\n", model.states(), model.sample_time);
   result.summary +=

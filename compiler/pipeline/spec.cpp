@@ -7,7 +7,9 @@
 #include <cmath>
 #include <functional>
 
+#include "emit/generated_identifiers.hpp"
 #include "io/number_token.hpp"
+#include "io/yaml_mapping.hpp"
 #include "model/identifiers.hpp"
 #include "support/file_io.hpp"
 
@@ -18,12 +20,7 @@ class SpecReader {
  public:
   explicit SpecReader(std::string file) : file_(std::move(file)) {}
 
-  SourceLocation at(const YAML::Node& node) const {
-    const YAML::Mark mark = node.Mark();
-    if (mark.is_null())
-      return {file_};
-    return {file_, mark.line + 1, mark.column + 1};
-  }
+  SourceLocation at(const YAML::Node& node) const { return yaml_location(file_, node.Mark()); }
   [[noreturn]] void fail(const YAML::Node& node, const std::string& message) const {
     throw InputError(at(node), message);
   }
@@ -42,7 +39,7 @@ class SpecReader {
       allowed += (allowed.empty() ? "" : ", ") + key.name;
     if (!node.IsMap())
       fail(node, fmt::format("{} must be a mapping with the keys {}", what, allowed));
-    std::vector<std::string> seen;
+    check_unique_keys(node, file_, what);
     for (const auto& entry : node) {
       const std::string name = entry.first.Scalar();
       const auto key =
@@ -50,9 +47,6 @@ class SpecReader {
       if (key == keys.end())
         fail(entry.first,
              fmt::format("unknown key '{}' in {}; expected one of: {}", name, what, allowed));
-      if (std::find(seen.begin(), seen.end(), name) != seen.end())
-        fail(entry.first, fmt::format("key '{}' appears twice in {}", name, what));
-      seen.push_back(name);
       key->read(entry.second);
     }
   }
@@ -101,14 +95,6 @@ class SpecReader {
     }
     return out;
   }
-  std::string identifier(const YAML::Node& node, const std::string& key) const {
-    const std::string value = text(node, key);
-    if (to_identifier(value) != value)
-      fail(node, fmt::format("'{}' must be a C++ identifier (letters, digits, _; not a keyword), "
-                             "e.g. {}",
-                             key, to_identifier(value)));
-    return value;
-  }
 
  private:
   std::string file_;
@@ -129,6 +115,11 @@ constexpr std::pair<const char*, SignalKind> kSignalKinds[] = {
     {"noise", SignalKind::kNoise},
 };
 
+// Upper limits of the count-like keys of verify (docs/spec.md): a typo such as 1e8 points or a
+// duration of 2e6 s must fail at its key, not after gigabytes of responses.
+constexpr Index kMaxFrequencyPoints = 100000;
+constexpr long long kMaxVerifySamples = 10000000;
+
 std::string joined(const std::vector<std::string>& names) {
   std::string out = "[";
   for (std::size_t i = 0; i < names.size(); ++i)
@@ -146,7 +137,7 @@ CompileSpec load_compile_spec(const std::filesystem::path& file) {
   try {
     root = YAML::Load(bytes);
   } catch (const YAML::Exception& e) {
-    throw InputError({where, e.mark.line + 1, e.mark.column + 1}, "not valid YAML: " + e.msg);
+    throw InputError(yaml_location(where, e.mark), "not valid YAML: " + e.msg);
   }
   const std::filesystem::path base = file.parent_path();
   CompileSpec spec;
@@ -197,24 +188,21 @@ CompileSpec load_compile_spec(const std::filesystem::path& file) {
   const std::vector<SpecReader::Key> emit_keys = {
       {"name",
        [&](const YAML::Node& v) {
-         spec.name = in.identifier(v, "emit.name");
+         spec.name = in.text(v, "emit.name");
+         if (const auto problem = class_name_problem(spec.name))
+           in.fail(v, fmt::format("'emit.name' must be an identifier the generated code can use "
+                                  "as its class and file name (docs/spec.md): {}",
+                                  printable_name(*problem)));
          has_emit_name = true;
        }},
       {"namespace",
        [&](const YAML::Node& v) {
          spec.name_space = in.text(v, "emit.namespace");
-         std::string rest = spec.name_space;
-         while (true) {
-           const auto cut = rest.find("::");
-           const std::string part = rest.substr(0, cut);
-           if (part.empty() || to_identifier(part) != part)
-             in.fail(v, fmt::format("emit.namespace must be C++ identifiers joined by ::, e.g. "
-                                    "rig::washer; '{}' is not one",
-                                    part));
-           if (cut == std::string::npos)
-             break;
-           rest = rest.substr(cut + 2);
-         }
+         if (const auto problem = namespace_problem(spec.name_space))
+           in.fail(v, fmt::format("'emit.namespace' must be identifiers joined by ::, e.g. "
+                                  "rig::washer, that the generated code can use (docs/spec.md): "
+                                  "{}",
+                                  printable_name(*problem)));
        }},
       {"scalar",
        [&](const YAML::Node& v) {
@@ -243,7 +231,7 @@ CompileSpec load_compile_spec(const std::filesystem::path& file) {
                                     in.positive(v, "verify.tolerances." + name);
                               }});
   }
-  SourceLocation band_at;
+  SourceLocation band_at, duration_at;
   const std::vector<SpecReader::Key> verify_keys = {
       {"signals",
        [&](const YAML::Node& v) {
@@ -284,7 +272,10 @@ CompileSpec load_compile_spec(const std::filesystem::path& file) {
          }
        }},
       {"duration",
-       [&](const YAML::Node& v) { spec.verify->duration = in.positive(v, "verify.duration"); }},
+       [&](const YAML::Node& v) {
+         spec.verify->duration = in.positive(v, "verify.duration");
+         duration_at = in.at(v);
+       }},
       {"band_hz",
        [&](const YAML::Node& v) {
          band_at = in.at(v);
@@ -310,6 +301,11 @@ CompileSpec load_compile_spec(const std::filesystem::path& file) {
          spec.verify->frequency_points = in.count(v, "verify.frequency_points");
          if (spec.verify->frequency_points < 2)
            in.fail(v, "verify.frequency_points must be at least 2");
+         if (spec.verify->frequency_points > kMaxFrequencyPoints)
+           in.fail(v, fmt::format("verify.frequency_points is {}, above the limit of {} (each "
+                                  "point is a complex solve per model; the plots need a few "
+                                  "hundred)",
+                                  spec.verify->frequency_points, kMaxFrequencyPoints));
        }},
       {"noise_seed",
        [&](const YAML::Node& v) {
@@ -380,7 +376,19 @@ CompileSpec load_compile_spec(const std::filesystem::path& file) {
          if (prewarp != (spec.discretize->prewarp_hz > 0.0))
            in.fail(v, "discretize.prewarp_hz is required with method prewarp, and only there");
        }},
-      {"emit", [&](const YAML::Node& v) { in.mapping(v, "emit", emit_keys); }},
+      {"emit",
+       [&](const YAML::Node& v) {
+         in.mapping(v, "emit", emit_keys);
+         EmitOptions options;
+         options.name = spec.name;
+         options.name_space = spec.name_space;
+         if (spec.c_wrapper && has_emit_name) {
+           if (const auto problem = c_prefix_problem(options))
+             in.fail(v, fmt::format("emit.c_wrapper: {}; choose another emit.name or "
+                                    "emit.namespace",
+                                    *problem));
+         }
+       }},
       {"verify",
        [&](const YAML::Node& v) {
          spec.verify.emplace();
@@ -408,6 +416,19 @@ CompileSpec load_compile_spec(const std::filesystem::path& file) {
                        fmt::format("verify.band_hz must end below the Nyquist frequency "
                                    "1/(2*sample_time) = {} Hz, got {} Hz",
                                    nyquist, spec.verify->band_max_hz));
+  }
+
+  if (spec.verify && spec.discretize) {
+    // Every generated signal holds duration / T + 1 samples per input, and each model's response
+    // as many per output; a duration that is a typo (2e6 for 2.0) must fail here, not after
+    // gigabytes of signals.
+    const double samples = spec.verify->duration / spec.discretize->sample_time;
+    if (!(samples <= static_cast<double>(kMaxVerifySamples)))
+      throw InputError(duration_at.file.empty() ? spec.verify->at : duration_at,
+                       fmt::format("verify.duration {} s at the rig period {} s is {:.3g} samples "
+                                   "per signal, above the limit of {}",
+                                   spec.verify->duration, spec.discretize->sample_time, samples,
+                                   kMaxVerifySamples));
   }
 
   auto& o = spec.options;

@@ -8,24 +8,29 @@
 // Usage: washer_rig [--duration S] [--rate HZ] [--controller none|pid]
 //                   [--realtime strict|best-effort] [--summary FILE.json] [--log FILE.csv|.bin]
 //                   [--unbalance KG_M] [--max-rpm RPM] [--ramp RPM_PER_S]
-// Exit codes: 0 the run reached its end or stopped safely; 1 strict real-time setup failed or
-// the log accounting did not balance; 2 usage or input error (nothing written).
+// Exit codes: 0 the run reached its end or stopped safely; 1 strict real-time setup failed, or
+// the log is incomplete (a write to it failed: the summary's log.failed counts the records
+// lost) or its accounting did not balance; 2 usage or input error (nothing written), including
+// every option value outside its range; 3 not enough memory, or an internal error.
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <memory>
+#include <new>
 #include <stdexcept>
 #include <string>
+#include <system_error>
 
 #include "WasherRigModel.hpp"
 #include "machine_model.hpp"
 #include "rtmor/rt/binary_log.hpp"
 #include "rtmor/rt/csv_log.hpp"
 #include "rtmor/rt/hil_loop.hpp"
-#include "rtmor/rt/pid_tuning.hpp"
 #include "rtmor/rt/log_writer.hpp"
+#include "rtmor/rt/pid_tuning.hpp"
 #include "rtmor/rt/realtime_setup.hpp"
 #include "rtmor/rt/simulated_rig.hpp"
 
@@ -48,15 +53,34 @@ struct UsageError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// The number in `text` (all of it), or a UsageError naming the option.
-double parse_number(const char* option, const char* text) {
+// The number in `text` (all of it), finite and within [min, max]; otherwise a UsageError naming
+// the option, the value and the range (NaN, which every comparison lets through, included).
+double parse_number(const char* option, const char* text, double min, double max) {
   errno = 0;
   char* end = nullptr;
   const double value = std::strtod(text, &end);
-  if (end == text || *end != '\0' || errno != 0 || !std::isfinite(value))
-    throw UsageError(std::string(option) + ": '" + text + "' is not a number");
+  const bool number = end != text && *end == '\0' && errno == 0;
+  if (!number || !std::isfinite(value) || value < min || value > max) {
+    char range[96];
+    std::snprintf(range, sizeof range, "a finite number in [%g, %g]", min, max);
+    throw UsageError(std::string(option) + ": '" + text + "' is " +
+                     (number && std::isfinite(value) ? "out of range" : "not a finite number") +
+                     "; expected " + range);
+  }
   return value;
 }
+
+// `text` unless it is empty (a file name), otherwise a UsageError naming the option.
+std::string non_empty(const char* option, const char* text) {
+  if (*text == '\0')
+    throw UsageError(std::string(option) + ": the value is empty; expected a file name");
+  return text;
+}
+
+// The option ranges: the rig YAML's for durations and rates (docs/runtime.md); an unbalance,
+// speed and ramp well beyond any washing machine's.
+constexpr double kMaxDurationS = 1e6, kMaxRateHz = 1e5;
+constexpr double kMaxUnbalanceKgM = 10, kMaxRpm = 10000, kMaxRampRpmS = 10000;
 
 // The options of argv; throws UsageError.
 Options parse_options(int argc, char** argv) {
@@ -74,11 +98,9 @@ Options parse_options(int argc, char** argv) {
       throw UsageError(option + ": a value is required (see --help)");
     const char* value = argv[++i];
     if (option == "--duration") {
-      o.duration_s = parse_number("--duration", value);
-      if (o.duration_s < 0)
-        throw UsageError("--duration: must be >= 0");
+      o.duration_s = parse_number("--duration", value, 0, kMaxDurationS);
     } else if (option == "--rate") {
-      o.rate_hz = parse_number("--rate", value);
+      o.rate_hz = parse_number("--rate", value, 1, kMaxRateHz);
     } else if (option == "--controller") {
       if (std::strcmp(value, "pid") == 0)
         o.controller = rt::ControllerMode::pid;
@@ -95,28 +117,29 @@ Options parse_options(int argc, char** argv) {
         throw UsageError("--realtime: expected strict or best-effort, got '" + std::string(value) +
                          "'");
     } else if (option == "--summary") {
-      o.summary = value;
+      o.summary = non_empty("--summary", value);
     } else if (option == "--log") {
-      o.log = value;
+      o.log = non_empty("--log", value);
     } else if (option == "--unbalance") {
-      o.unbalance.mass_radius_kg_m = parse_number("--unbalance", value);
+      o.unbalance.mass_radius_kg_m = parse_number("--unbalance", value, 0, kMaxUnbalanceKgM);
     } else if (option == "--max-rpm") {
-      o.unbalance.max_rpm = parse_number("--max-rpm", value);
+      o.unbalance.max_rpm = parse_number("--max-rpm", value, 0, kMaxRpm);
     } else if (option == "--ramp") {
-      o.unbalance.ramp_rate_rpm_s = parse_number("--ramp", value);
+      o.unbalance.ramp_rate_rpm_s = parse_number("--ramp", value, 0, kMaxRampRpmS);
     } else {
       throw UsageError("unknown option '" + option + "' (see --help)");
     }
   }
   // The model's period is a compile-time constant of the generated class: the rate can only
   // be the one the spec was compiled for.
-  if (std::fabs(o.rate_hz * Reduced::kSamplePeriod - 1.0) > 1e-12)
-    throw UsageError(
-        "--rate: the model is compiled for " + std::to_string(1.0 / Reduced::kSamplePeriod) +
-        " Hz (washer_rig.yaml, discretize.sample_time); got " + std::to_string(o.rate_hz));
-  if (o.unbalance.mass_radius_kg_m < 0 || o.unbalance.max_rpm < 0 ||
-      o.unbalance.ramp_rate_rpm_s < 0)
-    throw UsageError("--unbalance, --max-rpm and --ramp must be >= 0");
+  if (std::fabs(o.rate_hz * Reduced::kSamplePeriod - 1.0) > 1e-12) {
+    char message[160];
+    std::snprintf(message, sizeof message,
+                  "--rate: the model is compiled for %g Hz (washer_rig.yaml, "
+                  "discretize.sample_time); got %g",
+                  1.0 / Reduced::kSamplePeriod, o.rate_hz);
+    throw UsageError(message);
+  }
   return o;
 }
 
@@ -143,6 +166,19 @@ std::string latency_json(const rt::LatencyHistogram& h) {
                 "{\"p50\": %.3f, \"p99\": %.3f, \"p999\": %.3f, \"max\": %.3f}", s.p50_us, s.p99_us,
                 s.p999_us, s.max_us);
   return buffer;
+}
+
+// `text` as a JSON string literal, or null when it is empty.
+std::string json_string_or_null(const std::string& text) {
+  if (text.empty())
+    return "null";
+  std::string quoted = "\"";
+  for (const char c : text) {
+    if (c == '"' || c == '\\')
+      quoted += '\\';
+    quoted += c;
+  }
+  return quoted + "\"";
 }
 
 // Runs the loop with the options `o`; returns the exit code.
@@ -198,10 +234,12 @@ int run(const Options& o) {
     std::fprintf(stderr, "washer_rig: real-time setup:\n%s", report.describe().c_str());
     if (o.realtime == rt::RealtimeMode::strict) {
       std::fprintf(stderr, "washer_rig: strict real-time mode: refusing to start\n");
-      if (writer) {
+      if (writer) {  // no run, so no log: remove the header-only file (never a device)
         writer->stop();
         sink.reset();
-        std::remove(o.log.c_str());
+        std::error_code ec;
+        if (std::filesystem::is_regular_file(std::filesystem::symlink_status(o.log, ec)))
+          std::filesystem::remove(o.log, ec);
       }
       return 1;
     }
@@ -242,7 +280,8 @@ int run(const Options& o) {
       "  \"wake_latency_us\": %s,\n"
       "  \"trips\": %s,\n"
       "  \"stopped_safely\": %s,\n"
-      "  \"log\": {\"produced\": %llu, \"written\": %llu, \"dropped\": %llu},\n"
+      "  \"log\": {\"produced\": %llu, \"written\": %llu, \"dropped\": %llu, \"failed\": %llu, "
+      "\"error\": %s},\n"
       "  \"tracking\": {\"rms_m\": %.17g, \"peak_m\": %.17g},\n"
       "  \"end_stop_hits\": %llu\n"
       "}\n",
@@ -256,8 +295,12 @@ int run(const Options& o) {
       latency_json(monitor.execution_time()).c_str(), latency_json(monitor.wake_latency()).c_str(),
       trips.c_str(), result.stopped_safely ? "true" : "false",
       static_cast<unsigned long long>(log.produced), static_cast<unsigned long long>(log.written),
-      static_cast<unsigned long long>(log.dropped), hil.tracking().rms(), hil.tracking().peak,
+      static_cast<unsigned long long>(log.dropped), static_cast<unsigned long long>(log.failed),
+      json_string_or_null(log.failure()).c_str(), hil.tracking().rms(), hil.tracking().peak,
       static_cast<unsigned long long>(rig.end_stop_hits()));
+  // Said before the summary is written, which may fail on the same full disk.
+  if (log.failed != 0)
+    std::fprintf(stderr, "washer_rig: error: %s\n", log.describe_failure(o.log).c_str());
   if (!o.summary.empty()) {
     std::FILE* f = std::fopen(o.summary.c_str(), "w");
     if (f == nullptr || std::fputs(buffer, f) < 0 || std::fclose(f) != 0) {
@@ -270,7 +313,7 @@ int run(const Options& o) {
       "(reached %.0f)\n"
       "  cycles %llu, overruns %llu, exec p99 %.2f us, wake latency p99 %.1f us\n"
       "  X1 - X2: rms %.3e m, peak %.3e m\n"
-      "  log records: produced %llu, written %llu, dropped %llu\n"
+      "  log records: produced %llu, written %llu, dropped %llu, failed %llu%s\n"
       "  %s\n",
       Reduced::kStates, 1.0 / Reduced::kSamplePeriod,
       o.controller == rt::ControllerMode::pid ? "PID" : "no PID", o.unbalance.mass_radius_kg_m,
@@ -279,12 +322,13 @@ int run(const Options& o) {
       rt::summarize(monitor.execution_time()).p99_us, rt::summarize(monitor.wake_latency()).p99_us,
       hil.tracking().rms(), hil.tracking().peak, static_cast<unsigned long long>(log.produced),
       static_cast<unsigned long long>(log.written), static_cast<unsigned long long>(log.dropped),
+      static_cast<unsigned long long>(log.failed), log.failed == 0 ? "" : " (LOG INCOMPLETE)",
       result.stopped_safely ? "stopped safely (see trips)" : "ran to the end");
-  if (log.produced != log.written + log.dropped) {
+  if (!log.balances()) {
     std::fprintf(stderr, "washer_rig: log accounting does not balance\n");
     return 1;
   }
-  return 0;
+  return log.failed == 0 ? 0 : 1;
 }
 
 }  // namespace
@@ -302,5 +346,18 @@ int main(int argc, char** argv) {
   } catch (const UsageError& e) {
     std::fprintf(stderr, "washer_rig: error: %s\n", e.what());
     return 2;
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "washer_rig: error: not enough memory to run the rig loop\n");
+    return 3;
+  } catch (const std::system_error& e) {  // e.g. the log writer's thread could not start
+    std::fprintf(stderr, "washer_rig: error: the operating system refused: %s\n",
+                 e.code().message().c_str());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr,
+                 "washer_rig: internal error: %s; this is a bug, please report it with the "
+                 "command line\n",
+                 e.what());
+    return 3;
   }
 }

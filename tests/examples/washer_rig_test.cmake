@@ -1,7 +1,7 @@
 # Runs as `cmake -P` (tests/examples/CMakeLists.txt): installs BUILD_DIR into a temporary
 # prefix, configures and builds SOURCE_DIR/examples/washer_rig against it with the check of the
-# committed generated sources, runs 1 s of the loop and checks its summary JSON; then checks
-# that an altered generated header fails the build.
+# committed generated sources, runs 1 s of the loop and checks its summary JSON, runs it again
+# with its log on a full disk; then checks that an altered generated header fails the build.
 cmake_minimum_required(VERSION 3.25)
 
 function(run_step what)
@@ -71,6 +71,61 @@ expect("log.csv has ${records} records, summary says ${written}" records EQUAL w
 if(failures)
   list(JOIN failures "\n  " text)
   message(FATAL_ERROR "washer_rig summary:\n  ${text}\n${summary}")
+endif()
+
+# A log on a full disk (a 64 KiB file-size limit, `ulimit -f 128` in sh's 512-byte blocks, with
+# SIGXFSZ ignored so that writes past it fail with EFBIG): exit 1 with the reason, the loop run
+# to its end, the accounting exact, and the CSV holding exactly the rows counted written.
+set(full_summary_file ${WORK_DIR}/full_disk_summary.json)
+set(limited "trap '' XFSZ; ulimit -f 128; exec \"$0\" --duration 1 --summary \"$1\" --log \"$2\"")
+execute_process(COMMAND sh -c "${limited}" ${build}/washer_rig ${full_summary_file}
+                        ${WORK_DIR}/full_disk_log.csv
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+set(reason "is incomplete: [0-9]+ of [0-9]+ records were not written \\(write: File too large\\)")
+if(NOT rc EQUAL 1 OR NOT err MATCHES "${reason}")
+  message(FATAL_ERROR "washer_rig with its log on a full disk: exit ${rc}, expected 1 and the "
+                      "reason:\n${out}\n${err}")
+endif()
+file(READ ${full_summary_file} summary)
+string(JSON cycles GET "${summary}" cycles)
+string(JSON skipped GET "${summary}" skipped_periods)
+string(JSON produced GET "${summary}" log produced)
+string(JSON written GET "${summary}" log written)
+string(JSON dropped GET "${summary}" log dropped)
+string(JSON failed GET "${summary}" log failed)
+string(JSON error GET "${summary}" log error)
+file(STRINGS ${WORK_DIR}/full_disk_log.csv rows)
+list(LENGTH rows lines)
+math(EXPR records "${lines} - 1")
+math(EXPR periods "${cycles} + ${skipped}")
+math(EXPR accounted "${written} + ${dropped} + ${failed}")
+if(NOT periods EQUAL 5000 OR NOT produced EQUAL cycles OR NOT accounted EQUAL produced
+   OR failed EQUAL 0 OR NOT records EQUAL written OR NOT error STREQUAL "write: File too large")
+  message(FATAL_ERROR "washer_rig with its log on a full disk: ${records} CSV records\n${summary}")
+endif()
+message(STATUS "full disk: ${err}")
+
+# Option values that mean nothing are usage errors (exit 2) before the loop starts, naming the
+# option, the value and the range; a NaN duration once passed the ">= 0" check. The timeout
+# fails the test instead of hanging it should one slip through into a run.
+function(expect_refused fragment)
+  execute_process(COMMAND ${build}/washer_rig ${ARGN} RESULT_VARIABLE rc ERROR_VARIABLE err
+                  OUTPUT_QUIET TIMEOUT 60)
+  if(NOT rc EQUAL 2 OR NOT err MATCHES "${fragment}")
+    message(FATAL_ERROR "washer_rig ${ARGN}: exit ${rc}, expected 2 and '${fragment}':\n${err}")
+  endif()
+endfunction()
+expect_refused("--duration: 'nan' is not a finite number; expected a finite number in \\[0, 1e\\+06\\]"
+               --duration nan)
+expect_refused("--duration: '1e30' is out of range" --duration 1e30)
+expect_refused("--rate: '-5000' is out of range" --rate -5000)
+expect_refused("--max-rpm: 'inf' is not a finite number" --max-rpm inf)
+expect_refused("--unbalance: '1e9' is out of range" --unbalance 1e9)
+expect_refused("--rate: the model is compiled for 5000 Hz [^\n]*; got 1234\n" --rate 1234)
+execute_process(COMMAND ${build}/washer_rig --summary "" RESULT_VARIABLE rc ERROR_VARIABLE err
+                OUTPUT_QUIET TIMEOUT 60)
+if(NOT rc EQUAL 2 OR NOT err MATCHES "--summary: the value is empty")
+  message(FATAL_ERROR "washer_rig --summary '': exit ${rc}, expected 2:\n${err}")
 endif()
 
 # The check is real: a copy of the example whose generated header differs by one byte fails.

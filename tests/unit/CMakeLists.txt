@@ -4,6 +4,12 @@ target_sources(rtmor_tests PRIVATE
   test_matrix_market.cpp
   test_state_space_validation.cpp
   test_model_folder.cpp
+  test_input_file.cpp
+  test_descriptor_to_dense.cpp
   test_two_mass_analysis.cpp
   test_identifiers.cpp
+  test_output_files.cpp
+  test_failure_report.cpp
 )
+# test_failure_report.cpp throws yaml-cpp's exceptions itself.
+target_link_libraries(rtmor_tests PRIVATE yaml-cpp)
