@@ -11,7 +11,9 @@ add_test(NAME example_washer_rig_installed_package
                  -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
                  -DCXX_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/washer_rig_test.cmake)
-set_tests_properties(example_washer_rig_installed_package PROPERTIES TIMEOUT 900)
+# RUN_SERIAL: its 1 s loop at 5 kHz runs best-effort, and the heavy reduction tests beside it on
+# a 2-core machine made it overrun into safety trips (seen twice in parallel runs).
+set_tests_properties(example_washer_rig_installed_package PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE)
 
 # The SVG chart writer of examples/paper_validation (docs/figures).
 target_sources(rtmor_tests PRIVATE test_svg_chart.cpp
