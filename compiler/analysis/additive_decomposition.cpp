@@ -29,8 +29,8 @@ double block_distance(std::complex<double> a, std::complex<double> b) {
 
 // The stable block closest to a kept one and that distance; (blocks, infinity) when either set
 // is empty.
-std::pair<std::size_t, double> nearest_stable_block(
-    const std::vector<std::complex<double>>& lambda, const std::vector<bool>& stable) {
+std::pair<std::size_t, double> nearest_stable_block(const std::vector<std::complex<double>>& lambda,
+                                                    const std::vector<bool>& stable) {
   std::pair<std::size_t, double> nearest{lambda.size(), std::numeric_limits<double>::infinity()};
   for (std::size_t j = 0; j < lambda.size(); ++j) {
     for (std::size_t i = 0; i < lambda.size() && stable[j]; ++i) {
@@ -78,8 +78,8 @@ AdditiveDecomposition decompose_stable_unstable(const Matrix& A, const Matrix& B
   // block nearest the kept set joins it (a cluster the δ rule missed, such as a Jordan chain at
   // the origin whose spread ε^{1/k}‖A‖ exceeds the round-off radius but not the cluster).
   SpectralSeparation split = separate_spectrum(schur.T, stable);
-  for (int attempt = 0; !(split.condition <= kMaxSeparationCondition) &&
-                        attempt < kMaxSeparationRetries;
+  for (int attempt = 0;
+       !(split.condition <= kMaxSeparationCondition) && attempt < kMaxSeparationRetries;
        ++attempt) {
     const auto [nearest, distance] = nearest_stable_block(lambda, stable);
     if (nearest == blocks.size())
@@ -95,8 +95,8 @@ AdditiveDecomposition decompose_stable_unstable(const Matrix& A, const Matrix& B
         "decoupling transformation has condition number {:.2e} (limit {:.0e}), the closest "
         "stable and kept poles are {:.3e} apart; a larger --stability-margin (now {:g}) keeps "
         "more poles exactly",
-        split.second_rows.size(), split.condition, kMaxSeparationCondition,
-        out.separation_distance, margin));
+        split.second_rows.size(), split.condition, kMaxSeparationCondition, out.separation_distance,
+        margin));
   }
   out.D = D;
   out.As = split.T1;

@@ -229,7 +229,8 @@ void solve_quasi_triangular_sylvester(const Matrix& T, Index k, const Small& S, 
   const Index s = S.rows();
   for (Index end = k; end > 0;) {
     const Index d = block_size_ending_at(T, end), begin = end - d;
-    const Small Xi = schur_block::solve_sylvester(T.block(begin, begin, d, d), S, F.block(begin, 0, d, s), discrete);
+    const Small Xi = schur_block::solve_sylvester(T.block(begin, begin, d, d), S,
+                                                  F.block(begin, 0, d, s), discrete);
     X.block(begin, 0, d, s) = Xi;
     if (begin > 0)
       subtract_columns_times(T, begin, begin, discrete ? Small(Xi * S.transpose()) : Xi, F);

@@ -23,8 +23,7 @@ struct GroupRows {
   std::vector<Index> rows;
   std::vector<Index> before;  // n + 1 entries
 
-  GroupRows(const std::vector<DiagonalBlock>& blocks, const std::vector<bool>& member,
-            Index n) {
+  GroupRows(const std::vector<DiagonalBlock>& blocks, const std::vector<bool>& member, Index n) {
     before.assign(static_cast<std::size_t>(n + 1), 0);
     for (std::size_t k = 0; k < blocks.size(); ++k) {
       for (Index r = blocks[k].begin; r < blocks[k].begin + blocks[k].size; ++r) {
@@ -129,9 +128,9 @@ SpectralSeparation separate_spectrum(const Matrix& T, const std::vector<bool>& i
   out.coupling_norm = std::sqrt(one.X.squaredNorm() + two.X.squaredNorm());
   if (n > 0 && first.size() > 0 && second.size() > 0) {
     double rcond = 0.0;
-    const lapack_int info = LAPACKE_dtrcon(LAPACK_COL_MAJOR, '1', 'U', 'U',
-                                           static_cast<lapack_int>(n), out.W.data(),
-                                           static_cast<lapack_int>(n), &rcond);
+    const lapack_int info =
+        LAPACKE_dtrcon(LAPACK_COL_MAJOR, '1', 'U', 'U', static_cast<lapack_int>(n), out.W.data(),
+                       static_cast<lapack_int>(n), &rcond);
     if (info != 0)
       throw NumericalError("invalid argument " + std::to_string(-info) + " to LAPACK dtrcon");
     out.condition = rcond > 0.0 ? 1.0 / rcond : std::numeric_limits<double>::infinity();

@@ -19,7 +19,8 @@
 //   parts gives
 //
 //       i in G:   T̂_ij = T_ij + Σ_{l∈O, i<l<j} T_il X_lj
-//       i in O:   T_ii X_ij - X_ij T_jj = Σ_{k∈G, i<k<j} X_ik T̂_kj - T_ij - Σ_{l∈O, i<l<j} T_il X_lj
+//       i in O:   T_ii X_ij - X_ij T_jj = Σ_{k∈G, i<k<j} X_ik T̂_kj - T_ij - Σ_{l∈O, i<l<j} T_il
+//       X_lj
 //
 //   (X the off-diagonal blocks of W, T̂ the blocks of T1 or T2): one Sylvester equation between
 //   a block of each group for every pair of blocks from different groups, solved by
@@ -53,8 +54,8 @@ namespace rtmor {
 
 struct SpectralSeparation {
   std::vector<Index> first_rows, second_rows;  // rows of T in each group, ascending
-  Matrix T1, T2;  // Πᵀ W⁻¹ T W Π = diag(T1, T2), both quasi-upper-triangular
-  Matrix W;       // n x n unit upper triangular, in T's coordinates
+  Matrix T1, T2;               // Πᵀ W⁻¹ T W Π = diag(T1, T2), both quasi-upper-triangular
+  Matrix W;                    // n x n unit upper triangular, in T's coordinates
   double coupling_norm = 0.0;  // ‖W − I‖_F
   double condition = 1.0;      // estimate of κ₁(W) = ‖W‖₁ ‖W⁻¹‖₁
 

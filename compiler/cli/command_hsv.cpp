@@ -55,9 +55,8 @@ void print_text(const HsvResult& h, const HsvOptions& o, Index states) {
   if (h.all_resolved) {
     fmt::print("stable states    {}\n", h.hsv.size());
   } else {
-    fmt::print(
-        "resolved hsv     {} (those below about {:g}*sigma_1, the ADI tolerance, are not)\n",
-        h.hsv.size(), o.adi.tolerance);
+    fmt::print("resolved hsv     {} (those below about {:g}*sigma_1, the ADI tolerance, are not)\n",
+               h.hsv.size(), o.adi.tolerance);
   }
   fmt::print("unstable states  {} (marginal or unstable, margin {:g})\n", h.unstable_states,
              o.stability_margin);

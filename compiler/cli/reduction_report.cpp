@@ -32,9 +32,10 @@ nlohmann::ordered_json separation_json(const SeparationReport& s) {
 }
 
 std::string separation_text(const SeparationReport& s) {
-  return fmt::format("{} states kept, decoupling condition {:.2e}, closest stable pole {:.3g} "
-                     "from them",
-                     s.kept, s.condition, s.distance);
+  return fmt::format(
+      "{} states kept, decoupling condition {:.2e}, closest stable pole {:.3g} "
+      "from them",
+      s.kept, s.condition, s.distance);
 }
 
 }  // namespace rtmor::cli

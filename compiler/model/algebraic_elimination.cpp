@@ -35,8 +35,9 @@ AlgebraicElimination eliminate_algebraic_part(const Matrix& E, const Matrix& A, 
   while (r < n && sigma(r) > floor)
     ++r;
   if (r == 0) {
-    throw InputError({source}, "E is zero: the model has no differential equation, only "
-                               "algebraic ones (a static gain); rtmor needs at least one state");
+    throw InputError({source},
+                     "E is zero: the model has no differential equation, only "
+                     "algebraic ones (a static gain); rtmor needs at least one state");
   }
   const Index k = n - r;
   const Matrix& U = svd.matrixU();
@@ -114,8 +115,8 @@ bool has_singular_E(const SparseStateSpace& model) {
   lu.compute(E);
   if (lu.info() != Eigen::Success)
     return true;
-  return lu.pivot_ratio() < 100.0 * static_cast<double>(E.rows()) *
-                                std::numeric_limits<double>::epsilon();
+  return lu.pivot_ratio() <
+         100.0 * static_cast<double>(E.rows()) * std::numeric_limits<double>::epsilon();
 }
 
 }  // namespace rtmor

@@ -39,9 +39,9 @@
 namespace rtmor {
 
 struct AlgebraicElimination {
-  StateSpace model;          // order r, E = I; states named xd1..xdr (combinations of x)
-  Index rank = 0;            // numerical rank r of E
-  Index algebraic = 0;       // n − r equations eliminated
+  StateSpace model;            // order r, E = I; states named xd1..xdr (combinations of x)
+  Index rank = 0;              // numerical rank r of E
+  Index algebraic = 0;         // n − r equations eliminated
   double algebraic_rcond = 0;  // reciprocal condition of Ã22 (1 when r = n)
 };
 

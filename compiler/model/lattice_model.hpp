@@ -6,8 +6,8 @@
 // K = k·L + k0·I (L: graph Laplacian of the grid) has eigenvalues in [k0, k0 + 8k]. With k0 > 0
 // it is positive definite; with k0 = 0 the lattice floats free: K·1 = 0, the translation is a
 // rigid-body mode (a double pole at s = 0 in a Jordan block of size 2, since D·1 = β K·1 + α M·1
-// vanishes only when α = 0; with α > 0 the poles are 0 and −α). Node masses grow linearly along x, m_i = m·(1 + g·i/(nx−1)),
-// giving the diagonal mass matrix M (so E ≠ I whenever m ≠ 1 or g ≠ 0).
+// vanishes only when α = 0; with α > 0 the poles are 0 and −α). Node masses grow linearly along x,
+// m_i = m·(1 + g·i/(nx−1)), giving the diagonal mass matrix M (so E ≠ I whenever m ≠ 1 or g ≠ 0).
 //
 //   structural (n = 2·nx·ny):  E = [I 0; 0 M],  A = [0 I; −K −D],  x = (q, q'),
 //                              D = α M + β K (Rayleigh damping: modal damping ratio

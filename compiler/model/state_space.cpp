@@ -185,10 +185,9 @@ StateSpace to_dense(const SparseStateSpace& model) {
       // Singular (rank below n): an index-1 pencil is eliminated to order rank E; merely badly
       // conditioned: refused, since E^-1 A would be inaccurate.
       const Matrix scaled_E = scale.asDiagonal() * E;
-      AlgebraicElimination reduced =
-          eliminate_algebraic_part(scaled_E, scale.asDiagonal() * dense.A,
-                                   scale.asDiagonal() * dense.B, model.C, model.D,
-                                   model.provenance.source_path);
+      AlgebraicElimination reduced = eliminate_algebraic_part(
+          scaled_E, scale.asDiagonal() * dense.A, scale.asDiagonal() * dense.B, model.C, model.D,
+          model.provenance.source_path);
       if (reduced.algebraic == 0)
         refuse_E(scaled_E, rcond, model.provenance.source_path);
       StateSpace& out = reduced.model;

@@ -69,7 +69,8 @@ Model select_signals(const Model& model, const std::optional<std::vector<std::st
   return out;
 }
 
-template StateSpace select_signals(const StateSpace&, const std::optional<std::vector<std::string>>&,
+template StateSpace select_signals(const StateSpace&,
+                                   const std::optional<std::vector<std::string>>&,
                                    const SourceLocation&,
                                    const std::optional<std::vector<std::string>>&,
                                    const SourceLocation&);

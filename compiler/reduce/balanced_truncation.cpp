@@ -92,8 +92,8 @@ StateSpace signals_of(const ModelForms& forms) {
   return s;
 }
 
-ReductionResult reduce(ModelForms& forms, const PathChoice& choice,
-                       const ReductionOptions& options, const ReductionOptionSources& sources) {
+ReductionResult reduce(ModelForms& forms, const PathChoice& choice, const ReductionOptions& options,
+                       const ReductionOptionSources& sources) {
   ReductionResult result;
   result.path = choice;
   const std::unique_ptr<BalancingPath> path =
@@ -103,8 +103,7 @@ ReductionResult reduce(ModelForms& forms, const PathChoice& choice,
     throw InputError({where}, fmt::format("--method {} needs the dense path, and this model "
                                           "took the {} path ({}); use the dense path, or the "
                                           "method sr or bfsr",
-                                          to_string(options.method), choice.name(),
-                                          choice.reason));
+                                          to_string(options.method), choice.name(), choice.reason));
   }
   const HsvSet& hsv = path->hsv();
   const StateSpace& kept = path->kept_part();

@@ -45,7 +45,7 @@ struct ReductionResult {
   double error_bound = 0.0;  // 2·Σ of the discarded σ
   ReductionNotes notes;      // what was done that the user should know (e.g. order clipped)
   std::optional<Index> minimal_order;  // σ_i above the round-off floor ns·ε·σ_1 (dense path)
-  std::optional<double> hinf_error;    // ‖G − Gr‖∞ (= ‖Gs − Gsr‖∞), relative accuracy 1e-9
+  std::optional<double> hinf_error;  // ‖G − Gr‖∞ (= ‖Gs − Gsr‖∞), relative accuracy 1e-9
   std::optional<double> dc_gain_error;  // σ_max(G(0) − Gr(0)) (discrete: at z = 1)
   std::optional<HinfNorm> hinf_norm;    // ‖G‖∞ of a stable full model, when affordable
   PathChoice path;

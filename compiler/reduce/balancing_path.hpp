@@ -25,10 +25,10 @@ namespace rtmor {
 
 // How the kept (marginal/unstable) part was split off, for the report.
 struct SeparationReport {
-  Index kept = 0;                 // states kept exactly
-  Index kept_by_proximity = 0;    // stable ones among them (too close to be separated)
-  double condition = 1.0;         // κ₁ of the decoupling transformation
-  double distance = 0.0;          // smallest |λ_stable − λ_kept|; +∞ when either set is empty
+  Index kept = 0;               // states kept exactly
+  Index kept_by_proximity = 0;  // stable ones among them (too close to be separated)
+  double condition = 1.0;       // κ₁ of the decoupling transformation
+  double distance = 0.0;        // smallest |λ_stable − λ_kept|; +∞ when either set is empty
 };
 
 // What the caller will ask of a path: the Hankel singular values only (`rtmor hsv`), or a

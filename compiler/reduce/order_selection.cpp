@@ -84,12 +84,12 @@ void require_a_kept_state(const HsvSet& hsv, const ReductionOptions& options,
                                         feedthrough));
   }
   if (options.hsv_tolerance) {
-    throw InputError(where, fmt::format("HSV tolerance {:g} keeps no state: it keeps sigma_i > "
-                                        "{:g} * sigma_1, and sigma_1 = {:.3e} is the largest; "
-                                        "{}. Give a tolerance below 1, which keeps sigma_1 at "
-                                        "least",
-                                        *options.hsv_tolerance, *options.hsv_tolerance, sigma1,
-                                        feedthrough));
+    throw InputError(
+        where, fmt::format("HSV tolerance {:g} keeps no state: it keeps sigma_i > "
+                           "{:g} * sigma_1, and sigma_1 = {:.3e} is the largest; "
+                           "{}. Give a tolerance below 1, which keeps sigma_1 at "
+                           "least",
+                           *options.hsv_tolerance, *options.hsv_tolerance, sigma1, feedthrough));
   }
   if (options.error_budget) {
     const double whole = truncation_error_bound(sigma, 0);

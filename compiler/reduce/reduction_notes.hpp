@@ -13,16 +13,16 @@
 namespace rtmor {
 
 enum class NoteCode {
-  kKeptExactly,             // marginal/unstable states kept exactly
-  kKeptByProximity,         // stable poles kept with them: too close to be separated
-  kOrderBelowKept,          // the requested order was below the kept states
-  kOrderAboveStates,        // the requested order was above what the model has
-  kOrderClippedToMinimal,   // σ below the round-off floor: the minimal part only
-  kOrderClippedToResolved,  // sparse path: fewer σ resolved than the order asked for
-  kNoStateKept,             // the reduced model is feedthrough only
+  kKeptExactly,                // marginal/unstable states kept exactly
+  kKeptByProximity,            // stable poles kept with them: too close to be separated
+  kOrderBelowKept,             // the requested order was below the kept states
+  kOrderAboveStates,           // the requested order was above what the model has
+  kOrderClippedToMinimal,      // σ below the round-off floor: the minimal part only
+  kOrderClippedToResolved,     // sparse path: fewer σ resolved than the order asked for
+  kNoStateKept,                // the reduced model is feedthrough only
   kAlgebraicStatesEliminated,  // a singular E of index 1: the algebraic part went into D
-  kSparseResolution,        // sparse path: σ resolved to about the ADI accuracy only
-  kHinfNotComputed,         // the error system is too large for the level-set H∞ norm
+  kSparseResolution,           // sparse path: σ resolved to about the ADI accuracy only
+  kHinfNotComputed,            // the error system is too large for the level-set H∞ norm
 };
 
 // "kept_exactly", "kept_by_proximity", ...: the stable spelling of the JSON.

@@ -45,17 +45,21 @@ auto value_in(const Table& table, std::string_view name)
 std::optional<TruncationMethod> truncation_method_named(std::string_view name) {
   return value_in(kMethods, name);
 }
-std::string_view to_string(TruncationMethod method) { return name_in(kMethods, method); }
+std::string_view to_string(TruncationMethod method) {
+  return name_in(kMethods, method);
+}
 
 std::optional<ReductionPath> reduction_path_named(std::string_view name) {
   return value_in(kPaths, name);
 }
-std::string_view to_string(ReductionPath path) { return name_in(kPaths, path); }
+std::string_view to_string(ReductionPath path) {
+  return name_in(kPaths, path);
+}
 
 void check_reduction_options(const ReductionOptions& o, const ReductionOptionSources& where,
                              bool needs_order) {
-  const int set = int(o.order.has_value()) + int(o.hsv_tolerance.has_value()) +
-                  int(o.error_budget.has_value());
+  const int set =
+      int(o.order.has_value()) + int(o.hsv_tolerance.has_value()) + int(o.error_budget.has_value());
   if (needs_order && set != 1) {
     throw InputError(where.selection,
                      "exactly one of order, hsv tolerance and error budget is needed");
@@ -71,9 +75,9 @@ void check_reduction_options(const ReductionOptions& o, const ReductionOptionSou
                                  *o.hsv_tolerance));
   }
   if (o.error_budget && !(*o.error_budget >= 0.0 && std::isfinite(*o.error_budget))) {
-    throw InputError(where.error_budget,
-                     fmt::format("the error budget must be finite and >= 0, got {}",
-                                 *o.error_budget));
+    throw InputError(
+        where.error_budget,
+        fmt::format("the error budget must be finite and >= 0, got {}", *o.error_budget));
   }
   if (!(o.stability_margin >= 0.0 && o.stability_margin < 1.0)) {
     throw InputError(where.stability_margin,
@@ -82,14 +86,13 @@ void check_reduction_options(const ReductionOptions& o, const ReductionOptionSou
                                  o.stability_margin));
   }
   if (!(o.adi.residual_tolerance > 0.0 && o.adi.residual_tolerance < 1.0)) {
-    throw InputError(where.adi_tolerance,
-                     fmt::format("the ADI tolerance must be in (0, 1), got {}",
-                                 o.adi.residual_tolerance));
+    throw InputError(where.adi_tolerance, fmt::format("the ADI tolerance must be in (0, 1), got {}",
+                                                      o.adi.residual_tolerance));
   }
   if (o.adi.max_iterations < 1) {
-    throw InputError(where.adi_max_iterations,
-                     fmt::format("at least 1 ADI iteration is needed, got {}",
-                                 o.adi.max_iterations));
+    throw InputError(
+        where.adi_max_iterations,
+        fmt::format("at least 1 ADI iteration is needed, got {}", o.adi.max_iterations));
   }
 }
 

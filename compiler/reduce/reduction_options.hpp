@@ -69,9 +69,9 @@ struct ReductionOptionSources {
 };
 
 // Throws InputError at the option's source for: not exactly one of order, hsv_tolerance and
-// error_budget (unless `needs_order` is false: Hankel singular values only); order < 0; hsv_tolerance < 0 or not finite (1 or above
-// keeps no stable state, which require_a_kept_state judges);
-// error_budget < 0 or not finite; stability_margin < 0 or not finite (above 1 every pole
+// error_budget (unless `needs_order` is false: Hankel singular values only); order < 0;
+// hsv_tolerance < 0 or not finite (1 or above keeps no stable state, which require_a_kept_state
+// judges); error_budget < 0 or not finite; stability_margin < 0 or not finite (above 1 every pole
 // would be marginal); an ADI tolerance outside (0, 1) or fewer than 1 ADI iteration.
 void check_reduction_options(const ReductionOptions& options,
                              const ReductionOptionSources& sources = {}, bool needs_order = true);

@@ -19,9 +19,13 @@ double physical_memory_bytes() {
 
 // About 16 n x n doubles live at once on the dense path (A, its Schur form, the two Gramian
 // factors and their product, the SVD's vectors and workspace): 0.5 GB at n = 2000.
-double dense_bytes(Index n) { return 16.0 * 8.0 * static_cast<double>(n) * static_cast<double>(n); }
+double dense_bytes(Index n) {
+  return 16.0 * 8.0 * static_cast<double>(n) * static_cast<double>(n);
+}
 
-std::string seconds_text(double s) { return s < 100 ? fmt::format("{:.2g} s", s) : fmt::format("{:.1e} s", s); }
+std::string seconds_text(double s) {
+  return s < 100 ? fmt::format("{:.2g} s", s) : fmt::format("{:.1e} s", s);
+}
 
 }  // namespace
 
@@ -42,9 +46,10 @@ PathChoice choose_reduction_path(const SparseStateSpace& model, const ReductionO
                                             model.sample_time, n));
     }
     if (options.method == TruncationMethod::kSingularPerturbation) {
-      throw InputError({where}, "singular perturbation (spa) needs the dense path (--dense, or "
-                                "reduce.path: dense in a spec); or use the method sr or bfsr on "
-                                "the sparse path");
+      throw InputError({where},
+                       "singular perturbation (spa) needs the dense path (--dense, or "
+                       "reduce.path: dense in a spec); or use the method sr or bfsr on "
+                       "the sparse path");
     }
     if (has_singular_E(model)) {
       throw InputError({where}, fmt::format("E is singular (a row or column of E without entries, "
@@ -63,9 +68,10 @@ PathChoice choose_reduction_path(const SparseStateSpace& model, const ReductionO
     return choice;
   }
   if (has_singular_E(model)) {
-    choice.reason = fmt::format("n = {}: E is singular, and only the dense path eliminates an "
-                                "index-1 algebraic part",
-                                n);
+    choice.reason = fmt::format(
+        "n = {}: E is singular, and only the dense path eliminates an "
+        "index-1 algebraic part",
+        n);
     return choice;
   }
   if (options.sparse_above) {
@@ -88,16 +94,15 @@ PathChoice choose_reduction_path(const SparseStateSpace& model, const ReductionO
     return choice;
   }
   if (dense_fits && dense_seconds <= kDenseBudgetSeconds) {
-    choice.reason = fmt::format("n = {}: {}, within the {:g} s budget", n, dense_text,
-                                kDenseBudgetSeconds);
+    choice.reason =
+        fmt::format("n = {}: {}, within the {:g} s budget", n, dense_text, kDenseBudgetSeconds);
     return choice;
   }
   ShiftedSolver solver(model.A, model.E, false);
   const ShiftedSolver::FactorizationCost cost = solver.factorization_cost();
-  const double streamed = 8.0 * cost.factor_entries * static_cast<double>(model.inputs() +
-                                                                          model.outputs());
-  const double sparse_seconds =
-      kAdiStepsEstimate * (cost.flops + streamed) / kSparseFlopsPerSecond;
+  const double streamed =
+      8.0 * cost.factor_entries * static_cast<double>(model.inputs() + model.outputs());
+  const double sparse_seconds = kAdiStepsEstimate * (cost.flops + streamed) / kSparseFlopsPerSecond;
   const std::string sparse_text =
       fmt::format("sparse ~{} ({} factor of A + pE: {:.2g} flops, {:.2g} entries, {:g} shifts)",
                   seconds_text(sparse_seconds), cost.backend, cost.flops, cost.factor_entries,

@@ -120,8 +120,9 @@ TEST_CASE("spectral separation: interleaved groups decoupled without reordering"
   }
 }
 
-TEST_CASE("free-floating lattice, 400 states: the rigid-body pair split off, the elastic HSVs "
-          "exact") {
+TEST_CASE(
+    "free-floating lattice, 400 states: the rigid-body pair split off, the elastic HSVs "
+    "exact") {
   // A 10 x 20 mass-spring lattice without ground springs, masses graded along x, stiffness-
   // proportional damping: the translation is a Jordan block at 0 that the QR algorithm returns
   // as a 2x2 block with eigenvalues ±1.5e-6 i. Reordering the Schur form (LAPACK DTRSEN) refused
@@ -137,8 +138,9 @@ TEST_CASE("free-floating lattice, 400 states: the rigid-body pair split off, the
   check_hsv_against(g, elastic_modal_model(parts), 2);
 }
 
-TEST_CASE("free lattices with symmetric geometry (repeated eigenvalues) and several rigid-body "
-          "modes") {
+TEST_CASE(
+    "free lattices with symmetric geometry (repeated eigenvalues) and several rigid-body "
+    "modes") {
   // A square lattice of equal masses has eigenvalues of multiplicity 2 (the x-y symmetry); two
   // disconnected lattices give two rigid-body modes, one of them also symmetric.
   const std::vector<LatticeParameters> parts = {free_lattice(8, 8, 0.0), free_lattice(6, 9, 0.3)};
@@ -150,8 +152,9 @@ TEST_CASE("free lattices with symmetric geometry (repeated eigenvalues) and seve
   check_hsv_against(g, elastic_modal_model(parts), 4);
 }
 
-TEST_CASE("a free lattice with an integrator in series: three marginal poles, the stable part "
-          "exact") {
+TEST_CASE(
+    "a free lattice with an integrator in series: three marginal poles, the stable part "
+    "exact") {
   // y3 := ∫ y1 dt adds a state whose column of A is zero and which integrates the rigid-body
   // displacement: a Jordan chain of length 3 at s = 0. The stable part of ∫ y1 is that of
   // c A⁻¹ (sI − A)⁻¹ b on the elastic modes (the residue at 0 is marginal).

@@ -48,8 +48,8 @@ SparseStateSpace index_one_descriptor(Index dof, Index algebraic, unsigned seed)
 }
 
 Eigen::MatrixXcd pencil_response(const SparseStateSpace& g, std::complex<double> s) {
-  const Eigen::MatrixXcd M = s * Matrix(g.E).cast<std::complex<double>>() -
-                             Matrix(g.A).cast<std::complex<double>>();
+  const Eigen::MatrixXcd M =
+      s * Matrix(g.E).cast<std::complex<double>>() - Matrix(g.A).cast<std::complex<double>>();
   return g.C.cast<std::complex<double>>() *
              M.partialPivLu().solve(g.B.cast<std::complex<double>>()) +
          g.D.cast<std::complex<double>>();
@@ -94,8 +94,7 @@ TEST_CASE("the sparse path refuses a singular E and says the dense path eliminat
   ReductionOptions options;
   options.order = 4;
   options.path = ReductionPath::kSparse;
-  const std::string message =
-      error_message<InputError>([&] { reduce_balanced(g, options); });
+  const std::string message = error_message<InputError>([&] { reduce_balanced(g, options); });
   CHECK(message.find("descriptor: E is singular") != std::string::npos);
   CHECK(message.find("the dense path eliminates an index-1 algebraic part") != std::string::npos);
 }

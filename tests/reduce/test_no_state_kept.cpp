@@ -55,10 +55,11 @@ TEST_CASE("an HSV tolerance >= 1, an error budget above 2*sum(sigma) or order 0 
     ReductionOptions budget;
     budget.method = method;
     budget.error_budget = 100.0;  // 2*sum(sigma) = 15.8 for this model
-    CHECK(contains(input_error_of(g, budget),
-                   fmt::format("reduce.error_budget: error budget 100 keeps no state: the bound 2*sum(sigma) "
-                               "of discarding every state is {:.3e}",
-                               2.0 * h.sum())));
+    CHECK(contains(
+        input_error_of(g, budget),
+        fmt::format("reduce.error_budget: error budget 100 keeps no state: the bound 2*sum(sigma) "
+                    "of discarding every state is {:.3e}",
+                    2.0 * h.sum())));
     ReductionOptions zero;
     zero.method = method;
     zero.order = 0;

@@ -13,8 +13,8 @@
 #include <numbers>
 #include <random>
 
-#include "analysis/hankel_singular_values.hpp"
 #include "analysis/additive_decomposition.hpp"
+#include "analysis/hankel_singular_values.hpp"
 #include "analysis/poles.hpp"
 #include "model/state_space.hpp"
 #include "reduce/balanced_truncation.hpp"
@@ -112,8 +112,8 @@ TEST_CASE("rigid-body poles hidden by an orthogonal similarity in a stiff model 
     CHECK(counts.marginal == 6);
     CHECK(counts.unstable == 0);
     CHECK(counts.stable == s.states() - 6);
-    CHECK(decompose_stable_unstable(s.A, s.B, s.C, s.D, false, kDefaultStabilityMargin)
-              .As.rows() == s.states() - 6);
+    CHECK(decompose_stable_unstable(s.A, s.B, s.C, s.D, false, kDefaultStabilityMargin).As.rows() ==
+          s.states() - 6);
     CHECK(hankel_singular_values(s, kDefaultStabilityMargin).unstable_states == 6);
   }
 }
@@ -156,9 +156,8 @@ void check_bound_holds(const StateSpace& g, const ReductionResult& r, Index kept
   for (double w = 0.05; w < 2e3; w *= 1.37) {
     CAPTURE(w);
     const std::complex<double> s(0.0, w);
-    const double gap = (rtmor::test::dense_response(g, s) -
-                        rtmor::test::dense_response(r.reduced, s))
-                           .norm();
+    const double gap =
+        (rtmor::test::dense_response(g, s) - rtmor::test::dense_response(r.reduced, s)).norm();
     // Frobenius norm over σ_max: at most √(min(m, p)) = √3; the bound is on σ_max, so check
     // with that factor, plus round-off of two solves near the pole at 0 (relative 1e-9).
     CHECK(gap <= std::sqrt(3.0) * r.error_bound * (1.0 + 1e-6) +

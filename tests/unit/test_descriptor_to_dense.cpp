@@ -70,8 +70,8 @@ TEST_CASE(
 
 // C (sE − A)⁻¹ B + D evaluated on the pencil itself, the reference for an elimination.
 Eigen::MatrixXcd pencil_response(const SparseStateSpace& g, std::complex<double> s) {
-  const Eigen::MatrixXcd M = s * Matrix(g.E).cast<std::complex<double>>() -
-                             Matrix(g.A).cast<std::complex<double>>();
+  const Eigen::MatrixXcd M =
+      s * Matrix(g.E).cast<std::complex<double>>() - Matrix(g.A).cast<std::complex<double>>();
   return g.C.cast<std::complex<double>>() *
              M.partialPivLu().solve(g.B.cast<std::complex<double>>()) +
          g.D.cast<std::complex<double>>();
@@ -127,14 +127,15 @@ TEST_CASE("a singular E of index above 1, or E = 0, is refused with what was fou
   nilpotent(0, 1) = 1.0;
   const std::string message =
       input_error_of(descriptor(nilpotent, Matrix::Identity(2, 2), Matrix::Ones(2, 1)));
-  CHECK(contains(message, "plant: E is singular (numerical rank 1 of 2) and the pencil (A, E) "
-                          "has index above 1: the 1 algebraic equations do not determine the 1 "
-                          "algebraic variables"));
+  CHECK(contains(message,
+                 "plant: E is singular (numerical rank 1 of 2) and the pencil (A, E) "
+                 "has index above 1: the 1 algebraic equations do not determine the 1 "
+                 "algebraic variables"));
   CHECK(contains(message, "has numerical rank 0 of 1"));
   CHECK(contains(message, "Export the model in minimal coordinates"));
-  CHECK(contains(input_error_of(descriptor(Matrix::Zero(2, 2), -Matrix::Identity(2, 2),
-                                           Matrix::Ones(2, 1))),
-                 "plant: E is zero: the model has no differential equation"));
+  CHECK(contains(
+      input_error_of(descriptor(Matrix::Zero(2, 2), -Matrix::Identity(2, 2), Matrix::Ones(2, 1))),
+      "plant: E is zero: the model has no differential equation"));
 }
 
 TEST_CASE("a nonsingular but badly conditioned E is refused with its condition estimate") {
@@ -155,8 +156,7 @@ TEST_CASE("a folder with an index-2 E: every dense command exits 2 naming the fo
   test::TempDir dir;
   const auto folder = dir / "plant";
   std::filesystem::create_directories(folder);
-  std::ofstream(folder / "A.mtx")
-      << "%%MatrixMarket matrix array real general\n2 2\n1\n0\n0\n1\n";
+  std::ofstream(folder / "A.mtx") << "%%MatrixMarket matrix array real general\n2 2\n1\n0\n0\n1\n";
   std::ofstream(folder / "E.mtx") << "%%MatrixMarket matrix array real general\n2 2\n0\n0\n1\n0\n";
   std::ofstream(folder / "B.mtx") << "%%MatrixMarket matrix array real general\n2 1\n0\n1\n";
   std::ofstream(folder / "C.mtx") << "%%MatrixMarket matrix array real general\n1 2\n1\n0\n";
