@@ -4,12 +4,18 @@
 // that builds and steps like the rigid-body part of the model.
 #include <doctest/doctest.h>
 
+#include <Eigen/SVD>
+#include <Eigen/SparseLU>
 #include <cmath>
+#include <complex>
 #include <filesystem>
 #include <fstream>
 
 #include "emit/generated_code.hpp"
 #include "io/model_folder.hpp"
+#include "model/lattice_model.hpp"
+#include "pipeline/compile.hpp"
+#include "pipeline/spec.hpp"
 #include "reduce/reduction_fixtures.hpp"
 #include "support/run_command.hpp"
 #include "support/temp_dir.hpp"
@@ -74,5 +80,43 @@ TEST_CASE("compile keeps the rigid-body states alone: the header steps as 1/(4 s
     const double t = static_cast<double>(k) * T;
     // Round-off of the Sylvester split and the exponential, relative to the largest output.
     CHECK(std::abs(run.outputs(0, k) - t * t / 8.0) <= 1e-9 * last);
+  }
+}
+
+TEST_CASE("compile with reduce.path: sparse reduces a lattice by low-rank ADI and emits a header") {
+  // Issue 18: the compile stage used to take the dense path only. A damped 2-D lattice of 600
+  // states (E = diag(I, M)) through the sparse path: the summary names it, the header holds the
+  // order asked for, and the reduced model (never densified from the full one) matches the full
+  // model's response within the a-priori bound at sampled frequencies, the full response solved
+  // on the sparse pencil itself.
+  test::TempDir dir;
+  LatticeParameters p;
+  p.nx = 20;
+  p.ny = 15;
+  const SparseStateSpace full = lattice_model(p);
+  write_model_folder(full, dir / "lattice");
+  write_spec(dir / "spec.yaml", (dir / "lattice").string(), "{path: sparse, order: 12}",
+             "{name: Lattice, dir: out}");
+  const CompileOutput out = compile_model(load_compile_spec(dir / "spec.yaml"));
+  CHECK(out.summary.find("path sparse low-rank (requested)") != std::string::npos);
+  REQUIRE(out.reduction.has_value());
+  CHECK(out.reduction->path.sparse());
+  CHECK(out.reduced.states() == 12);
+  CHECK(out.files.at("Lattice.hpp").find("static constexpr int kStates = 12;") !=
+        std::string::npos);
+  const double bound = out.reduction->error_bound;
+  CHECK(bound > 0.0);
+  for (const double w : {0.0, 0.5, 2.0, 10.0, 50.0}) {
+    CAPTURE(w);
+    const std::complex<double> s(0.0, w);
+    const Eigen::SparseMatrix<std::complex<double>> pencil =
+        (s * full.E.cast<std::complex<double>>() - full.A.cast<std::complex<double>>());
+    Eigen::SparseLU<Eigen::SparseMatrix<std::complex<double>>> lu(pencil);
+    const Eigen::MatrixXcd reference =
+        full.C.cast<std::complex<double>>() * lu.solve(full.B.cast<std::complex<double>>().eval()) +
+        full.D.cast<std::complex<double>>();
+    const Eigen::MatrixXcd error = reference - test::dense_response(out.reduced, s);
+    // The ADI residual (1e-10 relative) adds to the bound; 1e-6 of it is far above that.
+    CHECK(Eigen::JacobiSVD<Eigen::MatrixXcd>(error).singularValues()(0) <= bound * (1.0 + 1e-6));
   }
 }
