@@ -7,6 +7,7 @@
 #include <Eigen/SVD>
 #include <Eigen/UmfPackSupport>
 #include <limits>
+#include <utility>
 #include <vector>
 
 #include "analysis/reciprocal_condition.hpp"
@@ -91,10 +92,10 @@ AlgebraicElimination eliminate_algebraic_part(const Matrix& E, const Matrix& A, 
   return out;
 }
 
-bool has_singular_E(const SparseStateSpace& model) {
-  if (model.has_identity_E())
-    return false;
-  const SparseMatrix& E = model.E;
+namespace {
+
+// The indices of E's rows and of its columns that hold no nonzero entry.
+std::pair<std::vector<Index>, std::vector<Index>> empty_rows_and_columns(const SparseMatrix& E) {
   std::vector<bool> row_used(static_cast<std::size_t>(E.rows())), column_used(row_used);
   for (Index j = 0; j < E.outerSize(); ++j) {
     for (SparseMatrix::InnerIterator it(E, j); it; ++it) {
@@ -104,10 +105,100 @@ bool has_singular_E(const SparseStateSpace& model) {
       }
     }
   }
+  std::pair<std::vector<Index>, std::vector<Index>> out;
   for (std::size_t i = 0; i < row_used.size(); ++i) {
-    if (!row_used[i] || !column_used[i])
-      return true;
+    if (!row_used[i])
+      out.first.push_back(static_cast<Index>(i));
+    if (!column_used[i])
+      out.second.push_back(static_cast<Index>(i));
   }
+  return out;
+}
+
+}  // namespace
+
+std::optional<SparseStateSpace> consistent_index_one_form(const SparseStateSpace& model) {
+  if (model.has_identity_E())
+    return std::nullopt;
+  const auto [empty_rows, empty_columns] = empty_rows_and_columns(model.E);
+  if (empty_rows.empty() || empty_rows != empty_columns)
+    return std::nullopt;
+  const Index n = model.states(), k = static_cast<Index>(empty_rows.size());
+  // Position of each state in its block: algebraic (K) or differential (J).
+  std::vector<Index> block_index(static_cast<std::size_t>(n));
+  std::vector<bool> algebraic(static_cast<std::size_t>(n), false);
+  for (Index i : empty_rows)
+    algebraic[static_cast<std::size_t>(i)] = true;
+  std::vector<Index> differential;
+  for (Index i = 0, a = 0, d = 0; i < n; ++i) {
+    if (algebraic[static_cast<std::size_t>(i)]) {
+      block_index[static_cast<std::size_t>(i)] = a++;
+    } else {
+      block_index[static_cast<std::size_t>(i)] = d++;
+      differential.push_back(i);
+    }
+  }
+  const Index r = n - k;
+  std::vector<Eigen::Triplet<double>> kk, jk, kj;
+  for (Index j = 0; j < model.A.outerSize(); ++j) {
+    for (SparseMatrix::InnerIterator it(model.A, j); it; ++it) {
+      const auto row = static_cast<std::size_t>(it.row()), col = static_cast<std::size_t>(j);
+      const Index bi = block_index[row], bj = block_index[col];
+      if (algebraic[row] && algebraic[col])
+        kk.emplace_back(bi, bj, it.value());
+      else if (!algebraic[row] && algebraic[col])
+        jk.emplace_back(bi, bj, it.value());
+      else if (algebraic[row] && !algebraic[col])
+        kj.emplace_back(bi, bj, it.value());
+    }
+  }
+  SparseMatrix A_KK(k, k), A_JK(r, k), A_KJ(k, r);
+  A_KK.setFromTriplets(kk.begin(), kk.end());
+  A_JK.setFromTriplets(jk.begin(), jk.end());
+  A_KJ.setFromTriplets(kj.begin(), kj.end());
+  const Matrix B_K = model.B(empty_rows, Eigen::all);
+  const Matrix C_K = model.C(Eigen::all, empty_rows);
+
+  PivotRatioLU lu, lu_transposed;
+  lu.compute(A_KK);
+  const double eps = std::numeric_limits<double>::epsilon();
+  if (lu.info() != Eigen::Success || !(lu.pivot_ratio() > 100.0 * static_cast<double>(k) * eps)) {
+    throw InputError(
+        {model.provenance.source_path},
+        fmt::format("E is singular ({} of its {} rows and the same columns have no entry) and "
+                    "the pencil (A, E) has index above 1: the block of A on those algebraic "
+                    "equations and variables is singular (UMFPACK pivot ratio {:.1e}), so they "
+                    "do not determine the algebraic variables. rtmor reduces index-1 "
+                    "descriptor models; export the model in minimal coordinates, or reduce the "
+                    "index before rtmor",
+                    k, n, lu.info() == Eigen::Success ? lu.pivot_ratio() : 0.0));
+  }
+  const SparseMatrix A_KK_transposed = A_KK.transpose();
+  lu_transposed.compute(A_KK_transposed);
+  const Matrix X = model.B.cols() > 0 ? Matrix(lu.solve(B_K)) : Matrix(k, 0);
+  const Matrix Y =
+      model.C.rows() > 0 ? Matrix(lu_transposed.solve(Matrix(C_K.transpose()))) : Matrix(k, 0);
+  SparseStateSpace out = model;
+  const Matrix B_J_shift = A_JK * X;                                  // r x m
+  const Matrix C_J_shift = Matrix(A_KJ.transpose() * Y).transpose();  // p x r
+  for (Index d = 0; d < r; ++d) {
+    const Index i = differential[static_cast<std::size_t>(d)];
+    out.B.row(i) -= B_J_shift.row(d);
+    out.C.col(i) -= C_J_shift.col(d);
+  }
+  out.B(empty_rows, Eigen::all).setZero();
+  out.C(Eigen::all, empty_rows).setZero();
+  out.D = model.D - C_K * X;
+  return out;
+}
+
+bool has_singular_E(const SparseStateSpace& model) {
+  if (model.has_identity_E())
+    return false;
+  const SparseMatrix& E = model.E;
+  const auto [empty_rows, empty_columns] = empty_rows_and_columns(E);
+  if (!empty_rows.empty() || !empty_columns.empty())
+    return true;
   // UMFPACK's pivot ratio min |u_ii| / max |u_ii| of E = L U: a numerically singular E (rank
   // deficient after mixing, no structural zero) leaves pivots at round-off. 100·n·ε keeps a
   // nonsingular but badly scaled E (masses 1e-6 beside 100: ratio 1e-8) out of it.

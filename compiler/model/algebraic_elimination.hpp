@@ -32,6 +32,7 @@
 //   solved by LU with partial pivoting and refused below a reciprocal condition of n·ε.
 #pragma once
 
+#include <optional>
 #include <string>
 
 #include "model/state_space.hpp"
@@ -51,6 +52,24 @@ struct AlgebraicElimination {
 AlgebraicElimination eliminate_algebraic_part(const Matrix& E, const Matrix& A, const Matrix& B,
                                               const Matrix& C, const Matrix& D,
                                               const std::string& source);
+
+// The sparse path's form of an index-1 descriptor model whose E is structurally split: the
+// rows and the columns of E without entries are the same set K (the algebraic equations and
+// variables, as in a power-system or circuit model), and A_KK is nonsingular. Returns the model
+// with the same E and A and
+//
+//   B̃ = [B_J − A_JK A_KK⁻¹ B_K; 0],   C̃ = [C_J − C_K A_KK⁻¹ A_KJ, 0],   D̃ = D − C_K A_KK⁻¹ B_K
+//
+// (J the differential rows and columns, in the original order). Its transfer function is the
+// original's, and since the inputs no longer drive the algebraic rows nor the outputs read the
+// algebraic variables, every solve (A + pE)⁻¹ [b_J; 0] of low-rank ADI returns a vector whose
+// J part is the solve with the proper part's pencil (A_JJ − A_JK A_KK⁻¹ A_KJ + p E_JJ) and
+// whose K part follows it: the iteration, its residual and the projection run on the proper
+// part without ever forming that Schur complement (T. Stykel, V. Simoncini: the "consistent"
+// right-hand sides of ADI for index-1 systems). nullopt when E is not structurally split that
+// way (nothing to do: E nonsingular, or singular only numerically); InputError at the model's
+// source when A_KK is singular (index above 1).
+std::optional<SparseStateSpace> consistent_index_one_form(const SparseStateSpace& model);
 
 // True when E is singular in a way a sparse factorization sees without densifying: a row or
 // column of E with no nonzero entry (an algebraic equation or variable, as in a power-system

@@ -51,12 +51,14 @@ PathChoice choose_reduction_path(const SparseStateSpace& model, const ReductionO
                        "reduce.path: dense in a spec); or use the method sr or bfsr on "
                        "the sparse path");
     }
-    if (has_singular_E(model)) {
-      throw InputError({where}, fmt::format("E is singular (a row or column of E without entries, "
-                                            "or a zero pivot of its LU): the sparse low-rank "
-                                            "path needs a nonsingular E; the dense path "
-                                            "eliminates an index-1 algebraic part (O(n^3), n = "
-                                            "{}: --dense, or reduce.path: dense in a spec)",
+    if (has_singular_E(model) && !consistent_index_one_form(model)) {
+      throw InputError({where}, fmt::format("E is singular but not structurally split (the rows "
+                                            "and the columns of E without entries must be the "
+                                            "same set, the algebraic part): the sparse low-rank "
+                                            "path handles index-1 models of that form only; the "
+                                            "dense path eliminates any index-1 algebraic part "
+                                            "(O(n^3), n = {}: --dense, or reduce.path: dense in "
+                                            "a spec)",
                                             n));
     }
     choice.path = ReductionPath::kSparse;
@@ -67,15 +69,10 @@ PathChoice choose_reduction_path(const SparseStateSpace& model, const ReductionO
     choice.reason = "requested";
     return choice;
   }
-  if (has_singular_E(model)) {
-    choice.reason = fmt::format(
-        "n = {}: E is singular, and only the dense path eliminates an "
-        "index-1 algebraic part",
-        n);
-    return choice;
-  }
+  // A singular E the sparse path can take: structurally split, index 1 (or a nonsingular E).
+  const bool sparse_capable_E = !has_singular_E(model) || consistent_index_one_form(model);
   if (options.sparse_above) {
-    const bool sparse = n > *options.sparse_above && !model.is_discrete() &&
+    const bool sparse = n > *options.sparse_above && !model.is_discrete() && sparse_capable_E &&
                         options.method != TruncationMethod::kSingularPerturbation;
     choice.path = sparse ? ReductionPath::kSparse : ReductionPath::kDense;
     choice.reason = fmt::format("n = {} {} {}, the --sparse-above threshold", n,
@@ -96,6 +93,14 @@ PathChoice choose_reduction_path(const SparseStateSpace& model, const ReductionO
   if (dense_fits && dense_seconds <= kDenseBudgetSeconds) {
     choice.reason =
         fmt::format("n = {}: {}, within the {:g} s budget", n, dense_text, kDenseBudgetSeconds);
+    return choice;
+  }
+  if (!sparse_capable_E) {
+    choice.reason = fmt::format(
+        "n = {}: {}; E is singular without the structural split the "
+        "sparse path needs, and the dense path eliminates any index-1 "
+        "algebraic part",
+        n, dense_text);
     return choice;
   }
   ShiftedSolver solver(model.A, model.E, false);

@@ -4,14 +4,14 @@
 //           HSV, the marginal and unstable part kept exactly, ‖G − Gr‖∞ measured.
 //   sparse  reduce/sparse_balancing.hpp: low-rank ADI, one sparse factorization of A + pE per
 //           shift; cheap when those factors stay sparse; asymptotically stable continuous-time
-//           models with a nonsingular E only, the leading HSVs only.
+//           models with a nonsingular or structurally split index-1 E, the leading HSVs only.
 //
 // With ReductionPath::kAuto the choice weighs what each costs on this model:
 //   - the dense path whenever it is affordable (at most kDenseBudgetSeconds by the estimate
 //     t = kDenseSecondsPerCube·n³ and at most a quarter of the memory), since it resolves
-//     everything; always for a discrete model, for spa, and for a singular E (has_singular_E,
-//     model/algebraic_elimination.hpp: only the dense path eliminates an index-1 algebraic
-//     part), which only it can do;
+//     everything; always for a discrete model, for spa, and for a singular E that is not
+//     structurally split (model/algebraic_elimination.hpp: the sparse path takes index-1
+//     models whose algebraic rows and columns of E are empty, the dense path any index 1);
 //   - otherwise the cheaper one: the sparse estimate is kAdiStepsEstimate shifted
 //     factorizations and solves, priced from the symbolic analysis of A + pE (flops and
 //     factor size, reduce/shifted_solver.hpp), so a model that is sparse in name but fills in

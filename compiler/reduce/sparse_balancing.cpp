@@ -3,8 +3,10 @@
 #include <fmt/core.h>
 
 #include <Eigen/LU>
+#include <optional>
 
 #include "analysis/dense_svd.hpp"
+#include "model/algebraic_elimination.hpp"
 #include "reduce/tall_matrices.hpp"
 #include "support/errors.hpp"
 
@@ -14,7 +16,9 @@ namespace {
 class SparseBalancing final : public BalancingPath {
  public:
   SparseBalancing(const SparseStateSpace& model, const LowRankAdiOptions& adi, BalancingUse use)
-      : model_(model), run_(low_rank_gramians(model, adi)) {
+      : consistent_(consistent_index_one_form(model)),
+        model_(consistent_ ? *consistent_ : model),
+        run_(low_rank_gramians(model_, adi)) {
     const Matrix& zc = run_.controllability.Z;
     const Matrix& zo = run_.observability.Z;
     svd_ = dense_svd(transposed_product(zo, times_E(zc)), use == BalancingUse::kReduction);
@@ -80,6 +84,9 @@ class SparseBalancing final : public BalancingPath {
     return model_.has_identity_E() ? x : Matrix(model_.E * x);
   }
 
+  // A singular, structurally split E of index 1: the model with consistent B, C, D
+  // (model/algebraic_elimination.hpp), on which ADI and the projection run unchanged.
+  std::optional<SparseStateSpace> consistent_;
   const SparseStateSpace& model_;
   LowRankGramians run_;
   DenseSvd svd_;
