@@ -25,7 +25,7 @@ trap 'rm -rf "$work"' EXIT
 
 cat >"$work/bt_octave.m" <<'OCT'
 1;
-function t = bt_octave(folder, order)
+function bt_octave(folder, order)
   pkg load control;
   A = read_mtx([folder '/A.mtx']); B = read_mtx([folder '/B.mtx']);
   C = read_mtx([folder '/C.mtx']); D = read_mtx([folder '/D.mtx']);
@@ -56,7 +56,8 @@ for kind in structure chain; do
       t1=$(now)
       awk -v a="$t0" -v b="$t1" 'BEGIN { print b - a }' >>"$work/r.txt"
       (cd "$work" && octave-cli --no-gui -q -W --eval \
-        "source('bt_octave.m'); bt_octave('$model', 20)") | tail -1 | cut -d' ' -f1 >>"$work/o.txt"
+        "source('bt_octave.m'); bt_octave('$model', 20);" 2>/dev/null) | tail -1 | cut -d' ' -f1 \
+        >>"$work/o.txt"
     done
     tr=$(median <"$work/r.txt"); to=$(median <"$work/o.txt")
     printf '%-10s %6d %10.3f %10.3f %8.2f\n' "$kind" "$n" "$tr" "$to" \
