@@ -136,7 +136,15 @@ Command add_reduce_command(CLI::App& parent) {
   app->add_option("--method", o->method,
                   fmt::format("{} (spa: dense path only)", kTruncationMethodNames))
       ->capture_default_str()
-      ->check(CLI::IsMember({"sr", "bfsr", "spa"}));
+      ->check(CLI::Validator(
+          [](const std::string& name) {
+            // The library's one table of spellings (reduce/reduction_options.hpp).
+            return truncation_method_named(name)
+                       ? std::string()
+                       : fmt::format("'{}' is not a method; expected one of {}", name,
+                                     kTruncationMethodNames);
+          },
+          "METHOD"));
   app->add_option("--stability-margin", o->stability_margin,
                   "Poles with |Re p| <= margin*max(1,|p|) count as marginal")
       ->capture_default_str()
