@@ -9,7 +9,7 @@ target_link_libraries(rtmor_fuzz_readers PUBLIC Eigen3::Eigen fmt::fmt EXPAT::EX
                       PRIVATE rtmor_warnings)
 set(compiler ${PROJECT_SOURCE_DIR}/compiler)
 target_sources(rtmor_fuzz_readers PRIVATE
-  ${compiler}/support/errors.cpp
+  ${compiler}/support/errors.cpp ${compiler}/support/utf8.cpp ${compiler}/model/identifiers.cpp
   ${compiler}/io/text_lines.cpp ${compiler}/io/number_token.cpp ${compiler}/io/fortran_format.cpp
   ${compiler}/io/reader_options.cpp ${compiler}/io/matrix_records.cpp
   ${compiler}/io/numeric_table.cpp ${compiler}/io/matlab_script.cpp
