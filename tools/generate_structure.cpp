@@ -51,9 +51,10 @@ int main(int argc, char** argv) {
   app.add_option("--stiffness", p.stiffness, "neighbour spring k")
       ->capture_default_str()
       ->check(finite_non_negative());
-  app.add_option("--ground-stiffness", p.ground_stiffness, "spring to ground k0")
+  app.add_option("--ground-stiffness", p.ground_stiffness,
+                 "spring to ground k0 (0: free-floating, one rigid-body mode per lattice)")
       ->capture_default_str()
-      ->check(finite_positive());
+      ->check(finite_non_negative());
   app.add_option("--alpha", p.alpha, "Rayleigh damping D = alpha M + beta K")
       ->capture_default_str()
       ->check(finite_non_negative());

@@ -6,5 +6,7 @@ target_sources(rtmor_tests PRIVATE
   test_no_state_kept.cpp
   test_rigid_body_modes.cpp
   test_tall_matrices.cpp
+  test_reduction_path.cpp
+  test_descriptor_reduction.cpp
 )
 target_link_libraries(rtmor_tests PRIVATE rtmor_washer_model)

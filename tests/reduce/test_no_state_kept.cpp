@@ -41,8 +41,10 @@ TEST_CASE("an HSV tolerance >= 1, an error budget above 2*sum(sigma) or order 0 
     ReductionOptions tolerance;
     tolerance.method = method;
     tolerance.hsv_tolerance = 2.0;
-    tolerance.where = {"spec.yaml", 4, 9};
-    const std::string message = input_error_of(g, tolerance);
+    ReductionOptionSources sources;
+    sources.hsv_tolerance = {"spec.yaml", 4, 9};
+    const std::string message =
+        error_message<InputError>([&] { reduce_balanced(g, tolerance, sources); });
     CHECK(contains(message, fmt::format("spec.yaml:4:9: HSV tolerance 2 keeps no state: it keeps "
                                         "sigma_i > 2 * sigma_1, and sigma_1 = {:.3e} is the "
                                         "largest; the reduced model would be the feedthrough D "
@@ -53,10 +55,11 @@ TEST_CASE("an HSV tolerance >= 1, an error budget above 2*sum(sigma) or order 0 
     ReductionOptions budget;
     budget.method = method;
     budget.error_budget = 100.0;  // 2*sum(sigma) = 15.8 for this model
-    CHECK(contains(input_error_of(g, budget),
-                   fmt::format("reduce: error budget 100 keeps no state: the bound 2*sum(sigma) "
-                               "of discarding every state is {:.3e}",
-                               2.0 * h.sum())));
+    CHECK(contains(
+        input_error_of(g, budget),
+        fmt::format("reduce.error_budget: error budget 100 keeps no state: the bound 2*sum(sigma) "
+                    "of discarding every state is {:.3e}",
+                    2.0 * h.sum())));
     ReductionOptions zero;
     zero.method = method;
     zero.order = 0;
@@ -122,9 +125,8 @@ TEST_CASE("rtmor reduce exits 2 naming the option when no state is kept, on both
   for (const std::string path : {"--dense", "--sparse"}) {
     CAPTURE(path);
     for (const auto& [option, expected] :
-         // The option check refuses a relative tolerance >= 1 before any reduction (every
-         // tolerance below 1 keeps sigma_1); the library's own message for it is tested above.
-         {std::pair<std::string, std::string>{"--hsv-tol 2", "--hsv-tol: 2 is out of range"},
+         {std::pair<std::string, std::string>{"--hsv-tol 2",
+                                              "--hsv-tol: HSV tolerance 2 keeps no state"},
           {"--error-budget 100", "--error-budget: error budget 100 keeps no state"},
           {"--order 0", "--order: order 0 keeps no state"}}) {
       CAPTURE(option);
