@@ -2,7 +2,7 @@
 # The reproductions of issue 17 (docs/reliability.md), run through the built programs; prints the
 # table of that page. Run as root (it makes a device node), as a rig PC often is.
 # Usage: tests/reliability/issue17_reproductions.sh build/bin .
-B=$1; R=$2; W=$(mktemp -d); cd $W
+B=$(cd "$1" && pwd); R=$(cd "$2" && pwd); W=$(mktemp -d); cd "$W"
 M=$R/models/two_mass_chain
 row() { # description, before, command...
   local d=$1 b=$2; shift 2
