@@ -148,6 +148,17 @@ Vector row_equilibration(const Matrix& E) {
   return scale;
 }
 
+// What a model says about itself besides its matrices and states: period, signal names and
+// units, provenance; the same in its dense and its sparse form.
+template <typename From, typename To>
+void copy_description(const From& from, To& to) {
+  to.sample_time = from.sample_time;
+  to.input_names = from.input_names;
+  to.output_names = from.output_names;
+  to.units = from.units;
+  to.provenance = from.provenance;
+}
+
 [[noreturn]] void refuse_E(const Matrix& scaled_E, double rcond, const std::string& source) {
   const Index n = scaled_E.rows();
   // A rank-revealing factorization tells a singular E (algebraic constraints, massless degrees of
@@ -179,36 +190,27 @@ StateSpace to_dense(const SparseStateSpace& model) {
   if (!model.has_identity_E()) {
     const Matrix E(model.E);
     const Vector scale = row_equilibration(E);
-    const Eigen::PartialPivLU<Matrix> lu{scale.asDiagonal() * E};
+    const Matrix scaled_E = scale.asDiagonal() * E;
+    const Eigen::PartialPivLU<Matrix> lu{scaled_E};
     const double rcond = reciprocal_condition(lu);
     if (!(rcond >= kMinRcondE)) {
       // Singular (rank below n): an index-1 pencil is eliminated to order rank E; merely badly
       // conditioned: refused, since E^-1 A would be inaccurate.
-      const Matrix scaled_E = scale.asDiagonal() * E;
       AlgebraicElimination reduced = eliminate_algebraic_part(
           scaled_E, scale.asDiagonal() * dense.A, scale.asDiagonal() * dense.B, model.C, model.D,
           model.provenance.source_path);
       if (reduced.algebraic == 0)
         refuse_E(scaled_E, rcond, model.provenance.source_path);
-      StateSpace& out = reduced.model;
-      out.sample_time = model.sample_time;
-      out.input_names = model.input_names;
-      out.output_names = model.output_names;
-      out.units = model.units;
-      out.provenance = model.provenance;
-      return out;
+      copy_description(model, reduced.model);  // its states are new: xd1..
+      return reduced.model;
     }
     dense.A = lu.solve(scale.asDiagonal() * dense.A);
     dense.B = dense.B.cols() == 0 ? dense.B : Matrix(lu.solve(scale.asDiagonal() * dense.B));
   }
   dense.C = model.C;
   dense.D = model.D;
-  dense.sample_time = model.sample_time;
   dense.state_names = model.state_names;
-  dense.input_names = model.input_names;
-  dense.output_names = model.output_names;
-  dense.units = model.units;
-  dense.provenance = model.provenance;
+  copy_description(model, dense);
   return dense;
 }
 
@@ -218,12 +220,8 @@ SparseStateSpace to_sparse(const StateSpace& dense) {
   model.B = dense.B;
   model.C = dense.C;
   model.D = dense.D;
-  model.sample_time = dense.sample_time;
   model.state_names = dense.state_names;
-  model.input_names = dense.input_names;
-  model.output_names = dense.output_names;
-  model.units = dense.units;
-  model.provenance = dense.provenance;
+  copy_description(dense, model);
   return model;
 }
 
