@@ -248,7 +248,6 @@ void read_formatted_values(LineReader& reader, const FortranFormat& format, Inde
       const FieldValue value = read_fortran_field(field, format);
       switch (value.status) {
         case FieldStatus::kValue:
-        case FieldStatus::kNonFinite:
           if (value.scaled) {
             warn(diagnostics, reader.at(column),
                  fmt::format("{}: field '{}' has no exponent, so the scale factor {}P divides it "
@@ -257,6 +256,8 @@ void read_formatted_values(LineReader& reader, const FortranFormat& format, Inde
           }
           store(k, value.value);
           break;
+        case FieldStatus::kNonFinite:
+          reader.fail(column, non_finite_message(element(k), trim_blanks(field), value.value));
         case FieldStatus::kBlank:
           warn(diagnostics, reader.at(column),
                fmt::format("{}: blank field (columns {}-{}) read as 0", element(k), column,

@@ -13,7 +13,8 @@
 // writes three-digit exponents); a mantissa without a point has d implied decimals (F8.3 reads
 // `1234` as 1.234); a field without exponent is divided by 10^k under a scale factor kP (and
 // warned about: only hand-edited files have it, a 1PE writer always writes the exponent). A field
-// of asterisks is a value that overflowed its field on output and is always an error.
+// of asterisks is a value that overflowed its field on output and is always an error, as is a NaN
+// or Inf field (a model holds finite numbers only).
 // Reference: ISO/IEC 1539-1:2018 (Fortran 2018), 13.7.2 "Numeric editing".
 #pragma once
 

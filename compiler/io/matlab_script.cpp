@@ -197,13 +197,7 @@ double read_number(Cursor& c, const std::string& what) {
     throw InputError(c.at(), fmt::format("{}: unexpected '{}' straight after the number '{}'", what,
                                          c.peek(), token));
   }
-  const FreeNumber number = parse_free_number(token);
-  if (number.status == NumberStatus::kInvalid)
-    throw InputError(start, fmt::format("{}: expected a number, found '{}'", what, token));
-  if (number.status == NumberStatus::kOverflow) {
-    throw InputError(start, fmt::format("{}: '{}' overflows the range of a double", what, token));
-  }
-  return number.value;
+  return finite_number(token, start, what);
 }
 
 bool ends_element(char ch) {

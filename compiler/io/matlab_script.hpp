@@ -10,8 +10,9 @@
 // Sign rule: a `+`/`-` after a blank and directly before a digit or `.` starts a new element
 // (`[1 -2]` is two elements); with blanks on both sides it is MATLAB's binary minus (`[1 - 2]`
 // is -1), which is refused as an unsupported expression rather than evaluated. Strings have no
-// backslash escapes (Windows paths end in `\'`); `''` is a quote. Inf and NaN are accepted and
-// left to validation. Numbers follow io/number_token.hpp (E and D exponents).
+// backslash escapes (Windows paths end in `\'`); `''` is a quote. Numbers follow
+// io/number_token.hpp (E and D exponents); Inf and NaN are read as numbers and refused there, at
+// their line and column (a model holds finite numbers only).
 //
 // Strict mode (a MATLAB script model) refuses any other statement. Tolerant mode (the Controls
 // script, §2) skips other statements — `if`, `global`, calls, `x = strcat(...)` — knowing where

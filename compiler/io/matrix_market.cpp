@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <utility>
 #include <vector>
@@ -27,7 +28,10 @@ long long read_size(const LineReader& reader, const Token& token, const char* wh
   return *value;
 }
 
-double read_value(const LineReader& reader, const Token& token, Field field) {
+// The value of entry (i, j) (1-based, for messages); NaN and Inf are refused here, at the token,
+// like every other text format's (io/number_token.hpp).
+double read_value(const LineReader& reader, const Token& token, Field field, long long i,
+                  long long j) {
   if (field == Field::kInteger) {
     const auto value = parse_integer_token(token.text);
     if (!value) {
@@ -40,6 +44,10 @@ double read_value(const LineReader& reader, const Token& token, Field field) {
   const auto value = parse_real_token(token.text);
   if (!value)
     reader.fail(token.column, fmt::format("expected a real number, found '{}'", token.text));
+  if (!std::isfinite(*value)) {
+    reader.fail(token.column,
+                non_finite_message(fmt::format("entry ({},{})", i, j), token.text, *value));
+  }
   return *value;
 }
 
@@ -154,7 +162,7 @@ Matrix read_array(LineReader& reader, const Token& size_token, Index rows, Index
         reader.fail(token.column,
                     fmt::format("more values than the {}x{} matrix holds", rows, cols));
       }
-      const double v = read_value(reader, token, field);
+      const double v = read_value(reader, token, field, i + 1, j + 1);
       m(i, j) = v;
       if (symmetry == Symmetry::kSymmetric)
         m(j, i) = v;
@@ -278,7 +286,8 @@ SparseMatrix read_coordinate(LineReader& reader, std::string_view text,
       reader.fail(tokens[1].column,
                   fmt::format("column index '{}' is outside 1..{}", tokens[1].text, cols));
     }
-    const double v = field == Field::kPattern ? 1.0 : read_value(reader, tokens[2], field);
+    const double v =
+        field == Field::kPattern ? 1.0 : read_value(reader, tokens[2], field, *row, *col);
     const int i = static_cast<int>(*row - 1), j = static_cast<int>(*col - 1);
     if (symmetry == Symmetry::kSymmetric && i < j) {
       reader.fail(tokens[0].column, fmt::format("entry ({},{}) is above the diagonal; a symmetric "

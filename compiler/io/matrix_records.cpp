@@ -31,16 +31,9 @@ void read_matrix_values(LineReader& reader, const std::optional<FortranFormat>& 
                                               "declares",
                                               count));
       }
-      const FreeNumber number = parse_free_number(token.text);
-      if (number.status == NumberStatus::kInvalid || number.status == NumberStatus::kOverflow) {
-        reader.fail(token.column,
-                    fmt::format("{}: expected a number, found '{}'{}{}", element(k), token.text,
-                                number.status == NumberStatus::kOverflow
-                                    ? " (overflows the range of a double)"
-                                    : "",
-                                &token == &tokens.back() ? reader.cut_note() : std::string()));
-      }
-      store(k++, number.value);
+      store(k, finite_number(token.text, reader.at(token.column), element(k),
+                             &token == &tokens.back() ? reader.cut_note() : std::string()));
+      ++k;
     }
   }
 }

@@ -4,6 +4,8 @@
 #include <locale.h>
 #include <stdlib.h>
 
+#include <fmt/format.h>
+
 #include <charconv>
 #include <cmath>
 #include <limits>
@@ -139,6 +141,29 @@ FreeNumber parse_free_number(std::string_view token) {
   if (!value)
     return {NumberStatus::kOverflow, 0.0};
   return {NumberStatus::kFinite, *value};
+}
+
+std::string non_finite_message(std::string_view element, std::string_view text, double value) {
+  const char* kind = std::isnan(value) ? "NaN" : (value > 0 ? "Inf" : "-Inf");
+  return fmt::format("{} is {} (written '{}'); a model holds finite numbers only", element, kind,
+                     text);
+}
+
+double finite_number(std::string_view token, const SourceLocation& where, std::string_view element,
+                     std::string_view note) {
+  const FreeNumber number = parse_free_number(token);
+  switch (number.status) {
+    case NumberStatus::kFinite:
+      return number.value;
+    case NumberStatus::kNonFinite:
+      throw InputError(where, non_finite_message(element, token, number.value));
+    case NumberStatus::kOverflow:
+      throw InputError(where,
+                       fmt::format("{}: '{}' overflows the range of a double", element, token));
+    case NumberStatus::kInvalid:
+      break;
+  }
+  throw InputError(where, fmt::format("{}: expected a number, found '{}'{}", element, token, note));
 }
 
 std::optional<long long> parse_integer_token(std::string_view token) {

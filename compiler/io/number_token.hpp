@@ -2,7 +2,10 @@
 #pragma once
 
 #include <optional>
+#include <string>
 #include <string_view>
+
+#include "support/errors.hpp"
 
 namespace rtmor {
 
@@ -43,6 +46,24 @@ bool is_non_finite_spelling(std::string_view token);
 // Converts a token that already matches [+-]?(digits[.digits]|.digits)(e[+-]?digits)? exactly,
 // locale-independently, keeping subnormals. nullopt on overflow.
 std::optional<double> convert_decimal(std::string_view token);
+
+// The value of the free-format number `token` that a reader of a model file found at `where`
+// (whose column points at the token); `element` names it in messages ("A(2,3)"). Every text
+// format's free-format numbers pass through here (numeric tables, MATRIXx FSAVE and ADAMSMAT
+// without a format, MATLAB and Controls scripts), so that a value a model cannot hold is refused
+// once, in one way, at its file:line:column. Throws InputError at `where`:
+//   "A(2,3): expected a number, found '12abc'"            (kInvalid; `note` appended)
+//   "A(2,3): '1e400' overflows the range of a double"     (kOverflow)
+//   "A(2,3) is NaN (written 'nan'): ..."                   (kNonFinite, non_finite_message)
+double finite_number(std::string_view token, const SourceLocation& where, std::string_view element,
+                     std::string_view note = {});
+
+// The message for a NaN or infinite value written as `text` for `element`, shared by the
+// free-format tokens above, the fixed-width Fortran fields (io/fortran_format.hpp) and
+// MatrixMarket values: "A(3,2) is NaN (written '-1.#IND'); a model holds finite numbers only".
+// Validation of a finished model (model/state_space.hpp) says "A(3,2) is NaN" too, but cannot
+// say where in which file the value came from.
+std::string non_finite_message(std::string_view element, std::string_view text, double value);
 
 // Parses a whole token as a decimal integer with an optional sign.
 std::optional<long long> parse_integer_token(std::string_view token);

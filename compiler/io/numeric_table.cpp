@@ -49,16 +49,8 @@ Matrix parse_numeric_table(std::string_view text, const std::string& file, const
                               rows + 1, tokens.size(), first_line, cols, reader.cut_note()));
     }
     for (std::size_t j = 0; j < tokens.size(); ++j) {
-      const FreeNumber number = parse_free_number(tokens[j].text);
-      if (number.status == NumberStatus::kInvalid) {
-        reader.fail(tokens[j].column, fmt::format("{}({},{}): expected a number, found '{}'", name,
-                                                  rows + 1, j + 1, tokens[j].text));
-      }
-      if (number.status == NumberStatus::kOverflow) {
-        reader.fail(tokens[j].column, fmt::format("{}({},{}): '{}' overflows the range of a double",
-                                                  name, rows + 1, j + 1, tokens[j].text));
-      }
-      values.push_back(number.value);
+      values.push_back(finite_number(tokens[j].text, reader.at(tokens[j].column),
+                                     fmt::format("{}({},{})", name, rows + 1, j + 1)));
     }
     ++rows;
   }

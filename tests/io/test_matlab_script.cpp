@@ -40,7 +40,7 @@ TEST_CASE("MATLAB script: rows, columns, continuation, comments, block comments,
       "  nested\r\n"
       "  %}\r\n"
       "%}\r\n"
-      "  .5e1,1D2,-Inf\r\n"
+      "  .5e1,1D2,-7\r\n"
       "];\r\n"
       "B = [1; 2; 3], C = [1 0 0]\n"
       "D = 0.25\n"
@@ -49,7 +49,7 @@ TEST_CASE("MATLAB script: rows, columns, continuation, comments, block comments,
       "sample_time = 1e-3;";
   const SourceContent s = script(text);
   Matrix a(3, 3);
-  a << 0, 1, 2, -2, -3, 4, 5, 100, -INFINITY;
+  a << 0, 1, 2, -2, -3, 4, 5, 100, -7;
   REQUIRE(s.matrices[0]);
   CHECK(*s.matrices[0] == a);
   CHECK(s.matrices[0]->rows() == 3);
@@ -89,6 +89,12 @@ TEST_CASE("MATLAB script: binary minus, expressions and bad tokens are refused w
                            {1, 10, "straight after the number"});
   test::expect_input_error([] { matrix_of("A = [1 1.5.2]"); }, "s.m",
                            {1, 8, "A(1,2): expected a number, found '1.5.2'"});
+  // Inf and NaN are numbers of the grammar, and refused where they stand (before issue 20: read,
+  // then "A(2,1) is Inf" from validation, without the line).
+  test::expect_input_error([] { matrix_of("A = [1 2\n  -Inf 3]"); }, "s.m",
+                           {2, 3, "A(2,1) is -Inf (written '-Inf'); a model holds finite numbers"});
+  test::expect_input_error([] { script("sample_time = NaN;"); }, "s.m",
+                           {1, 15, "is NaN (written 'NaN')"});
   test::expect_input_error([] { matrix_of("A = [1 2]'"); }, "s.m",
                            {1, 10, "unsupported expression"});
   test::expect_input_error([] { matrix_of("A = [1 2"); }, "s.m", {1, 5, "no closing ']'"});

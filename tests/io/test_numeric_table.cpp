@@ -36,12 +36,16 @@ TEST_CASE("numeric table: every hazard of the spec at once, values exact") {
   CHECK(a == expected);
 }
 
-TEST_CASE("numeric table: empty file, non-finite values kept for validation, size line") {
+TEST_CASE("numeric table: empty file, non-finite values refused at their place, size line") {
   CHECK(table("% only a comment\n\n").rows() == 0);
   CHECK(table("").size() == 0);
-  const Matrix nonfinite = table("NaN 1\n-Inf 2\n");
-  CHECK(std::isnan(nonfinite(0, 0)));
-  CHECK(nonfinite(1, 0) == -INFINITY);
+  // Before (issue 20): read, then "msd: A(3,2) is NaN" from validation, without file and line.
+  test::expect_input_error([] { table("1 2\n3 4\n5 NaN\n"); }, "t.a",
+                           {3, 3,
+                            "A(3,2) is NaN (written 'NaN'); a model holds finite numbers "
+                            "only"});
+  test::expect_input_error([] { table("-Inf 2\n"); }, "t.a", {1, 1, "A(1,1) is -Inf"});
+  test::expect_input_error([] { table("1 1.#INF\n"); }, "t.a", {1, 3, "A(1,2) is Inf"});
   // Without the option, '2 3' is a 1x2 matrix; with it, a size line.
   CHECK(table("2 3\n").cols() == 2);
   ReaderOptions with_size;

@@ -158,6 +158,11 @@ TEST_CASE("malformed files name the file, line, column and what was expected") {
         "m.mtx:2: a symmetric matrix must be square, but the size is 2x3");
   CHECK(error_of("%%MatrixMarket matrix coordinate real general\n2 2\n") ==
         "m.mtx:2:1: the size line has 2 numbers; expected 3 (rows columns entries)");
+  // NaN and Inf are refused at their place (before issue 20, validation named the element only).
+  CHECK(error_of("%%MatrixMarket matrix array real general\n2 1\n1\nnan\n") ==
+        "m.mtx:4:1: entry (2,1) is NaN (written 'nan'); a model holds finite numbers only");
+  CHECK(error_of("%%MatrixMarket matrix coordinate real general\n2 2 1\n1 2 -inf\n") ==
+        "m.mtx:3:5: entry (1,2) is -Inf (written '-inf'); a model holds finite numbers only");
 }
 
 TEST_CASE("repeated coordinate entries are refused at the second one, naming the first") {
