@@ -5,5 +5,6 @@ target_sources(rtmor_compiler PRIVATE number_token.cpp matrix_market.cpp signals
                                       adm_dataset.cpp adams_view_commands.cpp plant_elements.cpp
                                       motionsolve_xml.cpp
                                       matrix_records.cpp matrixx_fsave.cpp
-                                      adamsmat.cpp format_detection.cpp bundle.cpp
+                                      adamsmat.cpp adamsmat_title.cpp format_detection.cpp
+                                      bundle.cpp
                                       yaml_mapping.cpp)

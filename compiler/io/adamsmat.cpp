@@ -8,6 +8,7 @@
 #include <unordered_map>
 #include <utility>
 
+#include "io/adamsmat_title.hpp"
 #include "io/matrix_records.hpp"
 #include "io/number_token.hpp"
 #include "support/ascii.hpp"
@@ -24,6 +25,42 @@ long long read_whole(const LineReader& reader, const Token& token, const std::st
   return *value;
 }
 
+// The matrices Adams/Flex writes for a flexible body (modal neutral file translated to MTX): node
+// and mode selections, the inertia invariants, generalized stiffness and damping, mode shapes.
+bool is_flexible_body_matrix(const std::string& name) {
+  const std::string upper = ascii_upper(name);
+  for (const char* known : {"SELNOD", "SELMOD", "GENSTIFF", "GENDAMP", "T_MODE", "R_MODE"}) {
+    if (upper == known)
+      return true;
+  }
+  return upper.rfind("INVAR", 0) == 0;
+}
+
+// The error for a file whose matrices are all kept out of the model: it is not a state-space
+// model at all, and the next step is to export one, not to rename anything.
+[[noreturn]] void fail_not_state_space(const std::string& file, const ReaderOptions& options,
+                                       const std::vector<std::string>& held) {
+  if (held.empty()) {
+    throw InputError({file},
+                     "declares no matrices (record 2 is 0); a state-space model needs at "
+                     "least A");
+  }
+  bool flexible = false;
+  for (const auto& entry : held)
+    flexible = flexible || is_flexible_body_matrix(entry.substr(0, entry.find(' ')));
+  throw InputError(
+      {file},
+      fmt::format("holds no state-space model: its {} matrices are {}, none of them A, B, C or D "
+                  "(named {}, {}, {}, {}){}",
+                  held.size(), fmt::join(held, ", "), fmt::join(options.a_names, "|"),
+                  fmt::join(options.b_names, "|"), fmt::join(options.c_names, "|"),
+                  fmt::join(options.d_names, "|"),
+                  flexible ? "; these are a flexible body's modal data (an Adams/Flex MTX file "
+                             "translated from an MNF), not a linearized model: export the "
+                             "linearized plant from Adams (LINEAR/STATEMAT) instead"
+                           : ""));
+}
+
 }  // namespace
 
 SourceContent read_adamsmat(std::string_view text, const std::string& file,
@@ -34,6 +71,8 @@ SourceContent read_adamsmat(std::string_view text, const std::string& file,
   LineReader reader(text, file);
   if (!reader.next_line() || reader.line().substr(0, 8) != "ADAMSMAT")
     reader.fail(1, "expected the header 'ADAMSMAT' in columns 1-8");
+  content.units =
+      read_adamsmat_title_units(reader, reader.line().substr(0, 9) == "ADAMSMAT2" ? 9 : 8);
   std::vector<Token> tokens;
   if (!reader.next_data_line(tokens, '\0'))
     reader.fail(0, "expected record 2: the number of matrices");
@@ -62,11 +101,18 @@ SourceContent read_adamsmat(std::string_view text, const std::string& file,
                       "the {} matrices record 2 declares)",
                       names[static_cast<std::size_t>(matrix)], matrix + 1, count));
     }
-    const HeaderLine header = split_header_line(reader);
+    HeaderLine header = split_header_line(reader);
+    // SPARSE has no order word in ADAMSMAT2 (`GENSTIFF SPARSE 4 4 2 ( 2I8, E22.14 )`); when it is
+    // left out, an empty word takes its place, so that the words below are always in the same
+    // places (one written, as in the documentation's hypothesis, is accepted and means nothing).
+    const bool sparse = header.words.size() >= 2 && ascii_upper(header.words[1].text) == "SPARSE";
+    if (sparse && header.words.size() == 5)
+      header.words.insert(header.words.begin() + 2, Token{"", 0});
     if (header.words.size() != 6) {
       reader.fail(header.words.empty() ? 1 : header.words.front().column,
-                  fmt::format("expected a matrix header 'NAME FULL|SPARSE RORDER|CORDER rows "
-                              "cols count (format)', found {} words{}",
+                  fmt::format("expected a matrix header 'NAME FULL RORDER|CORDER rows cols count "
+                              "(format)' or 'NAME SPARSE rows cols count (format)', found {} "
+                              "words{}",
                               header.words.size(), reader.cut_note()));
     }
     const std::string name(header.words[0].text);
@@ -82,7 +128,7 @@ SourceContent read_adamsmat(std::string_view text, const std::string& file,
       reader.fail(header.words[1].column, fmt::format("{}: expected FULL or SPARSE, found '{}'",
                                                       name, header.words[1].text));
     }
-    if (order != "RORDER" && order != "CORDER") {
+    if (!(sparse && order.empty()) && order != "RORDER" && order != "CORDER") {
       reader.fail(header.words[2].column, fmt::format("{}: expected RORDER or CORDER, found '{}'",
                                                       name, header.words[2].text));
     }
@@ -102,7 +148,8 @@ SourceContent read_adamsmat(std::string_view text, const std::string& file,
                     fmt::format("{}: a FULL {}x{} matrix has {} values, but the count is {}", name,
                                 rows, cols, rows * cols, values));
       }
-      m = read_full_matrix(reader, format, name, rows, cols, order == "RORDER", diagnostics);
+      m = read_full_matrix(reader, format, name, rows, cols, order == "RORDER",
+                           RecordLayout::kRowsMayStartRecords, diagnostics);
     } else {
       if (values > rows * cols) {
         reader.fail(header.words[5].column,
@@ -112,7 +159,7 @@ SourceContent read_adamsmat(std::string_view text, const std::string& file,
       std::unordered_map<Index, std::pair<Index, long>> first_entry;  // position -> entry, line
       const char* parts[] = {"row", "column", "value"};
       read_matrix_values(
-          reader, format, 3 * values,
+          reader, format, 3 * values, /*group=*/3,
           [&](Index k) { return fmt::format("{} entry {} ({})", name, k / 3 + 1, parts[k % 3]); },
           [&](Index k, double v) {
             if (k % 3 == 0) {
@@ -154,6 +201,8 @@ SourceContent read_adamsmat(std::string_view text, const std::string& file,
     reader.fail(tokens.front().column,
                 fmt::format("text after the {} matrices record 2 declares", count));
   }
+  if (!content.has_matrices())
+    fail_not_state_space(file, options, others);
   warn_other_matrices(diagnostics, file, others);
   return content;
 }

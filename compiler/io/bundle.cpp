@@ -329,11 +329,13 @@ StateSpace merge(const Sources& sources, const std::string& source_path, const U
   }
   warn_large_values(model, matrix_file, diagnostics);
 
-  // Units: the user's options, else the .adm UNITS, else the .cmd default units, else the
+  // Units: the user's options, else those the matrix file itself states (an ADAMSMAT2 header:
+  // the units of those very numbers), else the .adm UNITS, else the .cmd default units, else the
   // default (the dataset is what the solver ran; the command file is what View would build).
-  std::optional<AdamsUnits> stated_units;
+  std::optional<AdamsUnits> stated_units = matrix_content->units;
   for (const auto& f : sources.files) {
-    if (f.content.units && (!stated_units || f.format == FileFormat::kAdmDataset))
+    if (f.content.units && !matrix_content->units &&
+        (!stated_units || f.format == FileFormat::kAdmDataset))
       stated_units = f.content.units;
   }
   std::string time = units.time, length = units.length;

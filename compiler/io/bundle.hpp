@@ -18,9 +18,11 @@
 // an absent D with B and C present is taken as zero with a warning. An empty table takes its
 // other dimension from the rest of the set. Then: names checked against the dimensions, model
 // validation (model/state_space.hpp: shapes, finiteness with the element named), warnings above
-// 5000 states or for |value| > 1e12, and units (model/unit_scaling.hpp): the user's options, else
-// the .adm UNITS statement, else the .cmd `defaults units`, else the default (s, m) — the source of
-// the units in force is recorded in model.units.source.
+// 5000 states or for |value| > 1e12, and units (model/unit_scaling.hpp): the user's options
+// (a unit the options leave out is taken from the files; the files' units are named in a
+// warning), else the units the matrix file states (an ADAMSMAT2 header), else the .adm UNITS
+// statement, else the .cmd `defaults units`, else the default (s, m) — the source of the units
+// in force is recorded in model.units.source.
 #pragma once
 
 #include <filesystem>

@@ -12,10 +12,10 @@
 namespace rtmor {
 
 void read_matrix_values(LineReader& reader, const std::optional<FortranFormat>& format, Index count,
-                        const std::function<std::string(Index)>& element,
+                        Index group, const std::function<std::string(Index)>& element,
                         const std::function<void(Index, double)>& store, Diagnostics* diagnostics) {
   if (format) {
-    read_formatted_values(reader, *format, count, element, store, diagnostics);
+    read_formatted_values(reader, *format, count, group, element, store, diagnostics);
     return;
   }
   std::vector<Token> tokens;
@@ -47,7 +47,8 @@ void check_declared_size(const LineReader& reader, long column, const std::strin
                                     cols, max_elements));
   }
   const double bytes = static_cast<double>(reader.remaining()) + 1.0;
-  const double capacity = format ? bytes * format->repeat : bytes / 2.0 + 1.0;
+  const double capacity =
+      format ? bytes * static_cast<double>(format->fields.size()) : bytes / 2.0 + 1.0;
   if (static_cast<double>(values) > capacity) {
     reader.fail(column, fmt::format("{}: the header declares {} values but the rest of the file "
                                     "cannot hold that many",
@@ -86,14 +87,15 @@ HeaderLine split_header_line(const LineReader& reader) {
 
 Matrix read_full_matrix(LineReader& reader, const std::optional<FortranFormat>& format,
                         const std::string& name, Index rows, Index cols, bool by_rows,
-                        Diagnostics* diagnostics) {
+                        RecordLayout layout, Diagnostics* diagnostics) {
   Matrix m(rows, cols);
   const auto position = [&](Index k) {
     return by_rows ? std::pair{k / std::max<Index>(cols, 1), k % std::max<Index>(cols, 1)}
                    : std::pair{k % std::max<Index>(rows, 1), k / std::max<Index>(rows, 1)};
   };
+  const Index group = layout == RecordLayout::kOneList ? 0 : (by_rows ? cols : rows);
   read_matrix_values(
-      reader, format, rows * cols,
+      reader, format, rows * cols, group,
       [&](Index k) {
         const auto [i, j] = position(k);
         return fmt::format("{}({},{})", name, i + 1, j + 1);

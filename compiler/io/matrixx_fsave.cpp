@@ -77,9 +77,9 @@ SourceContent read_matrixx_fsave(std::string_view text, const std::string& file,
       format = parse_fortran_format(*header.format, reader.at(header.format_column));
     check_declared_size(reader, header.words[1].column, name, rows, cols, rows * cols, format,
                         options.max_matrix_elements);
-    Matrix m =
-        read_full_matrix(reader, format, name, rows, cols,
-                         /*by_rows=*/options.fsave_order != ValueOrder::kColumnMajor, diagnostics);
+    Matrix m = read_full_matrix(reader, format, name, rows, cols,
+                                /*by_rows=*/options.fsave_order != ValueOrder::kColumnMajor,
+                                RecordLayout::kOneList, diagnostics);
     keep_model_matrix(content, options, name, std::move(m), where, others);
   }
   warn_other_matrices(diagnostics, file, others);

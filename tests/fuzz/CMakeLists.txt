@@ -16,7 +16,7 @@ target_sources(rtmor_fuzz_readers PRIVATE
   ${compiler}/io/controls_script.cpp ${compiler}/io/adm_dataset.cpp
   ${compiler}/io/plant_elements.cpp ${compiler}/io/adams_view_commands.cpp
   ${compiler}/io/motionsolve_xml.cpp
-  ${compiler}/io/matrixx_fsave.cpp ${compiler}/io/adamsmat.cpp)
+  ${compiler}/io/matrixx_fsave.cpp ${compiler}/io/adamsmat.cpp ${compiler}/io/adamsmat_title.cpp)
 
 foreach(reader numeric_table matlab_script controls_script adm_dataset adams_view_commands
                motionsolve_xml matrixx_fsave adamsmat)

@@ -54,25 +54,63 @@ TEST_CASE("free-format numbers: non-finite spellings are recognized, the rest is
 TEST_CASE("Fortran formats: descriptors, repeat, scale factor, blanks; others unsupported") {
   const SourceLocation at{"f.mat", 2, 9};
   const FortranFormat e = parse_fortran_format("(1P3E25.17)", at);
-  CHECK(e.kind == 'E');
-  CHECK(e.repeat == 3);
-  CHECK(e.width == 25);
-  CHECK(e.decimals == 17);
-  CHECK(e.scale == 1);
+  REQUIRE(e.fields.size() == 3);
+  CHECK(e.fields[0].kind == 'E');
+  CHECK(e.fields[0].width == 25);
+  CHECK(e.fields[0].decimals == 17);
+  CHECK(e.fields[0].scale == 1);
+  CHECK(e.fields[2].start == 50);
+  CHECK(e.record_width() == 75);
   const FortranFormat f = parse_fortran_format("( 3F6.3 )", at);
-  CHECK((f.kind == 'F' && f.repeat == 3 && f.width == 6 && f.decimals == 3 && f.scale == 0));
+  REQUIRE(f.fields.size() == 3);
+  CHECK((f.fields[1].kind == 'F' && f.fields[1].width == 6 && f.fields[1].decimals == 3 &&
+         f.fields[1].scale == 0 && f.fields[1].start == 6));
   const FortranFormat i = parse_fortran_format("(6I10)", at);
-  CHECK((i.kind == 'I' && i.repeat == 6 && i.width == 10));
+  CHECK((i.fields.size() == 6 && i.fields[5].kind == 'I' && i.fields[5].width == 10));
   const FortranFormat g = parse_fortran_format("(2P, 4G15.7E3)", at);
-  CHECK((g.kind == 'G' && g.repeat == 4 && g.width == 15 && g.scale == 2));
-  CHECK(parse_fortran_format("(D24.16)", at).repeat == 1);
-  for (const char* bad : {"(3A8)", "(3E25)", "3E25.17", "(3E25.17,2F8.3)", "()", "(P3E25.17)",
-                          "(0E10.3)", "(3X,E10.3)", "(3E2000.3)"}) {
+  CHECK((g.fields.size() == 4 && g.fields[0].kind == 'G' && g.fields[3].width == 15 &&
+         g.fields[3].scale == 2));
+  CHECK(parse_fortran_format("(D24.16)", at).fields.size() == 1);
+  for (const char* bad :
+       {"(3A8)", "(3E25)", "3E25.17", "()", "(P3E25.17)", "(0E10.3)", "(3X,E10.3)", "(3E2000.3)",
+        "(3E25.17,)", "(I8,,E22.14)", "(2(I8,E22.14))", "(1P)", "(I8 E22.14)", "(3)"}) {
     test::expect_input_error([&] { parse_fortran_format(bad, at); }, "f.mat",
                              {2, 9,
                               "unsupported "
                               "format"});
   }
+}
+
+TEST_CASE("Fortran formats: lists mixing integer and real descriptors, as ADAMSMAT2 writes them") {
+  const SourceLocation at{"f.mtx", 5, 45};
+  // ( 1I8, 3E22.14 ): a node label, then its three coordinates.
+  const FortranFormat selnod = parse_fortran_format("( 1I8, 3E22.14 )", at);
+  REQUIRE(selnod.fields.size() == 4);
+  CHECK(
+      (selnod.fields[0].kind == 'I' && selnod.fields[0].width == 8 && selnod.fields[0].start == 0));
+  for (std::size_t k = 1; k < 4; ++k) {
+    CHECK(selnod.fields[k].kind == 'E');
+    CHECK(selnod.fields[k].width == 22);
+    CHECK(selnod.fields[k].decimals == 14);
+    CHECK(selnod.fields[k].start == static_cast<int>(8 + 22 * (k - 1)));
+  }
+  CHECK(selnod.record_width() == 74);
+  // The repeat count omitted (`E22.14` is one field).
+  const FortranFormat sparse = parse_fortran_format("( 2I8, E22.14 )", at);
+  REQUIRE(sparse.fields.size() == 3);
+  CHECK((sparse.fields[1].kind == 'I' && sparse.fields[2].kind == 'E' &&
+         sparse.fields[2].start == 16));
+  // A scale factor applies to the real descriptors after it, not to integers or those before.
+  const FortranFormat scaled = parse_fortran_format("(F8.3, 1P, I5, 2E15.6)", at);
+  REQUIRE(scaled.fields.size() == 4);
+  CHECK(scaled.fields[0].scale == 0);
+  CHECK(scaled.fields[1].scale == 0);
+  CHECK(scaled.fields[2].scale == 1);
+  CHECK(scaled.fields[3].start == 28);
+  test::expect_input_error([&] { parse_fortran_format("(50000I2, 50001E3.1)", at); }, "f.mtx",
+                           {5, 45, "more than 100000 fields per record in all"});
+  test::expect_input_error([&] { parse_fortran_format("( 1I8 3E22.14 )", at); }, "f.mtx",
+                           {5, 45, "expected ',' or ')' after the descriptor 1I83, found 'E'"});
 }
 
 TEST_CASE("Fortran formats: a count above its limit is named as such, not as missing") {
@@ -91,14 +129,14 @@ TEST_CASE("Fortran formats: a count above its limit is named as such, not as mis
                            {2, 24, "the repeat count 200000 is above the limit of 100000"});
   test::expect_input_error([&] { parse_fortran_format("(2000P3E25.17)", at); }, "f.mat",
                            {2, 24, "the scale factor 2000P is above the limit of 1000"});
-  CHECK(parse_fortran_format("(1000E1000.1000)", at).width == 1000);  // the limits themselves
+  CHECK(parse_fortran_format("(1000E1000.1000)", at).fields[999].width == 1000);  // the limits
 }
 
 TEST_CASE("Fortran fields: blanks, touching signs, missing exponent letter, kP, overflow") {
   const SourceLocation at{"f", 1, 1};
   const FortranFormat e = parse_fortran_format("(3E25.17)", at);
   const auto read = [](std::string_view field, const FortranFormat& format) {
-    return read_fortran_field(field, format);
+    return read_fortran_field(field, format.fields.front());
   };
   CHECK(read("  1.00000000000000000E+00", e).value == 1.0);
   CHECK(read(" -2.5D-003", e).value == -2.5e-3);
