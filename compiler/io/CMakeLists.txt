@@ -6,5 +6,5 @@ target_sources(rtmor_compiler PRIVATE number_token.cpp matrix_market.cpp signals
                                       motionsolve_xml.cpp
                                       matrix_records.cpp matrixx_fsave.cpp
                                       adamsmat.cpp adamsmat_title.cpp format_detection.cpp
-                                      bundle.cpp
+                                      statematrix_command.cpp bundle.cpp
                                       yaml_mapping.cpp)

@@ -294,6 +294,7 @@ std::string_view without_root(std::string_view full) {
 
 struct PlantCommand {
   PlantElement element;
+  std::string written_name;  // the element's full name as the command writes it
   std::vector<Word> variables;
   const Command* command;
 };
@@ -374,6 +375,7 @@ SourceContent read_adams_view_commands(std::string_view text, const std::string&
       PlantCommand plant;
       plant.element.id = view.adams_id();
       plant.element.name = name ? std::string(without_root(name->text)) : std::string();
+      plant.written_name = name ? std::string(name->text) : std::string();
       plant.element.line = view.start().line;
       plant.element.label =
           fmt::format("{} (adams_id {}, line {})", name ? name->text : std::string("unnamed"),
@@ -394,7 +396,7 @@ SourceContent read_adams_view_commands(std::string_view text, const std::string&
 
   const auto names_of = [&](const std::vector<PlantCommand>& candidates, long wanted_id,
                             const std::vector<std::string>& element_names, const char* kind,
-                            const char* option) {
+                            const char* option, std::optional<PlantElement>* used) {
     std::vector<PlantElement> elements;
     for (const auto& c : candidates)
       elements.push_back(c.element);
@@ -404,6 +406,8 @@ SourceContent read_adams_view_commands(std::string_view text, const std::string&
     if (!chosen)
       return names;
     const PlantCommand& plant = candidates[*chosen];
+    if (used != nullptr)
+      *used = PlantElement{plant.element.id, plant.written_name, {}, plant.element.line};
     const CommandView view(*plant.command, file);
     for (const auto& v : plant.variables) {
       if (variables.count(std::string(without_root(v.text))) == 0) {
@@ -416,11 +420,12 @@ SourceContent read_adams_view_commands(std::string_view text, const std::string&
     }
     return names;
   };
-  content.input_names =
-      names_of(inputs, options.pinput_id, pinput_elements, "plant input commands", "pinput_id");
+  content.model_name = model;
+  content.input_names = names_of(inputs, options.pinput_id, pinput_elements, "plant input commands",
+                                 "pinput_id", &content.pinput_used);
   content.output_names = names_of(outputs, options.poutput_id, poutput_elements,
-                                  "plant output commands", "poutput_id");
-  content.state_names = names_of(states, 0, {}, "plant state commands", "(none)");
+                                  "plant output commands", "poutput_id", &content.poutput_used);
+  content.state_names = names_of(states, 0, {}, "plant state commands", "(none)", nullptr);
   return content;
 }
 

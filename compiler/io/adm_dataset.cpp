@@ -189,6 +189,15 @@ SourceContent read_adm_dataset(std::string_view text, const std::string& file,
   content.format = "adm-dataset";
   content.file = file;
   const auto statements = scan_statements(text, file);
+  {
+    // Adams View writes the model's name into the title: `Adams View model name: PLANT`.
+    LineReader title(text, file);
+    title.next_line();
+    constexpr std::string_view kModelName = "Adams View model name:";
+    const std::string_view line = trim_blanks(title.line());
+    if (line.substr(0, kModelName.size()) == kModelName)
+      content.model_name = std::string(trim_blanks(line.substr(kModelName.size())));
+  }
   std::map<long, const Statement*> variables;
   std::vector<const Statement*> pinputs, poutputs, pstates;
   // Adams refuses a statement id given twice; taking one of them would be a guess.
@@ -253,11 +262,15 @@ SourceContent read_adm_dataset(std::string_view text, const std::string& file,
     return names;
   };
   if (const auto* s =
-          choose(pinputs, options.pinput_id, pinput_elements, "PINPUT", "pinput_id", file))
+          choose(pinputs, options.pinput_id, pinput_elements, "PINPUT", "pinput_id", file)) {
     content.input_names = names_of(*s);
+    content.pinput_used = PlantElement{s->id, s->view_name, {}, s->line};
+  }
   if (const auto* s =
-          choose(poutputs, options.poutput_id, poutput_elements, "POUTPUT", "poutput_id", file))
+          choose(poutputs, options.poutput_id, poutput_elements, "POUTPUT", "poutput_id", file)) {
     content.output_names = names_of(*s);
+    content.poutput_used = PlantElement{s->id, s->view_name, {}, s->line};
+  }
   if (const auto* s = choose(pstates, 0, {}, "PSTATE", "(none)", file))
     content.state_names = names_of(*s);
   return content;

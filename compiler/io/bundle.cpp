@@ -17,6 +17,7 @@
 #include "io/matrixx_fsave.hpp"
 #include "io/motionsolve_xml.hpp"
 #include "io/numeric_table.hpp"
+#include "io/statematrix_command.hpp"
 #include "io/text_lines.hpp"
 #include "support/ascii.hpp"
 #include "support/errors.hpp"
@@ -201,14 +202,11 @@ StateSpace merge(const Sources& sources, const std::string& source_path, const U
     matrix_files.push_back(&f);
   }
   if (matrix_files.empty()) {
-    std::vector<std::string> listed;
+    std::vector<const SourceContent*> contents;
     for (const auto& f : sources.files)
-      listed.push_back(fmt::format("{} ({})", f.path.string(), f.content.format));
+      contents.push_back(&f.content);
     throw InputError({source_path},
-                     fmt::format("no state matrices: {} hold{} names only (a non-linear Controls "
-                                 "export or a dataset); expected A, B, C, D from a MATRIXx, "
-                                 "MATLAB, ADAMSMAT or table export",
-                                 fmt::join(listed, ", "), listed.size() == 1 ? "s" : ""));
+                     names_only_message(contents, fs::path(source_path).stem().string()));
   }
   if (matrix_files.size() > 1) {
     throw InputError({source_path},

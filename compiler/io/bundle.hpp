@@ -22,7 +22,8 @@
 // (a unit the options leave out is taken from the files; the files' units are named in a
 // warning), else the units the matrix file states (an ADAMSMAT2 header), else the .adm UNITS
 // statement, else the .cmd `defaults units`, else the default (s, m) — the source of the units
-// in force is recorded in model.units.source.
+// in force is recorded in model.units.source. Sources that hold names only are refused with the
+// Adams commands that write the matrices (io/statematrix_command.hpp).
 #pragma once
 
 #include <filesystem>

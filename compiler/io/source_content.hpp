@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "io/diagnostics.hpp"
+#include "io/plant_elements.hpp"
 #include "model/state_space.hpp"
 
 namespace rtmor {
@@ -33,6 +34,13 @@ struct SourceContent {
   std::optional<double> sample_time;
   // Controls script: the PINPUT / POUTPUT element names it was exported with.
   std::vector<std::string> pinput_elements, poutput_elements;
+  // What the Adams commands that write the state matrices of a names-only export need
+  // (io/statematrix_command.hpp): the Adams View model (`.cmd` `model create`, the `.adm` title
+  // `Adams View model name: X`; empty when the file does not say) and the plant input / output
+  // element the names were taken from (`.adm` PINPUT/POUTPUT with its adams_view_name, `.cmd`
+  // plant input / output with its full name as written).
+  std::string model_name;
+  std::optional<PlantElement> pinput_used, poutput_used;
 
   bool has_matrices() const {
     for (const auto& m : matrices) {

@@ -10,5 +10,6 @@ target_sources(rtmor_tests PRIVATE
   test_matrixx_fsave.cpp
   test_adamsmat.cpp
   test_bundle.cpp
+  test_statematrix_command.cpp
   test_cut_files.cpp
 )
