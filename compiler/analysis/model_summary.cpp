@@ -14,6 +14,8 @@ ModelSummary summarize(const SparseStateSpace& model, const SummaryOptions& opti
   summary.state_names = model.state_names;
   summary.input_names = model.input_names;
   summary.output_names = model.output_names;
+  summary.input_units = signal_units_or_unknown(model.input_units, model.input_names.size());
+  summary.output_units = signal_units_or_unknown(model.output_units, model.output_names.size());
   summary.sample_time = model.sample_time;
   summary.units = model.units;
   summary.provenance = model.provenance;

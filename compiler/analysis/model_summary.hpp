@@ -14,6 +14,7 @@ namespace rtmor {
 struct ModelSummary {
   Index states = 0, inputs = 0, outputs = 0;
   std::vector<std::string> state_names, input_names, output_names;
+  std::vector<SignalUnit> input_units, output_units;  // one per signal (unknown ones empty)
   double sample_time = 0.0;
   Units units;
   Provenance provenance;

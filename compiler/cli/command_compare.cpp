@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "cli/command.hpp"
+#include "cli/load_options.hpp"
 #include "cli/option_checks.hpp"
 #include "pipeline/compile.hpp"
 #include "support/file_io.hpp"
@@ -126,6 +127,7 @@ Command add_compare_command(CLI::App& parent) {
                                "the spec has no verify section; compare needs its signals and "
                                "tolerances (docs/spec.md)");
             const CompileOutput stages = compile_model(spec);
+            print_diagnostics(stages.warnings);
             if (stages.full.is_discrete())
               throw InputError({spec.file.string()},
                                "compare needs a continuous model to compare the discrete one "

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "cli/command.hpp"
+#include "cli/load_options.hpp"
 #include "cli/option_checks.hpp"
 #include "pipeline/compile.hpp"
 #include "support/file_io.hpp"
@@ -78,6 +79,7 @@ Command add_compile_command(CLI::App& parent) {
   return {app, [options] {
             const CompileSpec spec = load_compile_spec(options->spec);
             const CompileOutput output = compile_model(spec);
+            print_diagnostics(output.warnings);
             const std::filesystem::path dir =
                 options->out.empty() ? spec.dir : std::filesystem::path(options->out);
             if (!options->check)

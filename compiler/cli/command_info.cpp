@@ -34,6 +34,18 @@ nlohmann::ordered_json matrix_json(const Matrix& m) {
   return rows;
 }
 
+// Each signal's unit, null when unknown (`key`: "unit", "dimension" or "origin").
+nlohmann::ordered_json units_json(const std::vector<SignalUnit>& units, const std::string& key) {
+  auto out = nlohmann::ordered_json::array();
+  for (const auto& u : units) {
+    const std::string value = key == "unit"        ? u.unit
+                              : key == "dimension" ? dimension_of(u)
+                                                   : u.origin;
+    out.push_back(value.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(value));
+  }
+  return out;
+}
+
 nlohmann::ordered_json summary_json(const ModelSummary& s) {
   nlohmann::ordered_json out;
   out["states"] = s.states;
@@ -42,6 +54,12 @@ nlohmann::ordered_json summary_json(const ModelSummary& s) {
   out["input_names"] = s.input_names;
   out["output_names"] = s.output_names;
   out["state_names"] = s.state_names;
+  out["input_units"] = units_json(s.input_units, "unit");
+  out["output_units"] = units_json(s.output_units, "unit");
+  out["input_dimensions"] = units_json(s.input_units, "dimension");
+  out["output_dimensions"] = units_json(s.output_units, "dimension");
+  out["input_unit_origins"] = units_json(s.input_units, "origin");
+  out["output_unit_origins"] = units_json(s.output_units, "origin");
   out["sample_time"] = s.sample_time;
   out["format"] = s.provenance.format;
   out["source"] = s.provenance.source_path;
@@ -66,11 +84,17 @@ nlohmann::ordered_json summary_json(const ModelSummary& s) {
   return out;
 }
 
-std::string short_names(const std::vector<std::string>& names) {
+// The first names, each with its unit in brackets ("tub_disp [m]", "y2 [unit unknown]").
+std::string short_names(const std::vector<std::string>& names,
+                        const std::vector<SignalUnit>& units) {
   constexpr std::size_t kShown = 8;
+  std::vector<std::string> head;
+  for (std::size_t i = 0; i < names.size() && i < kShown; ++i) {
+    const SignalUnit unit = signal_unit(units, i);
+    head.push_back(fmt::format("{} [{}]", names[i], unit.known() ? unit.unit : "unit unknown"));
+  }
   if (names.size() <= kShown)
-    return fmt::format("{}", fmt::join(names, ", "));
-  std::vector<std::string> head(names.begin(), names.begin() + kShown);
+    return fmt::format("{}", fmt::join(head, ", "));
   return fmt::format("{}, ... ({} more)", fmt::join(head, ", "), names.size() - kShown);
 }
 
@@ -79,8 +103,8 @@ void print_text(const ModelSummary& s) {
   fmt::print("format       {}\n", s.provenance.format);
   fmt::print("sha256       {}\n", s.provenance.sha256);
   fmt::print("states       {}\n", s.states);
-  fmt::print("inputs       {}  [{}]\n", s.inputs, short_names(s.input_names));
-  fmt::print("outputs      {}  [{}]\n", s.outputs, short_names(s.output_names));
+  fmt::print("inputs       {}  ({})\n", s.inputs, short_names(s.input_names, s.input_units));
+  fmt::print("outputs      {}  ({})\n", s.outputs, short_names(s.output_names, s.output_units));
   if (s.sample_time > 0.0) {
     fmt::print("sample time  {} s (discrete, {:.6g} Hz)\n", s.sample_time, 1.0 / s.sample_time);
   } else {

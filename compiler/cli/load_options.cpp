@@ -14,9 +14,9 @@ namespace {
 // Adams statement ids (PINPUT/id, adams_id) are positive Fortran integers.
 constexpr long long kMaxElementId = 2147483647;
 
-// Accepts the unit names `per_unit` knows (seconds_per, meters_per), so that a misspelt unit is
-// refused with the option's name before the model is read; `kind` is "time" or "length",
-// `expected` lists the names.
+// Accepts the unit names `per_unit` knows (seconds_per, meters_per, newtons_per), so that a
+// misspelt unit is refused with the option's name before the model is read; `kind` is "time" or
+// "length", `expected` lists the names.
 CLI::Validator known_unit(std::optional<double> (*per_unit)(const std::string&),
                           const std::string& kind, const std::string& expected) {
   const auto check = [=](std::string& text) -> std::string {
@@ -31,19 +31,31 @@ CLI::Validator known_unit(std::optional<double> (*per_unit)(const std::string&),
 
 void add_load_options(CLI::App* app, LoadOptions& options) {
   app->add_option("--time-unit", options.units.time,
-                  "Time unit of the model (s, ms, us, min, h); A and B are rescaled to seconds. "
-                  "Default: the .adm UNITS, else the .cmd defaults units, else s")
+                  "Time unit of the model (s, ms, us, min, h); A and B, and each signal whose "
+                  "unit has a time in it, are rescaled to seconds. Default: the .adm UNITS, else "
+                  "the .cmd defaults units, else s")
       ->check(non_empty("unit name"))
       ->check(known_unit(&seconds_per, "time",
                          "s, ms, us, min, h (or SECOND, MILLISECOND, MICROSECOND, MINUTE, HOUR, "
                          "sec; any case)"));
   app->add_option("--length-unit", options.units.length,
-                  "Length unit of the outputs (m, cm, mm, km, in, ft); C and D are rescaled to "
-                  "meters. Default: the .adm UNITS, else the .cmd defaults units, else m")
+                  "Length unit of the model (m, cm, mm, km, in, ft): each signal whose dimension "
+                  "the export states and that has a length in it (a displacement, velocity, "
+                  "torque) is rescaled to meters; forces and angles are not. Default: the .adm "
+                  "UNITS, else the .cmd defaults units, else m")
       ->check(non_empty("unit name"))
       ->check(known_unit(&meters_per, "length",
                          "m, cm, mm, um, km, in, ft (or METER, CENTIMETER, MILLIMETER, "
                          "KILOMETER, INCH, FOOT, MILE; any case)"));
+  app->add_option("--force-unit", options.units.force,
+                  "Force unit of the model (N, mN, kN, kgf, lbf): each signal whose dimension "
+                  "the export states and that has a force in it (a force, torque) is rescaled to "
+                  "newtons. Default: the .adm UNITS, else the .cmd defaults units, else N")
+      ->check(non_empty("unit name"))
+      ->check(known_unit(&newtons_per, "force",
+                         "N, mN, kN, kgf, lbf, klbf, ozf, dyne (or NEWTON, MILLINEWTON, "
+                         "KILONEWTON, KILOGRAM_FORCE, POUND_FORCE, KPOUND_FORCE, OUNCE_FORCE; any "
+                         "case)"));
   const std::map<std::string, ValueOrder> orders = {{"column", ValueOrder::kColumnMajor},
                                                     {"row", ValueOrder::kRowMajor}};
   app->add_option("--fsave-order", options.reader.fsave_order,

@@ -1,6 +1,6 @@
 // The model-reading options every subcommand that loads a model shares (`info`, `convert`, ...):
-// units (--time-unit, --length-unit) and the reader hypotheses of io/reader_options.hpp, plus
-// printing the readers' warnings on stderr.
+// units (--time-unit, --length-unit, --force-unit) and the reader hypotheses of
+// io/reader_options.hpp, plus printing the readers' warnings on stderr.
 #pragma once
 
 #include <CLI/CLI.hpp>

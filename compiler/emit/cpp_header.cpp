@@ -107,10 +107,16 @@ void provenance_comment(Writer& w, const Realization& realization, const EmitOpt
          double_literal(model.sample_time));
 }
 
-void index_struct(Writer& w, const std::string& name, const std::vector<std::string>& identifiers) {
+// `struct Input { static constexpr int strut_force = 0;  // N (force) ... };`: each index with
+// the unit its signal's values are in, so that the rig code that fills u and reads y can see it.
+void index_struct(Writer& w, const std::string& name, const std::vector<std::string>& identifiers,
+                  const std::vector<SignalUnit>& units) {
   w.line("  struct {} {{", name);
-  for (std::size_t i = 0; i < identifiers.size(); ++i)
-    w.line("    static constexpr int {} = {};", identifiers[i], i);
+  for (std::size_t i = 0; i < identifiers.size(); ++i) {
+    const SignalUnit unit = signal_unit(units, i);
+    w.line("    static constexpr int {} = {};  // {}", identifiers[i], i,
+           comment_text(unit.known() ? unit_label(unit) : "unit unknown"));
+  }
   w.line("  }};");
 }
 
@@ -356,9 +362,9 @@ std::string emit_cpp_header(const Realization& realization, const EmitOptions& o
   w.line("  static constexpr double kSamplePeriod = {};  // s", double_literal(model.sample_time));
   name_array(w, "kInputNames", "kInputs", model.input_names);
   name_array(w, "kOutputNames", "kOutputs", model.output_names);
-  w.line("  // Indices into u and y by signal name.");
-  index_struct(w, "Input", identifiers.inputs);
-  index_struct(w, "Output", identifiers.outputs);
+  w.line("  // Indices into u and y by signal name, with each signal's unit.");
+  index_struct(w, "Input", identifiers.inputs, model.input_units);
+  index_struct(w, "Output", identifiers.outputs, model.output_units);
   w.blank();
   w.line("  // x = 0.");
   w.line("  void reset() noexcept {{");

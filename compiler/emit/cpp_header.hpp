@@ -11,6 +11,7 @@
 //     static constexpr const char* kInputNames[kInputs], kOutputNames[kOutputs];
 //     struct Input  { static constexpr int <identifier> = index; ... };  // emit/
 //     struct Output { static constexpr int <identifier> = index; ... };  // generated_identifiers
+//                                          (each index with a comment: its signal's unit)
 //     void reset() noexcept;                                       // x = 0
 //     void output(const Scalar* u, Scalar* y) const noexcept;     // y = C x + D u
 //     void update(const Scalar* u) noexcept;                       // x = A x + B u

@@ -292,6 +292,56 @@ std::string_view without_root(std::string_view full) {
   return (!full.empty() && full.front() == '.') ? full.substr(1) : full;
 }
 
+// The expression a parameter holds: its values joined (a long function is written as several
+// quoted strings), empty when the parameter is absent.
+std::string expression_of(const Parameter* p) {
+  std::string text;
+  if (p != nullptr) {
+    for (const auto& v : p->values)
+      text += v.text;
+  }
+  return text;
+}
+
+// The force and torque components of a `force create direct ...` command whose functions can
+// apply a plant input (io/adams_variable_dimensions.hpp): a single_component_force by its
+// type_of_freedom, a force_vector's and a torque_vector's function parameters, a general_force's
+// force and torque function parameters by their names.
+void add_force_components(const Command& command, const CommandView& view,
+                          AdamsVariables& variables) {
+  const std::string kind = command.words.substr(std::string("force create direct ").size());
+  std::string name;
+  for (const auto& p : command.parameters) {
+    if (p.key.size() > 5 && p.key.compare(p.key.size() - 5, 5, "_name") == 0 &&
+        p.key.find("marker") == std::string::npos && p.key.find("part") == std::string::npos &&
+        !p.values.empty())
+      name = p.values.front().text;
+  }
+  const std::string label = fmt::format("{} {}", kind, name.empty() ? "(unnamed)" : name);
+  if (kind == "single_component_force") {
+    const auto freedom = view.single("type_of_freedom");
+    const std::string type = freedom ? ascii_lower(freedom->text) : std::string();
+    std::string function = expression_of(view.find("function"));
+    if (function.empty() || (type != "translational" && type != "rotational"))
+      return;
+    variables.add_force({std::move(function), type == "rotational" ? kTorque : kForce,
+                         fmt::format("{} ({})", label, type)});
+    return;
+  }
+  for (const auto& p : command.parameters) {
+    if (p.key.find("function") == std::string::npos)
+      continue;
+    const bool torque = kind == "torque_vector" ||
+                        (kind == "general_force" && p.key.find("torque") != std::string::npos);
+    if (kind != "force_vector" && kind != "torque_vector" && kind != "general_force")
+      continue;
+    std::string function = expression_of(&p);
+    if (!function.empty())
+      variables.add_force(
+          {std::move(function), torque ? kTorque : kForce, fmt::format("{} {}", label, p.key)});
+  }
+}
+
 struct PlantCommand {
   PlantElement element;
   std::vector<Word> variables;
@@ -337,6 +387,8 @@ SourceContent read_adams_view_commands(std::string_view text, const std::string&
   std::vector<PlantCommand> inputs, outputs, states;
   AdamsUnits units;
   bool have_units = false;
+  AdamsVariables dimensions(
+      [](std::string_view reference) { return std::string(without_root(trim_blanks(reference))); });
   for (const auto& command : commands) {
     const CommandView view(command, file);
     if (command.words == "model create") {
@@ -345,7 +397,8 @@ SourceContent read_adams_view_commands(std::string_view text, const std::string&
     } else if (command.words == "defaults units") {
       for (const auto& [key, member] :
            {std::pair{"length", &AdamsUnits::length}, std::pair{"time", &AdamsUnits::time},
-            std::pair{"force", &AdamsUnits::force}, std::pair{"mass", &AdamsUnits::mass}}) {
+            std::pair{"force", &AdamsUnits::force}, std::pair{"mass", &AdamsUnits::mass},
+            std::pair{"angle", &AdamsUnits::angle}}) {
         if (const auto value = view.single(key)) {
           units.*member = value->text;
           units.where = view.start();
@@ -366,6 +419,10 @@ SourceContent read_adams_view_commands(std::string_view text, const std::string&
                          fmt::format("variable {} is created twice (lines {} and {})", name->text,
                                      it->second, line));
       }
+      dimensions.add_variable(key, {expression_of(view.find("function")),
+                                    fmt::format("variable {}", name->text), view.start()});
+    } else if (command.words.rfind("force create direct ", 0) == 0) {
+      add_force_components(command, view, dimensions);
     } else if (command.words == "data_element create plant input" ||
                command.words == "data_element create plant output" ||
                command.words == "data_element create plant state") {
@@ -392,9 +449,12 @@ SourceContent read_adams_view_commands(std::string_view text, const std::string&
     content.units = units;
   }
 
+  // The names of the chosen plant element's variables, and what each measures (`input`: as a
+  // plant input, else as a plant output).
   const auto names_of = [&](const std::vector<PlantCommand>& candidates, long wanted_id,
                             const std::vector<std::string>& element_names, const char* kind,
-                            const char* option) {
+                            const char* option, bool input,
+                            std::vector<SignalDimension>* measures) {
     std::vector<PlantElement> elements;
     for (const auto& c : candidates)
       elements.push_back(c.element);
@@ -413,14 +473,19 @@ SourceContent read_adams_view_commands(std::string_view text, const std::string&
                          plant.element.label, v.text));
       }
       names.push_back(view_name(v.text, model));
+      if (measures != nullptr) {
+        measures->push_back(input ? dimensions.input_dimension(v.text)
+                                  : dimensions.output_dimension(v.text));
+      }
     }
     return names;
   };
-  content.input_names =
-      names_of(inputs, options.pinput_id, pinput_elements, "plant input commands", "pinput_id");
-  content.output_names = names_of(outputs, options.poutput_id, poutput_elements,
-                                  "plant output commands", "poutput_id");
-  content.state_names = names_of(states, 0, {}, "plant state commands", "(none)");
+  content.input_names = names_of(inputs, options.pinput_id, pinput_elements, "plant input commands",
+                                 "pinput_id", true, &content.input_dimensions);
+  content.output_names =
+      names_of(outputs, options.poutput_id, poutput_elements, "plant output commands", "poutput_id",
+               false, &content.output_dimensions);
+  content.state_names = names_of(states, 0, {}, "plant state commands", "(none)", false, nullptr);
   return content;
 }
 

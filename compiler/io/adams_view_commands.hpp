@@ -19,6 +19,12 @@
 // (`.Load_Test.Controls_Plant_1.x` -> `Controls_Plant_1.x`), which is the `adams_view_name` the
 // `.adm` of the same model writes. Several plant inputs (outputs) are chosen as in the `.adm`
 // (io/plant_elements.hpp: ReaderOptions::pinput_id, or the Controls script's element name).
+// What each input and output measures comes from the variables' `function = "..."` (several
+// quoted strings are one expression) and, for inputs, from the `force create direct
+// single_component_force` (type_of_freedom translational or rotational), `force_vector`,
+// `torque_vector` and `general_force` commands whose function parameters apply them
+// (io/adams_variable_dimensions.hpp; VARVAL(.model.name) names a variable). The `defaults units`
+// angle unit is kept for reports only (io/source_content.hpp says why).
 // Command words and parameter names must be written in full (Adams View accepts abbreviations;
 // exports never use them) and are matched in any case.
 #pragma once

@@ -36,14 +36,29 @@ struct Statement {
   long line = 0;
 };
 
+// The end of the item that starts at `start`: the next ',' or '\' outside parentheses (a
+// function's arguments, `DX(9, 10)`, stay in their item; VFORCE and GFORCE end each component's
+// function with '\').
+std::size_t item_end(std::string_view text, std::size_t start) {
+  int depth = 0;
+  for (std::size_t i = start; i < text.size(); ++i) {
+    const char c = text[i];
+    if (c == '(')
+      ++depth;
+    else if (c == ')' && depth > 0)
+      --depth;
+    else if ((c == ',' || c == '\\') && depth == 0)
+      return i;
+  }
+  return text.size();
+}
+
 // Splits the argument text (after `KEYWORD/id`, continuation lines joined with ',') into
 // `KEY = v1, v2, ...` groups: an item without `=` continues the previous key's list.
 void parse_arguments(std::string_view text, Statement& statement) {
   std::size_t start = 0;
   while (start <= text.size()) {
-    std::size_t comma = text.find(',', start);
-    if (comma == std::string_view::npos)
-      comma = text.size();
+    const std::size_t comma = item_end(text, start);
     const std::string_view item = trim_blanks(text.substr(start, comma - start));
     if (!item.empty()) {
       const std::size_t eq = item.find('=');
@@ -151,6 +166,64 @@ std::vector<long> variable_ids(const Statement& s, const std::string& file) {
   return ids;
 }
 
+// The expression of the argument `key` (FUNCTION, FX, ...), empty when absent. An expression
+// has no comma outside parentheses, so its items are the pieces of one expression that a
+// continuation line broke (`, FUNCTION = RTOD*` then `, INCANG(10, 11, 12)`): joined with a blank.
+std::string expression_of(const Statement& s, std::string_view key) {
+  const Argument* a = find_argument(s, key);
+  if (a == nullptr)
+    return {};
+  std::string text;
+  for (const auto& v : a->values)
+    text += (text.empty() ? "" : " ") + v;
+  return text;
+}
+
+// A flag such as TRANSLATION, or an abbreviation of it (3 letters at least, as Adams accepts):
+// an item without '=', which parse_arguments keeps as a key of its own at the start of the list
+// and as a further value of the argument before it elsewhere (`J = 11, TRANSLATION`).
+bool has_flag(const Statement& s, std::string_view flag) {
+  const auto matches = [&](std::string_view word) {
+    const std::string upper = ascii_upper(word);
+    return upper.size() >= 3 && flag.substr(0, upper.size()) == upper;
+  };
+  for (const auto& a : s.arguments) {
+    if (a.values.empty() && matches(a.key))
+      return true;
+    for (std::size_t k = 1; k < a.values.size(); ++k) {
+      if (matches(a.values[k]))
+        return true;
+    }
+  }
+  return false;
+}
+
+// The force and torque components of the dataset's force elements whose functions can apply a
+// plant input (io/adams_variable_dimensions.hpp).
+void add_force_components(const Statement& s, AdamsVariables& variables) {
+  const auto add = [&](std::string_view key, const Dimension& dimension, std::string label) {
+    std::string function = expression_of(s, key);
+    if (!function.empty())
+      variables.add_force({std::move(function), dimension, std::move(label)});
+  };
+  if (s.keyword == "SFORCE") {
+    // TRANSLATION or ROTATION says what the single component is; without either it is not known.
+    if (has_flag(s, "ROTATION"))
+      add("FUNCTION", kTorque, fmt::format("SFORCE/{} (rotation)", s.id));
+    else if (has_flag(s, "TRANSLATION"))
+      add("FUNCTION", kForce, fmt::format("SFORCE/{} (translation)", s.id));
+  } else if (s.keyword == "VFORCE" || s.keyword == "VTORQUE" || s.keyword == "GFORCE") {
+    for (const char* key : {"FX", "FY", "FZ"}) {
+      if (s.keyword != "VTORQUE")
+        add(key, kForce, fmt::format("{}/{} {}", s.keyword, s.id, key));
+    }
+    for (const char* key : {"TX", "TY", "TZ"}) {
+      if (s.keyword != "VFORCE")
+        add(key, kTorque, fmt::format("{}/{} {}", s.keyword, s.id, key));
+    }
+  }
+}
+
 // The one of `candidates` to use (io/plant_elements.hpp), nullptr when there are none.
 const Statement* choose(const std::vector<const Statement*>& candidates, long wanted_id,
                         const std::vector<std::string>& element_names, const char* keyword,
@@ -194,7 +267,17 @@ SourceContent read_adm_dataset(std::string_view text, const std::string& file,
   // Adams refuses a statement id given twice; taking one of them would be a guess.
   std::map<std::pair<std::string, long>, long> first_line;
   const Statement* units_statement = nullptr;
+  AdamsVariables dimensions([](std::string_view reference) {
+    const auto id = parse_integer_token(trim_blanks(reference));
+    return id ? std::to_string(*id) : std::string(trim_blanks(reference));
+  });
   for (const auto& s : statements) {
+    if (s.keyword == "VARIABLE") {
+      dimensions.add_variable(
+          std::to_string(s.id),
+          {expression_of(s, "FUNCTION"), fmt::format("VARIABLE/{}", s.id), {file, s.line, 0}});
+    }
+    add_force_components(s, dimensions);
     if (s.keyword == "VARIABLE" || s.keyword == "PINPUT" || s.keyword == "POUTPUT" ||
         s.keyword == "PSTATE") {
       const auto [first, inserted] = first_line.emplace(std::pair{s.keyword, s.id}, s.line);
@@ -253,11 +336,17 @@ SourceContent read_adm_dataset(std::string_view text, const std::string& file,
     return names;
   };
   if (const auto* s =
-          choose(pinputs, options.pinput_id, pinput_elements, "PINPUT", "pinput_id", file))
+          choose(pinputs, options.pinput_id, pinput_elements, "PINPUT", "pinput_id", file)) {
     content.input_names = names_of(*s);
+    for (long id : variable_ids(*s, file))
+      content.input_dimensions.push_back(dimensions.input_dimension(std::to_string(id)));
+  }
   if (const auto* s =
-          choose(poutputs, options.poutput_id, poutput_elements, "POUTPUT", "poutput_id", file))
+          choose(poutputs, options.poutput_id, poutput_elements, "POUTPUT", "poutput_id", file)) {
     content.output_names = names_of(*s);
+    for (long id : variable_ids(*s, file))
+      content.output_dimensions.push_back(dimensions.output_dimension(std::to_string(id)));
+  }
   if (const auto* s = choose(pstates, 0, {}, "PSTATE", "(none)", file))
     content.state_names = names_of(*s);
   return content;

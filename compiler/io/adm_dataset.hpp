@@ -11,9 +11,12 @@
 //   UNITS/ FORCE = ..., MASS = ..., LENGTH = ..., TIME = ...
 // come the input, output and state names and the model's units. With several PINPUT (POUTPUT)
 // statements the one to use is chosen by ReaderOptions::pinput_id (poutput_id) or by the element
-// name a Controls script gives; otherwise it is an error listing them. Numbers in other
-// statements are not read, so `90D` angles (degrees, not a D exponent) never reach the number
-// grammar.
+// name a Controls script gives; otherwise it is an error listing them. What each input and
+// output measures comes from the VARIABLE FUNCTIONs and from the SFORCE, VFORCE, VTORQUE and
+// GFORCE statements that apply the inputs (io/adams_variable_dimensions.hpp); an argument's
+// items are split at commas and backslashes outside parentheses. Numbers in other statements are
+// not read, and numbers in functions are read by io/adams_function_dimension.hpp, where `90D`
+// is 90 degrees (not a D exponent): they never reach the number grammar.
 #pragma once
 
 #include <string>

@@ -18,6 +18,7 @@
 #include "io/motionsolve_xml.hpp"
 #include "io/numeric_table.hpp"
 #include "io/text_lines.hpp"
+#include "model/physical_units.hpp"
 #include "support/ascii.hpp"
 #include "support/errors.hpp"
 #include "support/file_io.hpp"
@@ -185,6 +186,71 @@ void warn_large_values(const StateSpace& model, const std::string& source,
   }
 }
 
+// The symbol of a base unit the export or the options name (`MILLIMETER` -> `mm`), the SI one
+// when none is named; an InputError at `source` for a name that is not a unit of `dimension`.
+std::string base_symbol(const std::string& name, const Dimension& dimension, const char* kind,
+                        const char* expected, const std::string& source) {
+  if (name.empty())
+    return si_unit(dimension);
+  const auto symbol = unit_symbol(name, dimension);
+  if (!symbol)
+    throw InputError({source},
+                     fmt::format("unknown {} unit '{}'; expected {}", kind, name, expected));
+  return *symbol;
+}
+
+// The unit of each of the `count` signals of one kind, in the base units, from the first dataset
+// or command file that knows its dimension; unknown otherwise, with the first reason given. A
+// source's signals are taken by position, as its names are (its PINPUT / plant input lists the
+// columns of B in order), and only from a source that lists as many signals as the model has.
+std::vector<SignalUnit> units_of(std::size_t count, const Sources& sources,
+                                 std::vector<SignalDimension> SourceContent::*dimensions_member,
+                                 const BaseUnits& base) {
+  std::vector<SignalUnit> units(count);
+  std::vector<std::string> reasons(count);
+  for (const FileFormat format : {FileFormat::kAdmDataset, FileFormat::kAdamsViewCommands}) {
+    for (const auto& f : sources.files) {
+      const auto& dimensions = f.content.*dimensions_member;
+      if (f.format != format || dimensions.size() != count)
+        continue;
+      for (std::size_t i = 0; i < count; ++i) {
+        if (units[i].known())
+          continue;
+        const SignalDimension& d = dimensions[i];
+        const std::string where = to_string(d.where);
+        const std::string origin = d.origin.empty() ? where : where + ": " + d.origin;
+        if (d.measure.dimension) {
+          units[i].unit = function_unit(d.measure, base);
+          units[i].origin = origin;
+        } else if (reasons[i].empty()) {
+          reasons[i] = origin + ": " + d.measure.reason;
+        }
+      }
+    }
+  }
+  for (std::size_t i = 0; i < count; ++i) {
+    if (!units[i].known())
+      units[i].origin =
+          reasons[i].empty() ? "the export does not say what it measures" : reasons[i];
+  }
+  return units;
+}
+
+// A signal of unknown dimension in a model whose units are not SI keeps the export's values:
+// said once per signal, with what the user can do about it.
+void warn_unknown_units(const std::vector<std::string>& names, const std::vector<SignalUnit>& units,
+                        const char* kind, const std::string& source, Diagnostics* diagnostics) {
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    if (units[i].known())
+      continue;
+    warn(diagnostics, {source},
+         fmt::format("{} '{}' has no known dimension ({}): its values are left in the export's "
+                     "units, not converted to SI; to convert it, state its unit: `rtmor convert` "
+                     "the model to a folder and give `unit:` for it in the folder's signals.yaml",
+                     kind, names[i], units[i].origin));
+  }
+}
+
 StateSpace merge(const Sources& sources, const std::string& source_path, const UnitOptions& units,
                  Diagnostics* diagnostics) {
   // Matrices from one source only; a table set counts as one source.
@@ -336,48 +402,57 @@ StateSpace merge(const Sources& sources, const std::string& source_path, const U
     if (f.content.units && (!stated_units || f.format == FileFormat::kAdmDataset))
       stated_units = f.content.units;
   }
-  std::string time = units.time, length = units.length;
+  std::string time = units.time, length = units.length, force = units.force;
   std::string source;
-  if (!time.empty() || !length.empty() || !units.input_factors.empty() ||
-      !units.output_factors.empty()) {
+  if (units.given()) {
     source = "options";
     if (stated_units) {
       warn(diagnostics, stated_units->where,
-           fmt::format("the {} say LENGTH={} TIME={}; the options given take precedence",
-                       stated_units->origin, stated_units->length, stated_units->time));
+           fmt::format("the {} say LENGTH={} TIME={} FORCE={}; the options given take precedence",
+                       stated_units->origin, stated_units->length, stated_units->time,
+                       stated_units->force));
       if (time.empty())
         time = stated_units->time;
       if (length.empty())
         length = stated_units->length;
+      if (force.empty())
+        force = stated_units->force;
     }
   } else if (stated_units) {
     time = stated_units->time;
     length = stated_units->length;
-    source = fmt::format("{} (LENGTH={}, TIME={}, FORCE={}, MASS={})", stated_units->origin,
-                         stated_units->length, stated_units->time, stated_units->force,
-                         stated_units->mass);
+    force = stated_units->force;
+    source = fmt::format(
+        "{} (LENGTH={}, TIME={}, FORCE={}, MASS={}{})", stated_units->origin, stated_units->length,
+        stated_units->time, stated_units->force, stated_units->mass,
+        stated_units->angle.empty()
+            ? std::string()
+            : fmt::format(", ANGLE={} (View's; the solver measures radians)", stated_units->angle));
   }
-  if (source.empty()) {
-    model.units.source = "default (the export states no units; s and m assumed)";
-    validate(model, source_path);
-    return model;
+  const BaseUnits base{
+      base_symbol(length, kLength, "length",
+                  "m, cm, mm, km, in, ft or an Adams name such as MILLIMETER", source_path),
+      base_symbol(time, kTime, "time", "s, ms, us, min, h or an Adams name such as MILLISECOND",
+                  source_path),
+      base_symbol(force, kForce, "force", "N, mN, kN, kgf, lbf or an Adams name such as NEWTON",
+                  source_path),
+      "rad"};
+  model.input_units =
+      units_of(model.input_names.size(), sources, &SourceContent::input_dimensions, base);
+  model.output_units =
+      units_of(model.output_names.size(), sources, &SourceContent::output_dimensions, base);
+  const BaseUnits si;
+  if (base.length != si.length || base.time != si.time || base.force != si.force) {
+    warn_unknown_units(model.input_names, model.input_units, "input", source_path, diagnostics);
+    warn_unknown_units(model.output_names, model.output_units, "output", source_path, diagnostics);
   }
-  const std::optional<double> tau = time.empty() ? 1.0 : seconds_per(time);
-  const std::optional<double> meters = length.empty() ? 1.0 : meters_per(length);
-  if (!tau)
-    throw InputError({source_path}, fmt::format("unknown time unit '{}'; expected s, ms, us, "
-                                                "min, h or an Adams name such as MILLISECOND",
-                                                time));
-  if (!meters)
-    throw InputError({source_path}, fmt::format("unknown length unit '{}'; expected m, cm, mm, "
-                                                "km, in, ft or an Adams name such as MILLIMETER",
-                                                length));
-  std::vector<double> output_factors = units.output_factors;
-  if (output_factors.empty() && *meters != 1.0)
-    output_factors.assign(static_cast<std::size_t>(model.outputs()), *meters);
-  rescale_to_si(model, *tau, units.input_factors, output_factors,
-                fmt::format("{}; converted from time {}, length {}", source,
-                            time.empty() ? "s" : time, length.empty() ? "m" : length));
+  const double tau = *seconds_per(base.time);
+  validate(model, source_path);
+  rescale_to_si(model, tau,
+                source.empty()
+                    ? std::string("default (the export states no units; s, m and N assumed)")
+                    : fmt::format("{}; converted from time {}, length {}, force {}", source,
+                                  base.time, base.length, base.force));
   validate(model, source_path);
   return model;
 }

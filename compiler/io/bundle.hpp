@@ -18,9 +18,12 @@
 // an absent D with B and C present is taken as zero with a warning. An empty table takes its
 // other dimension from the rest of the set. Then: names checked against the dimensions, model
 // validation (model/state_space.hpp: shapes, finiteness with the element named), warnings above
-// 5000 states or for |value| > 1e12, and units (model/unit_scaling.hpp): the user's options, else
-// the .adm UNITS statement, else the .cmd `defaults units`, else the default (s, m) — the source of
-// the units in force is recorded in model.units.source.
+// 5000 states or for |value| > 1e12, and units (model/unit_scaling.hpp): the model's time, length
+// and force units are the user's options, else the .adm UNITS statement, else the .cmd `defaults
+// units`, else s, m, N — their source is recorded in model.units.source. Each input and output
+// whose dimension the .adm (else the .cmd) states gets its unit in those units (angles in radians,
+// or degrees under RTOD) and is converted to SI by it; the others keep their values, each named in
+// a warning when the model's units are not SI.
 #pragma once
 
 #include <filesystem>

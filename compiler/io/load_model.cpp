@@ -1,5 +1,7 @@
 #include "io/load_model.hpp"
 
+#include <fmt/format.h>
+
 #include "io/bundle.hpp"
 #include "io/model_folder.hpp"
 #include "support/errors.hpp"
@@ -21,29 +23,51 @@ namespace {
                    "{base}.m or {base}.adm beside it");
 }
 
-bool has_units(const UnitOptions& units) {
-  return !units.time.empty() || !units.length.empty() || !units.input_factors.empty() ||
-         !units.output_factors.empty();
+// A folder's signals have the units its signals.yaml states, or none; --length-unit and
+// --force-unit name the units of signals whose dimension an export states without their unit
+// (Adams functions), so here they can only say which signals they could not apply to.
+void warn_unknown_units(const std::vector<std::string>& names, const std::vector<SignalUnit>& units,
+                        const char* kind, const fs::path& folder, Diagnostics* diagnostics) {
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    if (signal_unit(units, i).known())
+      continue;
+    warn(diagnostics, {(folder / "signals.yaml").string()},
+         fmt::format("{} '{}' has no unit in signals.yaml: the unit options do not apply to it "
+                     "and its values are left as they are; to convert it, give `unit:` for it "
+                     "in signals.yaml (docs/formats.md)",
+                     kind, names[i]));
+  }
 }
 
-// Units options on a MatrixMarket folder: the folder is taken to be in those units. A sparse
-// model stays sparse (the large-model path must never densify it).
+// The time option rescales A and B; every signal with a unit in signals.yaml is converted to SI
+// by its own unit (a folder whose signals.yaml states `unit: mm` is read in m). A sparse model
+// stays sparse (the large-model path must never densify it).
 template <typename Model>
-void rescale_folder(Model& model, const UnitOptions& units) {
-  if (!has_units(units))
+void rescale_folder(Model& model, const UnitOptions& units, const fs::path& folder,
+                    Diagnostics* diagnostics) {
+  const bool stated = any_known(model.input_units) || any_known(model.output_units);
+  if (!units.given() && !stated)
     return;
   const auto tau = units.time.empty() ? std::optional<double>(1.0) : seconds_per(units.time);
-  const auto meters = units.length.empty() ? std::optional<double>(1.0) : meters_per(units.length);
-  if (!tau || !meters) {
-    throw InputError({}, "unknown unit '" + (tau ? units.length : units.time) +
-                             "'; expected s, ms, us, min, h or m, cm, mm, km, in, ft");
+  if (!tau) {
+    throw InputError({}, "unknown time unit '" + units.time +
+                             "'; expected s, ms, us, min, h (or an Adams name such as SECOND)");
   }
-  std::vector<double> outputs = units.output_factors;
-  if (outputs.empty() && *meters != 1.0)
-    outputs.assign(static_cast<std::size_t>(model.outputs()), *meters);
-  rescale_to_si(model, *tau, units.input_factors, outputs,
-                "options; converted from time " + (units.time.empty() ? "s" : units.time) +
-                    ", length " + (units.length.empty() ? "m" : units.length));
+  for (const auto& [name, per] :
+       {std::pair{&units.length, &meters_per}, std::pair{&units.force, &newtons_per}}) {
+    if (!name->empty() && !per(*name))
+      throw InputError({}, "unknown unit '" + *name + "'");
+  }
+  if (!units.length.empty() || !units.force.empty() || *tau != 1.0) {
+    warn_unknown_units(model.input_names, model.input_units, "input", folder, diagnostics);
+    warn_unknown_units(model.output_names, model.output_units, "output", folder, diagnostics);
+  }
+  std::string source = "signals.yaml (each signal converted by its own unit)";
+  if (units.given()) {
+    source = "options; converted from time " + (units.time.empty() ? "s" : units.time) +
+             (stated ? ", signals by their signals.yaml units" : "");
+  }
+  rescale_to_si(model, *tau, source);
 }
 
 }  // namespace
@@ -51,7 +75,7 @@ void rescale_folder(Model& model, const UnitOptions& units) {
 StateSpace load_model(const fs::path& path, const LoadOptions& options, Diagnostics* diagnostics) {
   if (is_model_folder(path)) {
     StateSpace model = read_model_folder(path, options.reader.max_matrix_elements);
-    rescale_folder(model, options.units);
+    rescale_folder(model, options.units, path, diagnostics);
     return model;
   }
   if (is_adams_model(path, options.reader))
@@ -63,7 +87,7 @@ SparseStateSpace load_sparse_model(const fs::path& path, const LoadOptions& opti
                                    Diagnostics* diagnostics) {
   if (is_model_folder(path)) {
     SparseStateSpace model = read_sparse_model_folder(path, options.reader.max_matrix_elements);
-    rescale_folder(model, options.units);
+    rescale_folder(model, options.units, path, diagnostics);
     return model;
   }
   if (is_adams_model(path, options.reader))

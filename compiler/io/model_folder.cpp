@@ -105,6 +105,8 @@ template <typename Model>
 void apply_signals(Model& model, const FolderContents& contents, const fs::path& folder) {
   model.input_names = contents.signals.inputs;
   model.output_names = contents.signals.outputs;
+  model.input_units = contents.signals.input_units;
+  model.output_units = contents.signals.output_units;
   model.state_names = contents.signals.states;
   model.sample_time = contents.signals.sample_time;
   fill_default_names(model);
@@ -112,14 +114,15 @@ void apply_signals(Model& model, const FolderContents& contents, const fs::path&
   model.units.source = "default";
 }
 
-SignalsFile signals_of(const std::vector<std::string>& inputs,
-                       const std::vector<std::string>& outputs,
-                       const std::vector<std::string>& states, double sample_time) {
+template <typename Model>
+SignalsFile signals_of(const Model& model) {
   SignalsFile signals;
-  signals.inputs = inputs;
-  signals.outputs = outputs;
-  signals.states = states;
-  signals.sample_time = sample_time;
+  signals.inputs = model.input_names;
+  signals.outputs = model.output_names;
+  signals.input_units = model.input_units;
+  signals.output_units = model.output_units;
+  signals.states = model.state_names;
+  signals.sample_time = model.sample_time;
   return signals;
 }
 
@@ -169,8 +172,7 @@ void write_model_folder(const StateSpace& model, const fs::path& folder) {
   files["B.mtx"] = format_matrix_market(model.B);
   files["C.mtx"] = format_matrix_market(model.C);
   files["D.mtx"] = format_matrix_market(model.D);
-  files["signals.yaml"] = format_signals_file(
-      signals_of(model.input_names, model.output_names, model.state_names, model.sample_time));
+  files["signals.yaml"] = format_signals_file(signals_of(model));
   write_folder_atomically(folder, files);
 }
 
@@ -183,8 +185,7 @@ void write_model_folder(const SparseStateSpace& model, const fs::path& folder) {
   files["B.mtx"] = format_matrix_market(model.B);
   files["C.mtx"] = format_matrix_market(model.C);
   files["D.mtx"] = format_matrix_market(model.D);
-  files["signals.yaml"] = format_signals_file(
-      signals_of(model.input_names, model.output_names, model.state_names, model.sample_time));
+  files["signals.yaml"] = format_signals_file(signals_of(model));
   write_folder_atomically(folder, files);
 }
 

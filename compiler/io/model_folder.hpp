@@ -35,7 +35,8 @@ StateSpace read_model_folder(const std::filesystem::path& folder,
                              long long max_elements = ReaderOptions{}.max_matrix_elements);
 
 // Writes the model as a folder: dense matrices in `array` storage with 17 significant digits,
-// and signals.yaml with the names and sample time. The folder is written atomically.
+// and signals.yaml with the names, the units of the signals whose unit is known and the sample
+// time. The folder is written atomically.
 void write_model_folder(const StateSpace& model, const std::filesystem::path& folder);
 void write_model_folder(const SparseStateSpace& model, const std::filesystem::path& folder);
 

@@ -7,15 +7,18 @@
 #include <string>
 #include <vector>
 
+#include "io/adams_variable_dimensions.hpp"
 #include "io/diagnostics.hpp"
 #include "model/state_space.hpp"
 
 namespace rtmor {
 
 // Units as an Adams `UNITS/` statement (FORCE=NEWTON, LENGTH=MILLIMETER, ...) or an Adams View
-// `defaults units` command (length = mm, time = sec, ...) writes them.
+// `defaults units` command (length = mm, time = sec, angle = deg, ...) writes them. The angle
+// unit is View's, for the values it reads and shows; the solver's functions measure angles in
+// radians whatever it is (adams-formats.md §10 Q10), so it is reported, never applied.
 struct AdamsUnits {
-  std::string force, mass, length, time;
+  std::string force, mass, length, time, angle;
   std::string origin;  // the statement that gave them: "adm UNITS", "cmd defaults units"
   SourceLocation where;
 };
@@ -29,6 +32,9 @@ struct SourceContent {
   std::array<SourceLocation, 4> matrix_locations;
   // Names as the source writes them; empty when the source has none.
   std::vector<std::string> input_names, output_names, state_names;
+  // What each input and output measures, beside its name (empty when the source does not say:
+  // only the `.adm` and `.cmd` readers work it out, io/adams_variable_dimensions.hpp).
+  std::vector<SignalDimension> input_dimensions, output_dimensions;
   std::optional<AdamsUnits> units;
   std::optional<double> sample_time;
   // Controls script: the PINPUT / POUTPUT element names it was exported with.

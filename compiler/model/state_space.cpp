@@ -65,6 +65,25 @@ void check_names(const std::vector<std::string>& names, Index count, const char*
   }
 }
 
+// Empty (all unknown) or one per signal, each known unit in the grammar of
+// model/physical_units.hpp.
+void check_units(const std::vector<SignalUnit>& units, const std::vector<std::string>& names,
+                 const char* kind, const std::string& source) {
+  if (units.empty())
+    return;
+  if (units.size() != names.size()) {
+    throw InputError({source},
+                     fmt::format("{} {} units for {} {}s", units.size(), kind, names.size(), kind));
+  }
+  for (std::size_t i = 0; i < units.size(); ++i) {
+    std::string problem;
+    if (units[i].known() && !parse_unit(units[i].unit, &problem)) {
+      throw InputError({source}, fmt::format("{} {} ('{}') has the unit '{}': {}", kind, i + 1,
+                                             names[i], units[i].unit, problem));
+    }
+  }
+}
+
 template <typename Model>
 void check_common(const Model& model, const std::string& source) {
   if (!(model.sample_time >= 0.0) || !std::isfinite(model.sample_time)) {
@@ -75,6 +94,8 @@ void check_common(const Model& model, const std::string& source) {
   check_names(model.state_names, model.states(), "state", "states", source);
   check_names(model.input_names, model.inputs(), "input", "inputs", source);
   check_names(model.output_names, model.outputs(), "output", "outputs", source);
+  check_units(model.input_units, model.input_names, "input", source);
+  check_units(model.output_units, model.output_names, "output", source);
 }
 
 }  // namespace
@@ -146,17 +167,6 @@ Vector row_equilibration(const Matrix& E) {
     scale(i) = largest > 0.0 ? std::exp2(-std::floor(std::log2(largest))) : 1.0;
   }
   return scale;
-}
-
-// What a model says about itself besides its matrices and states: period, signal names and
-// units, provenance; the same in its dense and its sparse form.
-template <typename From, typename To>
-void copy_description(const From& from, To& to) {
-  to.sample_time = from.sample_time;
-  to.input_names = from.input_names;
-  to.output_names = from.output_names;
-  to.units = from.units;
-  to.provenance = from.provenance;
 }
 
 [[noreturn]] void refuse_E(const Matrix& scaled_E, double rcond, const std::string& source) {

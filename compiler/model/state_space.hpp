@@ -12,6 +12,8 @@
 #include <string>
 #include <vector>
 
+#include "model/signal_units.hpp"
+
 namespace rtmor {
 
 using Matrix = Eigen::MatrixXd;
@@ -26,10 +28,11 @@ struct Provenance {
   std::string sha256;       // of the bytes read (all files of a folder or bundle, in a fixed order)
 };
 
-// Physical units of the model's time axis and of its signals, as far as they are known.
+// The units the model was converted from, as far as they are known. Each signal's own unit is
+// in input_units / output_units (model/signal_units.hpp).
 struct Units {
   std::string time = "s";    // unit of t in the model's equations
-  std::string length = "m";  // unit of lengths in the model's states and signals
+  std::string length = "m";  // unit of lengths in the model's signals with a known unit
   std::string source;        // "default", "option", "adm UNITS", ...: why these are in force
 };
 
@@ -37,6 +40,8 @@ struct StateSpace {
   Matrix A, B, C, D;
   double sample_time = 0.0;  // seconds; 0 means continuous time
   std::vector<std::string> state_names, input_names, output_names;
+  // One per input (output), or empty when none is known (model/signal_units.hpp).
+  std::vector<SignalUnit> input_units, output_units;
   Units units;
   Provenance provenance;
 
@@ -53,6 +58,8 @@ struct SparseStateSpace {
   Matrix B, C, D;
   double sample_time = 0.0;
   std::vector<std::string> state_names, input_names, output_names;
+  // One per input (output), or empty when none is known (model/signal_units.hpp).
+  std::vector<SignalUnit> input_units, output_units;
   Units units;
   Provenance provenance;
 
@@ -70,9 +77,24 @@ std::vector<std::string> default_names(const std::string& prefix, Index count);
 void fill_default_names(StateSpace& model);
 void fill_default_names(SparseStateSpace& model);
 
-// Checks shapes, finiteness and names, and throws InputError at `source` naming the first
-// offending element: "B is 3x1 but A is 4x4", "A(3,2) is NaN" (1-based indices),
-// "input name 'f' appears twice", "2 output names for 3 outputs".
+// What a model says about itself besides its matrices and states: period, signal names and
+// units, unit provenance and source. Copied as one, so that no stage that builds a new model
+// (the dense and sparse forms, a reduction) loses a part of it.
+template <typename From, typename To>
+void copy_description(const From& from, To& to) {
+  to.sample_time = from.sample_time;
+  to.input_names = from.input_names;
+  to.output_names = from.output_names;
+  to.input_units = from.input_units;
+  to.output_units = from.output_units;
+  to.units = from.units;
+  to.provenance = from.provenance;
+}
+
+// Checks shapes, finiteness, names and signal units, and throws InputError at `source` naming
+// the first offending element: "B is 3x1 but A is 4x4", "A(3,2) is NaN" (1-based indices),
+// "input name 'f' appears twice", "2 output names for 3 outputs", "3 output units for 2
+// outputs", "output 2 ('y2') has the unit 'furlong': unknown unit symbol 'furlong'".
 void validate(const StateSpace& model, const std::string& source);
 void validate(const SparseStateSpace& model, const std::string& source);
 

@@ -1,11 +1,16 @@
 // Rescaling a model from the units it was exported in to SI (adams-formats.md §1, "Units").
 //
 // With t = tau * t' (tau seconds per model time unit), inputs u' = u / f_u and outputs y = f_y y'
-// (f_u, f_y: SI per model unit, one factor per channel), the model x' = A x + B u',
+// (f_u, f_y: SI per unit of that signal, one factor per channel), the model x' = A x + B u',
 // y' = C x + D u' written in SI time and signals is
 //
 //   dx/dt = (A / tau) x + (B diag(1/f_u) / tau) u,      y = diag(f_y) C x + diag(f_y) D diag(1/f_u)
 //   u.
+//
+// Each signal is scaled by the factor of its own unit (model/signal_units.hpp): a displacement in
+// mm by 1e-3, a force in N by 1, an angle in degrees by pi/180, a torque in N*mm by 1e-3. A
+// signal whose unit is unknown is left as it is: scaling it by the model's length unit would be
+// a guess, and wrong for every force, angle or velocity signal.
 //
 // The states keep their model units: that is a similarity transform of the state, which no
 // input/output behaviour can see (and after balanced truncation the states have no physical
@@ -30,24 +35,29 @@ std::optional<double> seconds_per(const std::string& unit);
 // MILLIMETER, KILOMETER, INCH, FOOT, MILE (any case). nullopt for anything else.
 std::optional<double> meters_per(const std::string& unit);
 
-// The unit choices a user can make on the command line or in a spec file. Empty strings and
-// empty vectors mean "not given".
+// Newtons per `unit`: N, mN, kN, kgf, lbf, klbf, ozf, dyne and the Adams spellings NEWTON,
+// MILLINEWTON, KILONEWTON, KILOGRAM_FORCE, POUND_FORCE, KPOUND_FORCE, OUNCE_FORCE, DYNE (any
+// case). nullopt for anything else.
+std::optional<double> newtons_per(const std::string& unit);
+
+// The units a user states for a model on the command line or in a spec file: the model's
+// time, length and force units. Empty strings mean "not given". They apply to the signals
+// whose dimension the export states and whose unit it leaves to the model's units (Adams
+// VARIABLE functions: DX in the model's length unit, FX in its force unit); time also to A, B.
 struct UnitOptions {
-  std::string time;    // the model's time unit
-  std::string length;  // the model's length unit, applied to every output (the rig's outputs
-                       // are strut-end motions); inputs are forces, whose unit Adams states apart
-  std::vector<double> input_factors;   // SI per model unit, one per input (overrides nothing
-  std::vector<double> output_factors;  // else: when given, the length unit is not applied)
+  std::string time;
+  std::string length;
+  std::string force;
+  bool given() const { return !time.empty() || !length.empty() || !force.empty(); }
 };
 
-// Rescales `model` (in place) per the formulas above and records the outcome in model.units:
-// time "s", length "m", source `source`. `tau` > 0; factor vectors empty (all 1) or one per
-// channel, each finite and non-zero; throws InputError otherwise.
-void rescale_to_si(StateSpace& model, double tau, const std::vector<double>& input_factors,
-                   const std::vector<double>& output_factors, const std::string& source);
+// Rescales `model` (in place) per the formulas above: A and B by `tau` (> 0, finite), each input
+// and output whose unit is known by that unit's SI factor, after which its unit is the SI unit
+// of its dimension (m, m/s, N, N*m, rad, ...). Records time "s", length "m" and `source` in
+// model.units. Throws InputError when `tau` is not a finite number > 0.
+void rescale_to_si(StateSpace& model, double tau, const std::string& source);
 // The same for a sparse descriptor model, without densifying it: A and B are divided by tau
 // (E stays), so a 10^6-state MatrixMarket model can be given a time unit.
-void rescale_to_si(SparseStateSpace& model, double tau, const std::vector<double>& input_factors,
-                   const std::vector<double>& output_factors, const std::string& source);
+void rescale_to_si(SparseStateSpace& model, double tau, const std::string& source);
 
 }  // namespace rtmor

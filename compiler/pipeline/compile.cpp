@@ -31,6 +31,17 @@ std::vector<Index> indices_of(const std::vector<std::string>& wanted,
   return out;
 }
 
+// The units of the selected signals, in the selection's order (empty stays empty: all unknown).
+std::vector<SignalUnit> pick_units(const std::vector<SignalUnit>& units,
+                                   const std::vector<Index>& indices) {
+  if (units.empty())
+    return {};
+  std::vector<SignalUnit> out;
+  for (const Index i : indices)
+    out.push_back(units[static_cast<std::size_t>(i)]);
+  return out;
+}
+
 // The generated code's arrays have kInputs and kOutputs entries, and C++ has no arrays of
 // length 0; a model without inputs (an autonomous system, which from x = 0 stays at 0) or
 // without outputs has nothing for a rig to drive or read anyway.
@@ -59,12 +70,14 @@ Model select_signals(const Model& model, const std::optional<std::vector<std::st
     out.B = model.B(Eigen::all, columns);
     out.D = model.D(Eigen::all, columns);
     out.input_names = *inputs;
+    out.input_units = pick_units(model.input_units, columns);
   }
   if (outputs) {
     const auto rows = indices_of(*outputs, model.output_names, "output", outputs_at);
     out.C = model.C(rows, Eigen::all);
     out.D = Matrix(out.D(rows, Eigen::all));
     out.output_names = *outputs;
+    out.output_units = pick_units(model.output_units, rows);
   }
   return out;
 }
@@ -84,10 +97,10 @@ CompileOutput compile_model(const CompileSpec& spec) {
   LoadOptions load_options;
   load_options.units = spec.units;
   // Read in sparse form: a large model must reach the sparse path without being densified.
-  SparseStateSpace full = load_sparse_model(spec.model, load_options);
+  CompileOutput result;
+  SparseStateSpace full = load_sparse_model(spec.model, load_options, &result.warnings);
   fill_default_names(full);
   require_inputs_and_outputs(full, spec.model.string());
-  CompileOutput result;
   result.summary += fmt::format("model        {} ({} states, {} inputs, {} outputs)\n",
                                 spec.model_name, full.states(), full.inputs(), full.outputs());
   full = select_signals(full, spec.inputs, spec.inputs_at, spec.outputs, spec.outputs_at);

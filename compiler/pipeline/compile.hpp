@@ -8,6 +8,7 @@
 #include <map>
 #include <string>
 
+#include "io/diagnostics.hpp"
 #include "pipeline/spec.hpp"
 #include "realize/precision.hpp"
 #include "realize/realization.hpp"
@@ -25,7 +26,8 @@ struct CompileOutput {
   std::optional<ReductionResult> reduction;
   Realization realization;
   PrecisionReport precision;
-  std::string summary;  // human-readable lines: sizes, reduction, realization, precision
+  std::string summary;   // human-readable lines: sizes, reduction, realization, precision
+  Diagnostics warnings;  // the model reader's (io/diagnostics.hpp), for the caller to print
 };
 
 CompileOutput compile_model(const CompileSpec& spec);

@@ -366,6 +366,14 @@ CompileSpec load_compile_spec(const std::filesystem::path& file) {
                                   "um, km, in, ft (or an Adams spelling such as MILLIMETER)",
                                   spec.units.length));
        }},
+      {"force_unit",
+       [&](const YAML::Node& v) {
+         spec.units.force = in.text(v, "force_unit");
+         if (!newtons_per(spec.units.force))
+           in.fail(v, fmt::format("force_unit '{}' is not a force unit; expected N, mN, kN, kgf, "
+                                  "lbf (or an Adams spelling such as NEWTON)",
+                                  spec.units.force));
+       }},
       {"inputs",
        [&](const YAML::Node& v) {
          spec.inputs = in.names(v, "inputs");
@@ -457,6 +465,8 @@ CompileSpec load_compile_spec(const std::filesystem::path& file) {
     o.emplace_back("time_unit", spec.units.time);
   if (!spec.units.length.empty())
     o.emplace_back("length_unit", spec.units.length);
+  if (!spec.units.force.empty())
+    o.emplace_back("force_unit", spec.units.force);
   if (spec.inputs)
     o.emplace_back("inputs", joined(*spec.inputs));
   if (spec.outputs)

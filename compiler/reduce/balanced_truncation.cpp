@@ -64,12 +64,8 @@ StateSpace assemble(const StateSpace& gsr, const StateSpace& gu, const StateSpac
   out.C.resize(p, r);
   out.C << gsr.C, gu.C;
   out.D = gsr.D;
-  out.sample_time = signals_of.sample_time;
-  out.input_names = signals_of.input_names;
-  out.output_names = signals_of.output_names;
   out.state_names = default_names("z", r);
-  out.units = signals_of.units;
-  out.provenance = signals_of.provenance;
+  copy_description(signals_of, out);
   return out;
 }
 
@@ -77,17 +73,9 @@ StateSpace assemble(const StateSpace& gsr, const StateSpace& gu, const StateSpac
 StateSpace signals_of(const ModelForms& forms) {
   StateSpace s;
   if (forms.sparse) {
-    s.sample_time = forms.sparse->sample_time;
-    s.input_names = forms.sparse->input_names;
-    s.output_names = forms.sparse->output_names;
-    s.units = forms.sparse->units;
-    s.provenance = forms.sparse->provenance;
+    copy_description(*forms.sparse, s);
   } else {
-    s.sample_time = forms.dense->sample_time;
-    s.input_names = forms.dense->input_names;
-    s.output_names = forms.dense->output_names;
-    s.units = forms.dense->units;
-    s.provenance = forms.dense->provenance;
+    copy_description(*forms.dense, s);
   }
   return s;
 }

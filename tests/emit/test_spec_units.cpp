@@ -1,5 +1,6 @@
 // The spec's time_unit and length_unit: the same rescaling as --time-unit / --length-unit
 // (model/unit_scaling.hpp), checked on the paper's 1-DOF washer whose SI matrices are known.
+// Its output's dimension is not in the export, so only the time unit changes the model.
 #include <doctest/doctest.h>
 
 #include <fmt/format.h>
@@ -35,10 +36,14 @@ TEST_CASE("spec units: a model read as ms and mm is rescaled to s and m") {
   const CompileOutput si = compile_model(load_compile_spec(write_spec("si", "")));
   const CompileOutput scaled =
       compile_model(load_compile_spec(write_spec("ms_mm", "time_unit: ms\nlength_unit: mm\n")));
-  // t = 1e-3 t': A and B are divided by tau = 1e-3; y = 1e-3 y'.
+  // t = 1e-3 t': A and B are divided by tau = 1e-3. The bundle does not say what its output
+  // measures (a Controls script and tables: names only), so the length unit leaves it alone
+  // and the reader says so (issue 20: scaling every output as a length was a guess).
   CHECK((scaled.full.A - 1e3 * si.full.A).norm() <= 1e-12 * (1e3 * si.full.A).norm());
   CHECK((scaled.full.B - 1e3 * si.full.B).norm() <= 1e-12 * (1e3 * si.full.B).norm());
-  CHECK((scaled.full.C - 1e-3 * si.full.C).norm() <= 1e-12 * (1e-3 * si.full.C).norm());
+  CHECK(scaled.full.C == si.full.C);
+  REQUIRE_FALSE(scaled.warnings.empty());
+  CHECK(scaled.warnings[0].message.find("has no known dimension") != std::string::npos);
   // After rescaling the model is in SI, and says why.
   CHECK(scaled.full.units.time == "s");
   CHECK(scaled.full.units.source != si.full.units.source);

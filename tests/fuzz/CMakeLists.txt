@@ -17,6 +17,10 @@ target_sources(rtmor_fuzz_readers PRIVATE
   ${compiler}/io/plant_elements.cpp ${compiler}/io/adams_view_commands.cpp
   ${compiler}/io/motionsolve_xml.cpp
   ${compiler}/io/matrixx_fsave.cpp ${compiler}/io/adamsmat.cpp)
+# What the .adm and .cmd readers work out about each signal's dimension.
+target_sources(rtmor_fuzz_readers PRIVATE
+  ${compiler}/io/adams_function_dimension.cpp ${compiler}/io/adams_variable_dimensions.cpp
+  ${compiler}/model/physical_units.cpp)
 
 foreach(reader numeric_table matlab_script controls_script adm_dataset adams_view_commands
                motionsolve_xml matrixx_fsave adamsmat)

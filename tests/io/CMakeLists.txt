@@ -10,5 +10,7 @@ target_sources(rtmor_tests PRIVATE
   test_matrixx_fsave.cpp
   test_adamsmat.cpp
   test_bundle.cpp
+  test_signal_units.cpp
+  test_adams_function_dimension.cpp
   test_cut_files.cpp
 )

@@ -222,8 +222,10 @@ TEST_CASE("cmd bundle: FSAVE matrices, .cmd names and units; the .adm wins when 
   const StateSpace m = load_model(dir / "plant");
   CHECK(m.input_names == std::vector<std::string>{"Torque_front", "Torque_rear"});
   CHECK(m.output_names == std::vector<std::string>{"Controls_Plant_1.theta"});
-  // length = mm: C scales by 1e-3 to metres; time = sec leaves A alone.
-  CHECK(m.C(0, 0) == 1e-3);
+  // theta's variable has no function, so its unit is unknown: length = mm does not touch it
+  // (issue 20: a length unit scales lengths only); time = sec leaves A alone.
+  CHECK(m.C(0, 0) == 1.0);
+  CHECK_FALSE(m.output_units[0].known());
   CHECK(m.A(1, 0) == -2.0);
   CHECK(m.units.source.find("cmd defaults units (LENGTH=mm, TIME=sec") == 0);
   CHECK(m.provenance.format == "matrixx-fsave+adams-view-commands");

@@ -32,8 +32,10 @@ const std::string kScript =
     "ADAMS_inputs  = 'strut_force' ;\r\nADAMS_outputs = 'tub.disp_x!tub disp z' ;\r\n"
     "ADAMS_uy_ids  = [\r\n 5\r\n 8\r\n 9\r\n ] ;\r\nADAMS_mode = 'non-linear';\r\n";
 const std::string kAdm =
-    "model\n!  adams_view_name='f'\nVARIABLE/5\n!  adams_view_name='x'\nVARIABLE/8\n"
-    "!  adams_view_name='z'\nVARIABLE/9\nPINPUT/1, VARIABLES = 5\nPOUTPUT/1, VARIABLES = 8, 9\n"
+    "model\n!  adams_view_name='f'\nVARIABLE/5\n!  adams_view_name='x'\n"
+    "VARIABLE/8, FUNCTION = DX(1, 2)\n!  adams_view_name='z'\nVARIABLE/9, FUNCTION = DZ(1, 2)\n"
+    "SFORCE/1, I = 1, J = 2, TRANSLATION, FUNCTION = VARVAL(5)\n"
+    "PINPUT/1, VARIABLES = 5\nPOUTPUT/1, VARIABLES = 8, 9\n"
     "UNITS/, FORCE = NEWTON, MASS = KILOGRAM, LENGTH = MILLIMETER, TIME = MILLISECOND\n";
 
 Matrix expected_a() {
@@ -51,7 +53,8 @@ TEST_CASE("bundle: matrices from FSAVE, names from the Controls script, units fr
   write(dir / "plant.adm", kAdm);
   Diagnostics diagnostics;
   const StateSpace m = load_model(dir / "plant", {}, &diagnostics);
-  // TIME = MILLISECOND: A and B scale by 1/1e-3; LENGTH = MILLIMETER: C and D by 1e-3.
+  // TIME = MILLISECOND: A and B scale by 1/1e-3; LENGTH = MILLIMETER: the outputs are lengths
+  // (DX, DZ), so C and D by 1e-3; the input is a force (SFORCE) in NEWTON, unscaled.
   CHECK(m.A == expected_a() * 1000.0);
   CHECK(m.B(1, 0) == 1000.0);
   CHECK(m.C(1, 1) == 1e-3);

@@ -8,6 +8,7 @@ target_sources(rtmor_tests PRIVATE
   test_descriptor_to_dense.cpp
   test_two_mass_analysis.cpp
   test_identifiers.cpp
+  test_physical_units.cpp
   test_output_files.cpp
   test_failure_report.cpp
 )

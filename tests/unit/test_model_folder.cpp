@@ -77,9 +77,11 @@ TEST_CASE("D defaults to zeros, names to x1.., and E is folded into the dense mo
 TEST_CASE("units on a sparse descriptor folder keep it sparse, E untouched") {
   TempDir dir;
   write_descriptor_folder(dir / "m");
+  // The output's unit is stated in signals.yaml (a length option applies to no signal of a
+  // folder: its signals carry their own units).
+  write_text(dir / "m" / "signals.yaml", "outputs: [{name: y, unit: mm}]\n");
   rtmor::LoadOptions options;
   options.units.time = "ms";
-  options.units.length = "mm";
   const rtmor::SparseStateSpace sparse = rtmor::load_sparse_model(dir / "m", options);
   REQUIRE_FALSE(sparse.has_identity_E());
   CHECK(Matrix(sparse.E) == Matrix(Matrix::Identity(2, 2) * 2.0));
@@ -106,7 +108,9 @@ TEST_CASE("signals.yaml errors name the file and line") {
     FAIL("expected an error");
   } catch (const rtmor::InputError& e) {
     CHECK(e.where().line == 3);
-    CHECK(e.message() == "unknown key 'colour'; expected inputs, outputs, states or sample_time");
+    CHECK(e.message() ==
+          "unknown key 'colour'; expected inputs, outputs, states, input_units, output_units or "
+          "sample_time");
   }
   write_text(dir / "m" / "signals.yaml", "inputs: [force]\noutputs: [a]\n");
   try {
