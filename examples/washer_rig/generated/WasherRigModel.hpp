@@ -64,16 +64,16 @@ class WasherRigModel {
   static constexpr double kSamplePeriod = 0.00020000000000000001;  // s
   static constexpr const char* kInputNames[kInputs] = {"strut_left_tension", "strut_right_tension"};
   static constexpr const char* kOutputNames[kOutputs] = {"strut_left_elongation", "strut_right_elongation", "strut_left_rate", "strut_right_rate"};
-  // Indices into u and y by signal name.
+  // Indices into u and y by signal name, with each signal's unit.
   struct Input {
-    static constexpr int strut_left_tension = 0;
-    static constexpr int strut_right_tension = 1;
+    static constexpr int strut_left_tension = 0;  // unit unknown
+    static constexpr int strut_right_tension = 1;  // unit unknown
   };
   struct Output {
-    static constexpr int strut_left_elongation = 0;
-    static constexpr int strut_right_elongation = 1;
-    static constexpr int strut_left_rate = 2;
-    static constexpr int strut_right_rate = 3;
+    static constexpr int strut_left_elongation = 0;  // unit unknown
+    static constexpr int strut_right_elongation = 1;  // unit unknown
+    static constexpr int strut_left_rate = 2;  // unit unknown
+    static constexpr int strut_right_rate = 3;  // unit unknown
   };
 
   // x = 0.
