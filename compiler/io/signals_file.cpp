@@ -100,7 +100,7 @@ SignalList read_signals(const YAML::Node& node, const std::string& key, const st
   return list;
 }
 
-// `input_units: [N, ~]`: one unit per name of `names_key`, given at `names_at`.
+// `input_units: [N, ~]`: one unit per name of `names_key`.
 std::vector<SignalUnit> read_unit_list(const YAML::Node& node, const std::string& key,
                                        const SignalList& signals, const std::string& names_key,
                                        const std::string& file) {
@@ -172,8 +172,8 @@ SignalsFile parse_signals_file(const std::string& text, const std::string& file)
   }
   check_unique_keys(root, file, "signals.yaml");
   SignalList inputs, outputs;
-  const YAML::Node* input_units = nullptr;
-  const YAML::Node* output_units = nullptr;
+  // Nodes held by value: the entries a yaml-cpp iterator yields are temporaries.
+  std::optional<YAML::Node> input_units, output_units;
   for (const auto& entry : root) {
     const std::string key = entry.first.as<std::string>();
     const YAML::Node& value = entry.second;
@@ -184,9 +184,9 @@ SignalsFile parse_signals_file(const std::string& text, const std::string& file)
     } else if (key == "states") {
       signals.states = read_signals(value, key, file, false).names;
     } else if (key == "input_units") {
-      input_units = &entry.second;
+      input_units = value;
     } else if (key == "output_units") {
-      output_units = &entry.second;
+      output_units = value;
     } else if (key == "sample_time") {
       try {
         signals.sample_time = value.as<double>();
@@ -203,12 +203,12 @@ SignalsFile parse_signals_file(const std::string& text, const std::string& file)
   }
   signals.inputs = inputs.names;
   signals.outputs = outputs.names;
-  signals.input_units = input_units != nullptr
+  signals.input_units = input_units
                             ? read_unit_list(*input_units, "input_units", inputs, "inputs", file)
                             : inputs.units;
-  signals.output_units = output_units != nullptr ? read_unit_list(*output_units, "output_units",
-                                                                  outputs, "outputs", file)
-                                                 : outputs.units;
+  signals.output_units =
+      output_units ? read_unit_list(*output_units, "output_units", outputs, "outputs", file)
+                   : outputs.units;
   return signals;
 }
 
