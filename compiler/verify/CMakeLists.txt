@@ -1,7 +1,8 @@
 # Sources of this stage are listed here as they are written (see docs/architecture.md).
 target_sources(rtmor_compiler PRIVATE gaussian_stream.cpp test_signals.cpp csv_signal.cpp
                time_response.cpp error_measures.cpp metric.cpp metric_report.cpp
-               plot_library.cpp html_report.cpp comparison.cpp emitted_code.cpp)
+               plot_library.cpp html_report.cpp sparse_frequency_response.cpp trapezoidal_response.cpp
+               comparison.cpp emitted_code.cpp)
 
 # The HTML report inlines Debian's libjs-dygraphs (scripts/install-deps), embedded at build time
 # so that the report opens offline and the tool needs no data files at run time.
