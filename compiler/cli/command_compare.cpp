@@ -141,16 +141,27 @@ Command add_compare_command(CLI::App& parent) {
               reduction.stable_order = stages.reduction->order - stages.reduction->kept_unstable;
               reduction.error_bound = stages.reduction->error_bound;
             }
-            // The full model's responses are still dense computations, so compare densifies the
-            // model here; the reduction itself ran on the path its cost chose.
-            ComparisonResult result = compare_models(to_dense(stages.full), stages.reduced,
-                                                     stages.discrete, reduction, verify);
+            // The full model is computed the way the reduction was: densely when the reduction
+            // densified it anyway (or there was none), else from its sparse form, never densified
+            // (verify/comparison.hpp).
+            const bool sparse = stages.reduction && stages.reduction->path.sparse();
+            ComparisonResult result = sparse ? compare_models(stages.full, stages.reduced,
+                                                              stages.discrete, reduction, verify)
+                                             : compare_models(to_dense(stages.full), stages.reduced,
+                                                              stages.discrete, reduction, verify);
             fmt::print(
                 "compare      {}: full {} states, reduced {}, discrete period {} s, {} "
                 "run(s), band {}-{} Hz\n",
                 spec.model_name, stages.full.states(), stages.reduced.states(),
                 stages.discrete.sample_time, result.runs.size(), verify.band_min_hz,
                 verify.band_max_hz);
+            fmt::print("full model   {}\n",
+                       sparse ? "sparse: one LU of jwE - A per frequency, G(0) from one LU of A"
+                              : "dense: exact responses");
+            if (!result.time_reference.empty())
+              fmt::print("time         full = {}\n", result.time_reference);
+            for (const std::string& note : result.notes)
+              fmt::print("note         {}\n", note);
             if (options->no_emitted)
               fmt::print("emitted code (d): skipped (--no-emitted)\n");
             else

@@ -5,7 +5,9 @@
 #include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
+#include <memory>
 #include <numbers>
 #include <stdexcept>
 
@@ -16,7 +18,9 @@
 #include "analysis/poles.hpp"
 #include "support/errors.hpp"
 #include "verify/error_measures.hpp"
+#include "verify/sparse_frequency_response.hpp"
 #include "verify/time_response.hpp"
+#include "verify/trapezoidal_response.hpp"
 
 namespace rtmor {
 namespace {
@@ -27,13 +31,13 @@ bool is_stable(const StateSpace& model) {
              .stable == model.states();
 }
 
-std::vector<SampledSignal> make_signals(const StateSpace& full, const VerifyOptions& options,
-                                        double dt) {
+std::vector<SampledSignal> make_signals(const std::vector<std::string>& input_names,
+                                        const VerifyOptions& options, double dt) {
   std::vector<SignalRequest> requests = options.signals;
   if (requests.empty())
     requests = {{SignalKind::kStep, {}}, {SignalKind::kChirp, {}}, {SignalKind::kNoise, {}}};
   std::vector<SampledSignal> signals;
-  const Index m = full.inputs();
+  const auto m = static_cast<Index>(input_names.size());
   for (const auto& request : requests) {
     if (request.kind == SignalKind::kRecorded) {
       if (std::abs(request.recorded.dt - dt) > 1e-6 * dt)
@@ -68,7 +72,7 @@ std::vector<SampledSignal> make_signals(const StateSpace& full, const VerifyOpti
         case SignalKind::kRecorded:
           break;
       }
-      s.name += "(" + full.input_names[static_cast<std::size_t>(j)] + ")";
+      s.name += "(" + input_names[static_cast<std::size_t>(j)] + ")";
       signals.push_back(std::move(s));
     }
   }
@@ -76,16 +80,19 @@ std::vector<SampledSignal> make_signals(const StateSpace& full, const VerifyOpti
 }
 
 void add_time_metrics(std::vector<Metric>& metrics, const TimeRun& run, const Matrix& other,
-                      const std::vector<std::string>& outputs, const std::string& model) {
+                      const std::vector<std::string>& outputs, const std::string& model,
+                      const std::string& reference) {
   const double floor = 1e-6 * run.full.cwiseAbs().maxCoeff();
   for (Index i = 0; i < run.full.cols(); ++i) {
     const auto e = time_errors(run.full.col(i), other.col(i), floor);
     const std::string& channel = outputs[static_cast<std::size_t>(i)];
     const std::string& signal = run.input.name;
-    metrics.push_back({channel, signal, "time_max_abs", model, e.max_abs, {}, true});
-    metrics.push_back({channel, signal, "time_rms", model, e.rms, {}, true});
-    metrics.push_back({channel, signal, "time_peak_relative", model, e.peak_relative, {}, true});
-    metrics.push_back({channel, signal, "time_rms_relative", model, e.rms_relative, {}, true});
+    metrics.push_back({channel, signal, "time_max_abs", model, e.max_abs, {}, true, reference});
+    metrics.push_back({channel, signal, "time_rms", model, e.rms, {}, true, reference});
+    metrics.push_back(
+        {channel, signal, "time_peak_relative", model, e.peak_relative, {}, true, reference});
+    metrics.push_back(
+        {channel, signal, "time_rms_relative", model, e.rms_relative, {}, true, reference});
   }
 }
 
@@ -107,15 +114,15 @@ void add_frequency_metrics(std::vector<Metric>& metrics, const ComparisonResult&
       const std::string channel = r.output_names[static_cast<std::size_t>(i)] + "/" +
                                   r.input_names[static_cast<std::size_t>(j)];
       metrics.push_back(
-          {channel, band, "magnitude_relative", model, e.magnitude_relative, {}, true});
-      metrics.push_back({channel, band, "phase_deg", model, e.phase_deg, {}, true});
+          {channel, band, "magnitude_relative", model, e.magnitude_relative, {}, true, ""});
+      metrics.push_back({channel, band, "phase_deg", model, e.phase_deg, {}, true, ""});
     }
   }
 }
 
 void add_dc_metrics(std::vector<Metric>& metrics, const ComparisonResult& r, const Matrix& g0,
                     const StateSpace& other, const std::string& model) {
-  const auto h0 = dc_gain(other);
+  const auto h0 = rtmor::dc_gain(other);
   const double floor = kMagnitudeFloor * g0.cwiseAbs().maxCoeff();
   for (Index j = 0; j < g0.cols(); ++j) {
     for (Index i = 0; i < g0.rows(); ++i) {
@@ -129,22 +136,37 @@ void add_dc_metrics(std::vector<Metric>& metrics, const ComparisonResult& r, con
                          model,
                          value,
                          {},
-                         true});
+                         true,
+                         ""});
     }
   }
 }
 
-}  // namespace
+// What the comparison needs of the full model G, computed densely or sparsely.
+struct FullModel {
+  std::vector<std::string> input_names, output_names;
+  Index states = 0;
+  std::function<Eigen::MatrixXcd(double)> at_frequency;  // G(jω), ω in rad/s
+  std::optional<Matrix> dc_gain;                         // G(0) when G has one
+  // ‖G − Gr‖∞ / ‖G‖∞ exactly (level sets), when G is stable and dense; else the band's ratio.
+  std::function<std::optional<double>()> hinf_relative;
+  // The full model's outputs for the signals, one matrix per signal; null: not computed.
+  std::function<std::vector<Matrix>(const std::vector<SampledSignal>&)> time_responses;
+  std::string time_reference;  // how time_responses computes, when not exactly (Metric)
+};
 
-ComparisonResult compare_models(const StateSpace& full, const StateSpace& reduced,
-                                const std::optional<StateSpace>& discrete,
-                                const ReductionSummary& reduction, const VerifyOptions& options) {
+ComparisonResult compare_with(const FullModel& full, const StateSpace& reduced,
+                              const std::optional<StateSpace>& discrete,
+                              const ReductionSummary& reduction, const VerifyOptions& options,
+                              std::vector<std::string> notes) {
   ComparisonResult r;
   r.input_names = full.input_names;
   r.output_names = full.output_names;
   r.reduction = reduction;
-  r.full_order = full.states();
+  r.full_order = full.states;
   r.reduced_order = reduced.states();
+  r.time_reference = full.time_reference;
+  r.notes = std::move(notes);
   const double dt = discrete ? discrete->sample_time : 1.0 / (20.0 * options.band_max_hz);
   r.nyquist_hz = discrete ? 0.5 / discrete->sample_time : 0.0;
 
@@ -152,7 +174,7 @@ ComparisonResult compare_models(const StateSpace& full, const StateSpace& reduce
   const Index points = std::max<Index>(options.frequency_points, 2);
   const double lo = std::log10(options.band_min_hz), hi = std::log10(options.band_max_hz);
   r.frequency_hz.resize(points);
-  const FrequencyResponse g(full), gr(reduced);
+  const FrequencyResponse gr(reduced);
   std::optional<FrequencyResponse> gd;
   if (discrete)
     gd.emplace(*discrete);
@@ -162,7 +184,7 @@ ComparisonResult compare_models(const StateSpace& full, const StateSpace& reduce
         std::pow(10.0, lo + (hi - lo) * static_cast<double>(k) / static_cast<double>(points - 1));
     r.frequency_hz(k) = f;
     const double w = 2 * std::numbers::pi * f;
-    r.full_response.push_back(g.at_frequency(w));
+    r.full_response.push_back(full.at_frequency(w));
     r.reduced_response.push_back(gr.at_frequency(w));
     if (gd && f < r.nyquist_hz)
       r.discrete_response.push_back(gd->at_frequency(w));
@@ -171,10 +193,8 @@ ComparisonResult compare_models(const StateSpace& full, const StateSpace& reduce
                                                                        r.reduced_response.back()));
   }
 
-  if (is_stable(full)) {
-    const double norm = hinf_norm(full).value;
-    const double error = hinf_norm(difference(full, reduced)).value;
-    r.metrics.push_back({"all", "all", "hinf_relative", "reduced", error / norm, {}, true});
+  if (const std::optional<double> hinf = full.hinf_relative()) {
+    r.metrics.push_back({"all", "all", "hinf_relative", "reduced", *hinf, {}, true, ""});
   } else {
     r.metrics.push_back({"all",
                          "band",
@@ -182,32 +202,106 @@ ComparisonResult compare_models(const StateSpace& full, const StateSpace& reduce
                          "reduced",
                          band_peak > 0 ? band_error_peak / band_peak : 0.0,
                          {},
-                         true});
+                         true,
+                         ""});
   }
   add_frequency_metrics(r.metrics, r, r.reduced_response, "reduced");
   add_frequency_metrics(r.metrics, r, r.discrete_response, "discrete");
-  if (const auto g0 = dc_gain(full)) {
-    add_dc_metrics(r.metrics, r, *g0, reduced, "reduced");
+  if (full.dc_gain) {
+    add_dc_metrics(r.metrics, r, *full.dc_gain, reduced, "reduced");
     if (discrete)
-      add_dc_metrics(r.metrics, r, *g0, *discrete, "discrete");
+      add_dc_metrics(r.metrics, r, *full.dc_gain, *discrete, "discrete");
   }
 
-  for (auto& signal : make_signals(full, options, dt)) {
+  std::vector<SampledSignal> signals = make_signals(full.input_names, options, dt);
+  std::vector<Matrix> full_outputs;
+  if (full.time_responses)
+    full_outputs = full.time_responses(signals);
+  for (std::size_t s = 0; s < signals.size(); ++s) {
     TimeRun run;
-    run.full = simulate_continuous(full, signal);
-    run.reduced = simulate_continuous(reduced, signal);
+    run.reduced = simulate_continuous(reduced, signals[s]);
     if (discrete)
-      run.discrete = simulate_discrete(*discrete, signal);
-    run.input = std::move(signal);
-    add_time_metrics(r.metrics, run, run.reduced, r.output_names, "reduced");
-    if (discrete)
-      add_time_metrics(r.metrics, run, run.discrete, r.output_names, "discrete");
+      run.discrete = simulate_discrete(*discrete, signals[s]);
+    run.input = std::move(signals[s]);
+    if (!full_outputs.empty()) {
+      run.full = std::move(full_outputs[s]);
+      add_time_metrics(r.metrics, run, run.reduced, r.output_names, "reduced", r.time_reference);
+      if (discrete)
+        add_time_metrics(r.metrics, run, run.discrete, r.output_names, "discrete",
+                         r.time_reference);
+    }
     r.runs.push_back(std::move(run));
   }
 
   apply_tolerances(r.metrics, options.tolerances);
   r.pass = all_pass(r.metrics);
   return r;
+}
+
+}  // namespace
+
+ComparisonResult compare_models(const StateSpace& full, const StateSpace& reduced,
+                                const std::optional<StateSpace>& discrete,
+                                const ReductionSummary& reduction, const VerifyOptions& options) {
+  const auto g = std::make_shared<FrequencyResponse>(full);
+  FullModel model;
+  model.input_names = full.input_names;
+  model.output_names = full.output_names;
+  model.states = full.states();
+  model.at_frequency = [g](double w) { return g->at_frequency(w); };
+  model.dc_gain = rtmor::dc_gain(full);
+  model.hinf_relative = [&]() -> std::optional<double> {
+    if (!is_stable(full))
+      return std::nullopt;
+    return hinf_norm(difference(full, reduced)).value / hinf_norm(full).value;
+  };
+  model.time_responses = [&](const std::vector<SampledSignal>& signals) {
+    std::vector<Matrix> outputs;
+    for (const SampledSignal& signal : signals)
+      outputs.push_back(simulate_continuous(full, signal));
+    return outputs;
+  };
+  return compare_with(model, reduced, discrete, reduction, options, {});
+}
+
+ComparisonResult compare_models(const SparseStateSpace& full, const StateSpace& reduced,
+                                const std::optional<StateSpace>& discrete,
+                                const ReductionSummary& reduction, const VerifyOptions& options) {
+  if (full.is_discrete())
+    throw std::invalid_argument("compare_models: the sparse full model must be continuous");
+  const auto g = std::make_shared<SparseFrequencyResponse>(full);
+  FullModel model;
+  model.input_names = full.input_names;
+  model.output_names = full.output_names;
+  model.states = full.states();
+  model.at_frequency = [g](double w) { return g->at_frequency(w); };
+  model.dc_gain = g->dc_gain();
+  model.hinf_relative = [] { return std::optional<double>(); };  // the band's ratio
+  std::vector<std::string> notes;
+  if (full.states() > options.sparse_time_max_states) {
+    notes.push_back(fmt::format(
+        "time metrics skipped: the full model has {} states, above the {} up to which the "
+        "sparse path steps its time responses (docs/spec.md); the frequency, band and DC "
+        "metrics are computed",
+        full.states(), options.sparse_time_max_states));
+  } else {
+    const double dt = discrete ? discrete->sample_time : 1.0 / (20.0 * options.band_max_hz);
+    model.time_reference = fmt::format(
+        "trapezoidal rule at the step {:g} s (one sparse LU of E - h/2 A) on G - Gr, added to "
+        "the exact response of Gr",
+        dt);
+    model.time_responses = [&](const std::vector<SampledSignal>& signals) {
+      // y_G ≈ y_Gr + trap(G) − trap(Gr): the rule is linear in the model, so the difference of
+      // the two stepped responses is the stepped response of G − Gr, and the rule's error only
+      // enters through the reduction error, not through the whole response.
+      std::vector<Matrix> outputs = simulate_trapezoidal(full, signals);
+      const std::vector<Matrix> stepped_reduced = simulate_trapezoidal(to_sparse(reduced), signals);
+      for (std::size_t s = 0; s < signals.size(); ++s)
+        outputs[s] += simulate_continuous(reduced, signals[s]) - stepped_reduced[s];
+      return outputs;
+    };
+  }
+  return compare_with(model, reduced, discrete, reduction, options, std::move(notes));
 }
 
 std::vector<SampledSignal> run_inputs(const ComparisonResult& result) {
@@ -238,7 +332,8 @@ void add_emitted_metrics(ComparisonResult& r, const std::vector<Matrix>& outputs
                            "emitted",
                            finite ? e.peak_relative : std::numeric_limits<double>::quiet_NaN(),
                            {},
-                           true});
+                           true,
+                           ""});
     }
   }
   apply_tolerances(r.metrics, tolerances);
@@ -246,7 +341,7 @@ void add_emitted_metrics(ComparisonResult& r, const std::vector<Matrix>& outputs
 }
 
 void add_emitted_failure(ComparisonResult& r) {
-  r.metrics.push_back({"all", "all", "emitted_build", "emitted", 1.0, 0.0, false});
+  r.metrics.push_back({"all", "all", "emitted_build", "emitted", 1.0, 0.0, false, ""});
   r.pass = false;
 }
 

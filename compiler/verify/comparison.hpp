@@ -27,6 +27,30 @@
 //   max_ω σ(G) on the grid (signal `band` instead of `all`);
 //   dc_gain_relative per pair = |Gr(0) − G(0)| / max(|G(0)|, 1e-3·max|G(0)|), when G has a DC
 //   gain (analysis/dc_gain.hpp; a rigid-body mode has none), for the reduced and discrete model.
+//
+// The full model G is computed densely (the overload taking a StateSpace, as above) or, when it
+// is too large to densify (the reduction ran on the sparse path), from its sparse descriptor
+// form E ẋ = A x + B u without ever forming an n x n matrix:
+//   frequency  G(jω) by one sparse complex LU of jωE − A per frequency, G(0) from one LU of A
+//              when A is invertible to working precision (verify/sparse_frequency_response.hpp);
+//              rigid-body modes and an index-1 E need nothing special away from ω = 0.
+//   hinf       always the band's ratio max_ω σ(G−Gr) / max_ω σ(G) on the grid (signal `band`):
+//              the level-set H∞ norm needs the dense model. A peak between grid points or
+//              outside the band is not seen, so frequency_points must resolve the resonances.
+//   time       y_G = y_Gr + trap(G) − trap(Gr): the exact response of Gr plus the response of
+//              the difference G − Gr by the trapezoidal rule at the comparison's step T (the rig
+//              period; verify/trapezoidal_response.hpp, one sparse LU of E − T/2·A for all
+//              steps and signals). The rule is linear in the model, so trap(G) − trap(Gr) is
+//              the rule applied to G − Gr: its discretization error scales with the reduction
+//              error being measured, not with the whole response. The rule maps G − Gr by
+//              the bilinear transform, exact at ω = 0 and with a phase error of about
+//              (ωT)²/12 relative to ωT per step at frequency ω, so at the rig period (the
+//              band lies well below the Nyquist frequency 1/(2T)) the reference is accurate
+//              to a small fraction of the error it measures: the `reduced` time metrics are
+//              exactly those of trap(G) − trap(Gr), and the `discrete` ones are accurate to that
+//              fraction of the reduction error. Each time metric names this in `reference`.
+//              Above options.sparse_time_max_states states the time metrics are skipped with a
+//              note (result.notes); the runs then have no `full` outputs.
 #pragma once
 
 #include <Eigen/Core>
@@ -55,6 +79,9 @@ struct VerifyOptions {
   Tolerances tolerances;
   Index frequency_points = 400;
   std::uint64_t noise_seed = 1;
+  // The sparse full model's time metrics are computed up to this many states (the trapezoidal
+  // reference costs one multi-column sparse solve per sample; docs/performance.md).
+  Index sparse_time_max_states = 200000;
 };
 
 // What the reduction reported, for the report's Hankel singular value plot.
@@ -82,9 +109,16 @@ struct ComparisonResult {
   Index full_order = 0, reduced_order = 0;
   std::vector<Metric> metrics;
   bool pass = true;
+  std::string time_reference;      // empty: exact; else how the full time responses were made
+  std::vector<std::string> notes;  // what was not computed and why, for the CLI to print
 };
 
 ComparisonResult compare_models(const StateSpace& full, const StateSpace& reduced,
+                                const std::optional<StateSpace>& discrete,
+                                const ReductionSummary& reduction, const VerifyOptions& options);
+
+// The same with the full model in sparse descriptor form, never densified (see above).
+ComparisonResult compare_models(const SparseStateSpace& full, const StateSpace& reduced,
                                 const std::optional<StateSpace>& discrete,
                                 const ReductionSummary& reduction, const VerifyOptions& options);
 

@@ -109,6 +109,8 @@ json report_data(const ComparisonResult& r, const std::string& title) {
 
   json runs = json::array();
   for (const auto& run : r.runs) {
+    if (run.full.size() == 0)
+      continue;  // the full model's time response was not computed (result.notes says why)
     const Index n = run.full.rows();
     const Index stride = std::max<Index>(1, (n + kMaxPlottedSamples - 1) / kMaxPlottedSamples);
     json t = json::array();
@@ -356,6 +358,11 @@ std::string html_report(const ComparisonResult& result, const std::string& title
       "reduced: {} states, inputs: {}, outputs: {}.</p>\n",
       html_escape(title), result.full_order, result.reduced_order, result.input_names.size(),
       result.output_names.size());
+  if (!result.time_reference.empty())
+    page += "<p class=\"note\">Full model's time responses: " + html_escape(result.time_reference) +
+            ".</p>\n";
+  for (const std::string& note : result.notes)
+    page += "<p class=\"note\">" + html_escape(note) + ".</p>\n";
   page += R"html(
 <h2>Summary (worst value of each metric)</h2>
 <table><thead><tr><th>channel</th><th>signal</th><th>model</th><th>metric</th><th>value</th>

@@ -29,6 +29,9 @@ struct Metric {
   double value = 0.0;
   std::optional<double> limit;
   bool pass = true;
+  // How the full model's response was computed, when not exactly (the sparse path's time
+  // reference, verify/comparison.hpp); empty otherwise. Written to the JSON when set.
+  std::string reference;
 };
 
 using Tolerances = std::map<std::string, double>;

@@ -47,13 +47,16 @@ std::string metrics_to_json(const std::vector<Metric>& metrics) {
   const auto number = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nullptr; };
   nlohmann::json list = nlohmann::json::array();
   for (const auto& m : metrics) {
-    list.push_back({{"channel", m.channel},
-                    {"signal", m.signal},
-                    {"model", m.model},
-                    {"metric", m.metric},
-                    {"value", number(m.value)},
-                    {"limit", m.limit ? number(*m.limit) : nullptr},
-                    {"pass", m.pass}});
+    nlohmann::json record = {{"channel", m.channel},
+                             {"signal", m.signal},
+                             {"model", m.model},
+                             {"metric", m.metric},
+                             {"value", number(m.value)},
+                             {"limit", m.limit ? number(*m.limit) : nullptr},
+                             {"pass", m.pass}};
+    if (!m.reference.empty())
+      record["reference"] = m.reference;
+    list.push_back(std::move(record));
   }
   const nlohmann::json doc = {{"pass", all_pass(metrics)}, {"metrics", list}};
   return doc.dump(2) + "\n";

@@ -8,6 +8,8 @@
 #include <nlohmann/json.hpp>
 #include <set>
 
+#include "io/model_folder.hpp"
+#include "model/lattice_model.hpp"
 #include "support/run_command.hpp"
 #include "support/temp_dir.hpp"
 
@@ -228,4 +230,59 @@ TEST_CASE("rtmor compare: emitted code skipped without a compiler, failing when 
                   "' compare " + shell_word(spec));
   CHECK(r.exit_code == 0);
   CHECK(r.out.find("emitted_relative") != std::string::npos);
+}
+
+TEST_CASE("rtmor compare: a 20 000-state sparse lattice against its reduced model, not densified") {
+  // A 100 x 100 structural lattice (n = 20 000, rtmor-generate's model), damped enough that
+  // hsv_tol 1e-5 gives a reduced model of about 25 states whose errors are far below the
+  // limits, reduced on the sparse path. Densified it would be 3.2 GB per matrix and an O(n³)
+  // Hessenberg form; sparse, each of the 20 frequencies is one LU and the time responses one LU
+  // for all 2 x 1000 steps (the response needs about half a second to cross the lattice from the
+  // input node to the output node) (the benchmark records time and peak memory,
+  // docs/performance.md).
+  const TempDir dir;
+  const auto model = dir / "lattice";
+  rtmor::LatticeParameters p;
+  p.nx = 100;
+  p.ny = 100;
+  p.alpha = 10.0;
+  p.beta = 5e-3;
+  rtmor::write_model_folder(rtmor::lattice_model(p), model);
+  const auto spec = dir / "spec.yaml";
+  std::ofstream(spec) << "model: lattice\n"
+                      << "reduce: {hsv_tol: 1.0e-5, path: sparse}\n"
+                      << "discretize: {sample_time: 1.0e-3, method: zoh}\n"
+                      << "emit: {name: Lattice, namespace: bench}\n"
+                      << "verify:\n"
+                      << "  signals: [step, chirp]\n"
+                      << "  duration: 1.0\n"
+                      << "  band_hz: [0.5, 40]\n"
+                      << "  frequency_points: 20\n"
+                      << "  tolerances: {hinf_relative: 1.0e-3, time_peak_relative: 2.0e-2,\n"
+                      << "               magnitude_relative: 2.0e-2, dc_gain_relative: 1.0e-3}\n";
+  const auto json_path = dir / "out.json";
+  const auto r =
+      run_rtmor("compare " + shell_word(spec) + " --no-emitted --json " + shell_word(json_path));
+  INFO(r.out << r.err);
+  REQUIRE(r.exit_code == 0);
+  CHECK(r.out.find("full 20000 states") != std::string::npos);
+  CHECK(r.out.find("full model   sparse") != std::string::npos);
+  CHECK(r.out.find("time         full = trapezoidal rule at the step 0.001 s") !=
+        std::string::npos);
+  const auto json = nlohmann::json::parse(slurp(json_path));
+  CHECK(json["pass"] == true);
+  bool band = false, time = false, dc = false;
+  for (const auto& m : json["metrics"]) {
+    if (m["metric"] == "hinf_relative")
+      band = m["signal"] == "band";
+    if (m["metric"] == "time_peak_relative") {
+      time = true;
+      CHECK(m["reference"].get<std::string>().find("trapezoidal rule") == 0);
+    }
+    if (m["metric"] == "dc_gain_relative")
+      dc = true;
+  }
+  CHECK(band);
+  CHECK(time);
+  CHECK(dc);  // grounded: A is invertible, so G(0) exists
 }

@@ -7,6 +7,9 @@
 #include <numbers>
 
 #include "discretize/discretize.hpp"
+#include "model/lattice_model.hpp"
+#include "reduce/balanced_truncation.hpp"
+#include "support/index_one_lattice.hpp"
 #include "support/two_mass.hpp"
 #include "verify/comparison.hpp"
 #include "verify/time_response.hpp"
@@ -170,4 +173,151 @@ TEST_CASE("compare: a zoh-exact discrete model shows the same step error as the 
   }
   // Discrete frequency responses exist only below Nyquist (the band ends at 30 Hz here).
   CHECK(r.discrete_response.size() == r.full_response.size());
+}
+
+namespace {
+
+// The metric of `name` for channel, signal (prefix) and model in a result, or nullptr.
+const rtmor::Metric* lookup(const rtmor::ComparisonResult& r, const rtmor::Metric& like) {
+  for (const auto& m : r.metrics) {
+    if (m.channel == like.channel && m.signal == like.signal && m.metric == like.metric &&
+        m.model == like.model)
+      return &m;
+  }
+  return nullptr;
+}
+
+// A reduced lattice (dense balanced truncation to `order`) and its zoh discretization at h.
+struct ReducedLattice {
+  rtmor::SparseStateSpace full;
+  rtmor::StateSpace reduced, discrete;
+};
+
+ReducedLattice reduced_lattice(const rtmor::SparseStateSpace& full, Index order, double h) {
+  rtmor::ReductionOptions options;
+  options.order = order;
+  options.path = rtmor::ReductionPath::kDense;
+  ReducedLattice r{full, rtmor::reduce_balanced(full, options).reduced, {}};
+  r.discrete = rtmor::discretize_zoh(r.reduced, h);
+  return r;
+}
+
+rtmor::VerifyOptions lattice_verify() {
+  rtmor::VerifyOptions o;
+  o.signals = {{rtmor::SignalKind::kStep, {}},
+               {rtmor::SignalKind::kChirp, {}},
+               {rtmor::SignalKind::kNoise, {}}};
+  o.duration = 1.0;
+  o.band_min_hz = 0.1;
+  o.band_max_hz = 40.0;
+  o.frequency_points = 60;
+  return o;
+}
+
+// The sparse reference against the dense one: every frequency, band and DC metric to 1e-10
+// relative; the full model's time responses to a small fraction of the reduction error they
+// measure (the trapezoidal rule enters only through G − Gr, see verify/comparison.hpp).
+void check_sparse_against_dense(const ReducedLattice& m, const rtmor::VerifyOptions& options) {
+  const auto dense = rtmor::compare_models(to_dense(m.full), m.reduced, m.discrete, {}, options);
+  const auto sparse = rtmor::compare_models(m.full, m.reduced, m.discrete, {}, options);
+  CHECK(dense.time_reference.empty());
+  CHECK_FALSE(sparse.time_reference.empty());
+  CHECK(sparse.notes.empty());
+  REQUIRE(sparse.full_response.size() == dense.full_response.size());
+  for (std::size_t k = 0; k < dense.full_response.size(); ++k)
+    CHECK((sparse.full_response[k] - dense.full_response[k]).norm() <=
+          1e-10 * dense.full_response[k].norm());
+  for (const auto& d : dense.metrics) {
+    if (d.metric == "hinf_relative")
+      continue;  // exact (level sets) on the dense side when G is stable; the band below
+    const rtmor::Metric* s = lookup(sparse, d);
+    CAPTURE(d.channel);
+    CAPTURE(d.signal);
+    CAPTURE(d.metric);
+    CAPTURE(d.model);
+    REQUIRE(s != nullptr);
+    if (d.metric.rfind("time_", 0) == 0) {
+      CHECK(s->reference == sparse.time_reference);
+      continue;  // the responses are compared below
+    }
+    CHECK(std::abs(s->value - d.value) <= 1e-10 * std::max(d.value, 1e-6));
+  }
+  // The band's H∞ ratio is what the dense path reports for a model with marginal poles, and a
+  // lower bound of the level-set value for a stable one.
+  const rtmor::Metric* band = nullptr;
+  for (const auto& s : sparse.metrics)
+    if (s.metric == "hinf_relative")
+      band = &s;
+  REQUIRE(band != nullptr);
+  CHECK(band->signal == "band");
+  REQUIRE(sparse.runs.size() == dense.runs.size());
+  for (std::size_t s = 0; s < dense.runs.size(); ++s) {
+    const auto& d = dense.runs[s];
+    CAPTURE(d.input.name);
+    const double reduction_error = (d.full - d.reduced).cwiseAbs().maxCoeff();
+    const double reference_error = (sparse.runs[s].full - d.full).cwiseAbs().maxCoeff();
+    INFO(d.input.name << ": reduction error " << reduction_error << ", reference error "
+                      << reference_error);
+    CHECK(reference_error <= 0.05 * reduction_error + 1e-12 * d.full.cwiseAbs().maxCoeff());
+  }
+}
+
+}  // namespace
+
+TEST_CASE("compare, sparse full model: the same metrics as the dense computation (grounded)") {
+  rtmor::LatticeParameters p;
+  p.nx = 8;
+  p.ny = 5;
+  p.inputs = 2;
+  p.outputs = 2;
+  const auto m = reduced_lattice(rtmor::lattice_model(p), 12, 1e-3);
+  check_sparse_against_dense(m, lattice_verify());
+  const auto dense =
+      rtmor::compare_models(to_dense(m.full), m.reduced, m.discrete, {}, lattice_verify());
+  const auto sparse = rtmor::compare_models(m.full, m.reduced, m.discrete, {}, lattice_verify());
+  const auto hinf = [](const rtmor::ComparisonResult& r) {
+    for (const auto& x : r.metrics)
+      if (x.metric == "hinf_relative")
+        return x.value;
+    return -1.0;
+  };
+  CHECK(hinf(sparse) <= hinf(dense) * (1 + 1e-9));
+}
+
+TEST_CASE("compare, sparse full model: free-floating and index-1 lattices as the dense one") {
+  rtmor::LatticeParameters p;
+  p.nx = 8;
+  p.ny = 5;
+  p.inputs = 2;
+  p.outputs = 2;
+  SUBCASE("a rigid-body mode: no DC metrics, the band's H∞ ratio on both") {
+    p.ground_stiffness = 0.0;
+    const auto m = reduced_lattice(rtmor::lattice_model(p), 12, 1e-3);
+    check_sparse_against_dense(m, lattice_verify());
+    const auto sparse = rtmor::compare_models(m.full, m.reduced, m.discrete, {}, lattice_verify());
+    for (const auto& x : sparse.metrics)
+      CHECK(x.metric != "dc_gain_relative");
+  }
+  SUBCASE("a singular E of index 1") {
+    const auto m = reduced_lattice(rtmor::test::index_one_lattice(p, 6), 12, 1e-3);
+    check_sparse_against_dense(m, lattice_verify());
+  }
+}
+
+TEST_CASE("compare, sparse full model: above sparse_time_max_states the time metrics are skipped") {
+  rtmor::LatticeParameters p;
+  p.nx = 4;
+  p.ny = 3;
+  const auto m = reduced_lattice(rtmor::lattice_model(p), 6, 1e-3);
+  auto options = lattice_verify();
+  options.sparse_time_max_states = 10;
+  const auto r = rtmor::compare_models(m.full, m.reduced, m.discrete, {}, options);
+  REQUIRE(r.notes.size() == 1);
+  CHECK(r.notes[0].find("time metrics skipped: the full model has 24 states") == 0);
+  CHECK(r.time_reference.empty());
+  for (const auto& x : r.metrics)
+    CHECK(x.metric.rfind("time_", 0) != 0);
+  REQUIRE_FALSE(r.runs.empty());
+  CHECK(r.runs[0].full.size() == 0);
+  CHECK(r.runs[0].discrete.rows() > 0);  // the emitted code is still checked against these
 }

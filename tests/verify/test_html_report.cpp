@@ -57,8 +57,8 @@ rtmor::ComparisonResult lag_comparison() {
   run.discrete = run.reduced;
   r.runs.push_back(run);
   r.metrics.push_back({"disp", "step(force)", "time_peak_relative", "reduced",
-                       (run.reduced - run.full).cwiseAbs().maxCoeff(), 1e-3, false});
-  r.metrics.push_back({"all", "all", "hinf_relative", "reduced", 0.02, 0.05, true});
+                       (run.reduced - run.full).cwiseAbs().maxCoeff(), 1e-3, false, ""});
+  r.metrics.push_back({"all", "all", "hinf_relative", "reduced", 0.02, 0.05, true, ""});
   r.pass = false;
   return r;
 }

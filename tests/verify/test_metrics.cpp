@@ -58,10 +58,10 @@ TEST_CASE("frequency errors: below the magnitude floor the error is relative to 
 
 TEST_CASE("tolerances: a limit applies to every metric of its name; NaN never passes") {
   std::vector<rtmor::Metric> metrics = {
-      {"y1", "step(u)", "time_peak_relative", "reduced", 0.5e-2, {}, true},
-      {"y2", "step(u)", "time_peak_relative", "reduced", 2e-2, {}, true},
-      {"y1/u", "band", "magnitude_relative", "reduced", NAN, {}, true},
-      {"all", "band", "hinf_relative", "reduced", 1e-3, {}, true},
+      {"y1", "step(u)", "time_peak_relative", "reduced", 0.5e-2, {}, true, ""},
+      {"y2", "step(u)", "time_peak_relative", "reduced", 2e-2, {}, true, ""},
+      {"y1/u", "band", "magnitude_relative", "reduced", NAN, {}, true, ""},
+      {"all", "band", "hinf_relative", "reduced", 1e-3, {}, true, ""},
   };
   rtmor::apply_tolerances(metrics, {{"time_peak_relative", 1e-2}, {"magnitude_relative", 1.0}});
   CHECK(metrics[0].pass);
