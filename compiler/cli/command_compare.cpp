@@ -7,7 +7,10 @@
 // header is compiled with the system C++ compiler and run on the same signals
 // (verify/emitted_code.hpp), or skipped with a notice when there is no compiler or with
 // --no-emitted. The metrics of verify/comparison.hpp are judged by the spec's
-// verify.tolerances (docs/spec.md) and printed as a table.
+// verify.tolerances (docs/spec.md) and printed as a table. The full model is computed densely
+// unless the reduction took the sparse path; then from its sparse form, never densified (a
+// 10⁵-state model would need 80 GB per dense matrix), and the lines `full model` and `time`
+// say how.
 //
 // Exit 0 when every limit holds, 1 when one is exceeded (the table's last line names the
 // failing metrics), 2 on bad input (spec, CSV) with nothing written. The JSON and HTML files

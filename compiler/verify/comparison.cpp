@@ -155,6 +155,17 @@ struct FullModel {
   std::string time_reference;  // how time_responses computes, when not exactly (Metric)
 };
 
+// The names and size of `model` and its frequency response `g` (shared by the function).
+template <typename Model, typename Response>
+FullModel described(const Model& model, const std::shared_ptr<Response>& g) {
+  FullModel full;
+  full.input_names = model.input_names;
+  full.output_names = model.output_names;
+  full.states = model.states();
+  full.at_frequency = [g](double w) { return g->at_frequency(w); };
+  return full;
+}
+
 ComparisonResult compare_with(const FullModel& full, const StateSpace& reduced,
                               const std::optional<StateSpace>& discrete,
                               const ReductionSummary& reduction, const VerifyOptions& options,
@@ -244,11 +255,7 @@ ComparisonResult compare_models(const StateSpace& full, const StateSpace& reduce
                                 const std::optional<StateSpace>& discrete,
                                 const ReductionSummary& reduction, const VerifyOptions& options) {
   const auto g = std::make_shared<FrequencyResponse>(full);
-  FullModel model;
-  model.input_names = full.input_names;
-  model.output_names = full.output_names;
-  model.states = full.states();
-  model.at_frequency = [g](double w) { return g->at_frequency(w); };
+  FullModel model = described(full, g);
   model.dc_gain = rtmor::dc_gain(full);
   model.hinf_relative = [&]() -> std::optional<double> {
     if (!is_stable(full))
@@ -270,11 +277,7 @@ ComparisonResult compare_models(const SparseStateSpace& full, const StateSpace& 
   if (full.is_discrete())
     throw std::invalid_argument("compare_models: the sparse full model must be continuous");
   const auto g = std::make_shared<SparseFrequencyResponse>(full);
-  FullModel model;
-  model.input_names = full.input_names;
-  model.output_names = full.output_names;
-  model.states = full.states();
-  model.at_frequency = [g](double w) { return g->at_frequency(w); };
+  FullModel model = described(full, g);
   model.dc_gain = g->dc_gain();
   model.hinf_relative = [] { return std::optional<double>(); };  // the band's ratio
   std::vector<std::string> notes;

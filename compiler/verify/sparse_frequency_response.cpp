@@ -14,18 +14,6 @@ namespace rtmor {
 
 namespace {
 
-// ‖A‖₁: the largest column sum of |a_ij| (column-major storage: one pass over the values).
-double one_norm(const SparseMatrix& A) {
-  double norm = 0.0;
-  for (Index j = 0; j < A.outerSize(); ++j) {
-    double sum = 0.0;
-    for (SparseMatrix::InnerIterator it(A, j); it; ++it)
-      sum += std::abs(it.value());
-    norm = std::max(norm, sum);
-  }
-  return norm;
-}
-
 // Hager's estimate of ‖A⁻¹‖₁ (Higham's form, LAPACK xLACON): maximize ‖A⁻¹x‖₁ over the unit
 // 1-norm ball by a gradient step from x = (1/n)·1, moving to the unit vector e_j where the
 // subgradient A⁻ᵀ sign(A⁻¹x) is largest, until that no longer increases the estimate (at most
@@ -68,7 +56,7 @@ double inverse_one_norm_estimate(ShiftedSolver& solver) {
 double reciprocal_condition_estimate(ShiftedSolver& solver, const SparseMatrix& A) {
   if (A.rows() == 0)
     return 1.0;
-  const double norm = one_norm(A);
+  const double norm = (Eigen::RowVectorXd::Ones(A.rows()) * A.cwiseAbs()).maxCoeff();  // ‖A‖₁
   if (norm == 0.0)
     return 0.0;
   try {
