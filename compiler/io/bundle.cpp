@@ -376,15 +376,14 @@ StateSpace merge(const Sources& sources, const std::string& source_path, const U
   model.state_names = states.first;
   fill_default_names(model);
 
-  std::string digest_input;
+  Sha256 digest;
   std::vector<std::string> formats;
   for (const auto& f : sources.files) {
-    digest_input += f.path.filename().string() + "\n" + f.bytes;
+    digest.update(f.path.filename().string() + "\n").update(f.bytes);
     if (std::find(formats.begin(), formats.end(), f.content.format) == formats.end())
       formats.push_back(f.content.format);
   }
-  model.provenance = {source_path, fmt::format("{}", fmt::join(formats, "+")),
-                      sha256_hex(digest_input)};
+  model.provenance = {source_path, fmt::format("{}", fmt::join(formats, "+")), digest.hex()};
   if (n > 5000) {
     warn(diagnostics, {matrix_file},
          fmt::format("{} states: more than 5000; check the export (flexible bodies with many "

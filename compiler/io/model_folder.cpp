@@ -69,7 +69,7 @@ FolderContents read_folder(const fs::path& folder, long long max_elements) {
     throw InputError({folder.string()}, "expected a model folder with A.mtx, B.mtx and C.mtx");
   }
   FolderContents contents;
-  std::string digest_input;
+  Sha256 digest;
   std::map<std::string, std::pair<fs::path, std::string>> files;  // name -> path, bytes
   for (const char* name : {"A", "B", "C", "D", "E"}) {
     const fs::path file = folder / (std::string(name) + ".mtx");
@@ -83,21 +83,22 @@ FolderContents read_folder(const fs::path& folder, long long max_elements) {
       continue;
     }
     std::string bytes = read_file_bytes(file);
-    digest_input += std::string(name) + ".mtx\n" + bytes;
+    digest.update(std::string(name) + ".mtx\n").update(bytes);
     files.emplace(name, std::pair{file, std::move(bytes)});
   }
   check_declared_shapes(files, folder, max_elements);
-  for (const auto& [name, file] : files) {
+  for (auto& [name, file] : files) {
     contents.matrices.emplace(name,
                               parse_matrix_market(file.second, file.first.string(), max_elements));
+    std::string().swap(file.second);  // the text is parsed: its memory serves the next steps
   }
   const fs::path signals_path = folder / "signals.yaml";
   if (entry_exists(signals_path)) {
     const std::string bytes = read_file_bytes(signals_path);
-    digest_input += "signals.yaml\n" + bytes;
+    digest.update("signals.yaml\n").update(bytes);
     contents.signals = parse_signals_file(bytes, signals_path.string());
   }
-  contents.sha256 = sha256_hex(digest_input);
+  contents.sha256 = digest.hex();
   return contents;
 }
 

@@ -1,7 +1,6 @@
 #include "support/sha256.hpp"
 
-#include <array>
-#include <cstdint>
+#include <algorithm>
 
 namespace rtmor {
 namespace {
@@ -62,37 +61,54 @@ void compress(std::array<std::uint32_t, 8>& h, const unsigned char* block) {
 
 }  // namespace
 
-std::string sha256_hex(std::string_view bytes) {
-  std::array<std::uint32_t, 8> h = {0x6a09e667, 0xbb67ae85, 0x3c6ef372, 0xa54ff53a,
-                                    0x510e527f, 0x9b05688c, 0x1f83d9ab, 0x5be0cd19};
+Sha256& Sha256::update(std::string_view bytes) {
   const auto* data = reinterpret_cast<const unsigned char*>(bytes.data());
-  const std::size_t full_blocks = bytes.size() / 64;
-  for (std::size_t i = 0; i < full_blocks; ++i)
-    compress(h, data + 64 * i);
+  std::size_t size = bytes.size();
+  length_ += size;
+  if (pending_size_ > 0) {
+    const std::size_t taken = std::min(size, pending_.size() - pending_size_);
+    std::copy(data, data + taken, pending_.begin() + static_cast<std::ptrdiff_t>(pending_size_));
+    pending_size_ += taken;
+    data += taken;
+    size -= taken;
+    if (pending_size_ < pending_.size())
+      return *this;
+    compress(state_, pending_.data());
+    pending_size_ = 0;
+  }
+  for (; size >= 64; data += 64, size -= 64)
+    compress(state_, data);
+  std::copy(data, data + size, pending_.begin());
+  pending_size_ = size;
+  return *this;
+}
 
+std::string Sha256::hex() {
   // Padding: a 1 bit, zeros, and the message length in bits as a 64-bit big-endian number.
   std::array<unsigned char, 128> tail{};
-  const std::size_t rest = bytes.size() - 64 * full_blocks;
-  for (std::size_t i = 0; i < rest; ++i)
-    tail[i] = data[64 * full_blocks + i];
-  tail[rest] = 0x80;
-  const std::size_t tail_size = rest < 56 ? 64 : 128;
-  const std::uint64_t bit_length = static_cast<std::uint64_t>(bytes.size()) * 8U;
-  for (std::size_t i = 0; i < 8; ++i) {
+  std::copy(pending_.begin(), pending_.begin() + static_cast<std::ptrdiff_t>(pending_size_),
+            tail.begin());
+  tail[pending_size_] = 0x80;
+  const std::size_t tail_size = pending_size_ < 56 ? 64 : 128;
+  const std::uint64_t bit_length = length_ * 8U;
+  for (std::size_t i = 0; i < 8; ++i)
     tail[tail_size - 1 - i] = static_cast<unsigned char>(bit_length >> (8 * i));
-  }
-  compress(h, tail.data());
+  compress(state_, tail.data());
   if (tail_size == 128)
-    compress(h, tail.data() + 64);
+    compress(state_, tail.data() + 64);
 
   static constexpr char kHex[] = "0123456789abcdef";
   std::string hex;
   hex.reserve(64);
-  for (std::uint32_t word : h) {
+  for (std::uint32_t word : state_) {
     for (int shift = 28; shift >= 0; shift -= 4)
       hex.push_back(kHex[(word >> shift) & 0xFU]);
   }
   return hex;
+}
+
+std::string sha256_hex(std::string_view bytes) {
+  return Sha256().update(bytes).hex();
 }
 
 }  // namespace rtmor

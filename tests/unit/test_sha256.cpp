@@ -24,3 +24,17 @@ TEST_CASE("sha256 pads correctly at the 55/56/64-byte block boundaries") {
         "ffe054fe7ae0cb6dc65c3af9b61d5209f439851db43d0ba5997337df154668eb");
   CHECK(rtmor::sha256_hex(std::string(55, 'a')) != rtmor::sha256_hex(std::string(56, 'a')));
 }
+
+TEST_CASE("sha256 of a message given in pieces equals that of the whole") {
+  // Pieces that end inside a block, exactly at a block end, and span several blocks, so that
+  // every branch of the pending-block bookkeeping runs; the whole message is a FIPS vector.
+  const std::string message(1000000, 'a');
+  for (const std::size_t piece : {std::size_t{1}, std::size_t{7}, std::size_t{63}, std::size_t{64},
+                                  std::size_t{65}, std::size_t{4096}, std::size_t{333333}}) {
+    rtmor::Sha256 digest;
+    for (std::size_t at = 0; at < message.size(); at += piece)
+      digest.update(std::string_view(message).substr(at, piece));
+    CHECK(digest.hex() == "cdc76e5c9914fb9281a1c7e284d73e67f1809a48a497200e046d39ccc7112cd0");
+  }
+  CHECK(rtmor::Sha256().update("ab").update("").update("c").hex() == rtmor::sha256_hex("abc"));
+}
