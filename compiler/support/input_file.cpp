@@ -5,6 +5,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <optional>
@@ -131,14 +132,19 @@ std::string read_input_file(const fs::path& path) {
   const int flags = ::fcntl(fd.get(), F_GETFL);
   if (flags >= 0)
     ::fcntl(fd.get(), F_SETFL, flags & ~O_NONBLOCK);
-  std::string bytes;
   // The size is a hint only (files under /proc claim 0 or terabytes); reading goes to the end.
+  // The bytes are read into the string itself (no bounce buffer: a dense model's A.mtx is
+  // tens of megabytes), which grows by doubling when the file turns out longer than stated.
   constexpr off_t kLargestReservation = off_t{1} << 30;
+  constexpr std::size_t kSmallestGrowth = 65536;
+  std::string bytes;
+  std::size_t size = 0;
   if (st.st_size > 0 && st.st_size <= kLargestReservation)
-    bytes.reserve(static_cast<std::size_t>(st.st_size));
-  char buffer[65536];
+    bytes.resize(static_cast<std::size_t>(st.st_size) + 1);  // + 1: the end is seen at once
   while (true) {
-    const ssize_t got = ::read(fd.get(), buffer, sizeof buffer);
+    if (size == bytes.size())
+      bytes.resize(std::max(2 * bytes.size(), size + kSmallestGrowth));
+    const ssize_t got = ::read(fd.get(), bytes.data() + size, bytes.size() - size);
     if (got == 0)
       break;
     if (got < 0) {
@@ -147,8 +153,9 @@ std::string read_input_file(const fs::path& path) {
       throw InputError({path.string()},
                        fmt::format("reading the file failed: {}", std::strerror(errno)));
     }
-    bytes.append(buffer, static_cast<std::size_t>(got));
+    size += static_cast<std::size_t>(got);
   }
+  bytes.resize(size);
   return bytes;
 }
 
