@@ -98,14 +98,15 @@ Command add_hsv_command(CLI::App& parent) {
             sources.adi_max_iterations = {"--adi-max-iterations"};
             check_reduction_options(reduction, sources, /*needs_order=*/false);
             Diagnostics diagnostics;
-            const SparseStateSpace model =
-                load_sparse_model(options->model, options->load, &diagnostics);
+            // In the form the file stores it: the path choice converts only what its path needs.
+            const StoredModel model =
+                load_stored_model(options->model, options->load, &diagnostics);
             print_diagnostics(diagnostics);
             const HsvResult h = balanced_hsv(model, reduction, sources);
             if (options->json) {
               print_json(h, options->adi);
             } else {
-              print_text(h, *options, model.states());
+              print_text(h, *options, state_count(model));
             }
             return 0;
           }};

@@ -165,14 +165,15 @@ Command add_reduce_command(CLI::App& parent) {
             const ReductionOptions options = reduction_options(*o);
             check_reduction_options(options, cli_sources());  // before the model is read
             Diagnostics diagnostics;
-            const SparseStateSpace model = load_sparse_model(o->model, o->load, &diagnostics);
+            // In the form the file stores it: the path choice converts only what its path needs.
+            const StoredModel model = load_stored_model(o->model, o->load, &diagnostics);
             print_diagnostics(diagnostics);
             const ReductionResult result = reduce_balanced(model, options, cli_sources());
             write_model_folder(result.reduced, o->out);
             if (o->json) {
-              print_json(result, model.states(), options.method, o->adi);
+              print_json(result, state_count(model), options.method, o->adi);
             } else {
-              print_text(result, model.states(), options.method, o->out);
+              print_text(result, state_count(model), options.method, o->out);
             }
             return 0;
           }};

@@ -95,4 +95,16 @@ SparseStateSpace load_sparse_model(const fs::path& path, const LoadOptions& opti
   unknown_model(path);
 }
 
+StoredModel load_stored_model(const fs::path& path, const LoadOptions& options,
+                              Diagnostics* diagnostics) {
+  if (is_model_folder(path)) {
+    StoredModel model = read_stored_model_folder(path, options.reader.max_matrix_elements);
+    std::visit([&](auto& m) { rescale_folder(m, options.units, path, diagnostics); }, model);
+    return model;
+  }
+  if (is_adams_model(path, options.reader))
+    return read_adams_model(path, options.reader, options.units, diagnostics);
+  unknown_model(path);
+}
+
 }  // namespace rtmor

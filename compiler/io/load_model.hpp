@@ -11,6 +11,7 @@
 #include "io/diagnostics.hpp"
 #include "io/reader_options.hpp"
 #include "model/state_space.hpp"
+#include "model/stored_model.hpp"
 #include "model/unit_scaling.hpp"
 
 namespace rtmor {
@@ -27,5 +28,11 @@ StateSpace load_model(const std::filesystem::path& path, const LoadOptions& opti
 SparseStateSpace load_sparse_model(const std::filesystem::path& path,
                                    const LoadOptions& options = {},
                                    Diagnostics* diagnostics = nullptr);
+
+// The same model in the form its source stores it (model/state_space.hpp, StoredModel): a
+// folder as read_stored_model_folder, an Adams export dense. For the commands whose path choice
+// decides which form is needed (hsv, reduce).
+StoredModel load_stored_model(const std::filesystem::path& path, const LoadOptions& options = {},
+                              Diagnostics* diagnostics = nullptr);
 
 }  // namespace rtmor

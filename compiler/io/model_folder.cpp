@@ -134,8 +134,9 @@ bool is_model_folder(const fs::path& path) {
   return fs::is_directory(path, ec) && entry_exists(path / "A.mtx");
 }
 
-SparseStateSpace read_sparse_model_folder(const fs::path& folder, long long max_elements) {
-  const FolderContents contents = read_folder(folder, max_elements);
+namespace {
+
+SparseStateSpace sparse_model(const FolderContents& contents, const fs::path& folder) {
   SparseStateSpace model;
   model.A = contents.matrices.at("A").to_sparse();
   model.B = contents.matrices.at("B").to_dense();
@@ -151,6 +152,37 @@ SparseStateSpace read_sparse_model_folder(const fs::path& folder, long long max_
   apply_signals(model, contents, folder);
   validate(model, folder.string());
   return model;
+}
+
+// The folder's model as it is stored: A in `array` storage and no E.mtx give the dense model
+// with A taken over from the parse, everything else the sparse one.
+StoredModel stored_model(FolderContents& contents, const fs::path& folder) {
+  MatrixMarketMatrix& a = contents.matrices.at("A");
+  if (a.is_sparse || contents.matrices.count("E") > 0)
+    return sparse_model(contents, folder);
+  StateSpace model;
+  model.A = std::move(a.dense);
+  model.B = contents.matrices.at("B").to_dense();
+  model.C = contents.matrices.at("C").to_dense();
+  if (const auto d = contents.matrices.find("D"); d != contents.matrices.end()) {
+    model.D = d->second.to_dense();
+  } else {
+    model.D = Matrix::Zero(model.C.rows(), model.B.cols());
+  }
+  apply_signals(model, contents, folder);
+  validate(model, folder.string());
+  return model;
+}
+
+}  // namespace
+
+SparseStateSpace read_sparse_model_folder(const fs::path& folder, long long max_elements) {
+  return sparse_model(read_folder(folder, max_elements), folder);
+}
+
+StoredModel read_stored_model_folder(const fs::path& folder, long long max_elements) {
+  FolderContents contents = read_folder(folder, max_elements);
+  return stored_model(contents, folder);
 }
 
 StateSpace read_model_folder(const fs::path& folder, long long max_elements) {

@@ -15,6 +15,7 @@
 
 #include "io/reader_options.hpp"
 #include "model/state_space.hpp"
+#include "model/stored_model.hpp"
 
 namespace rtmor {
 
@@ -28,6 +29,12 @@ bool is_model_folder(const std::filesystem::path& path);
 SparseStateSpace read_sparse_model_folder(
     const std::filesystem::path& folder,
     long long max_elements = ReaderOptions{}.max_matrix_elements);
+
+// Reads the folder in the form its files store it (model/state_space.hpp, StoredModel): dense
+// when A.mtx is an `array` and there is no E.mtx (A's parsed values are the model's, with no
+// sparse copy), sparse otherwise (as read_sparse_model_folder). The same checks and values.
+StoredModel read_stored_model_folder(const std::filesystem::path& folder,
+                                     long long max_elements = ReaderOptions{}.max_matrix_elements);
 
 // Reads the folder as a dense model; a non-identity E is folded in (A <- E^-1 A, B <- E^-1 B).
 // A model whose dense A would exceed `max_elements` is refused (InputError) before it is built.

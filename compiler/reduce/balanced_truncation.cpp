@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <memory>
+#include <variant>
 
 #include "analysis/approximation_error.hpp"
 #include "analysis/dc_gain.hpp"
@@ -15,22 +16,28 @@
 namespace rtmor {
 namespace {
 
-// The model the driver reduces, in whichever forms it has: the sparse one when it came from a
-// file (the sparse path needs it, and it gives the DC gain without densifying), the dense
-// standard form when the dense path runs or the caller had nothing else.
+// The model the driver reduces, in whichever forms it has: the sparse one when the sparse path
+// runs or the model came sparse (it gives the DC gain without densifying), the dense standard
+// form when the dense path runs. The caller's form is used in place; the other is built only
+// when the path needs it (a dense file's model reaches the dense path without a sparse copy).
 struct ModelForms {
   const SparseStateSpace* sparse = nullptr;
-  std::optional<StateSpace> dense;
+  const StateSpace* dense = nullptr;
+  std::optional<StateSpace> dense_of_sparse;  // to_dense(*sparse), when the dense path needs it
+  std::optional<SparseStateSpace> sparse_of_dense;  // to_sparse(*dense), for the sparse path
   const StateSpace& any_dense() const { return *dense; }
 };
 
 // Steps 2-3: the path and its factors.
 std::unique_ptr<BalancingPath> balancing_for(ModelForms& forms, const PathChoice& choice,
                                              const ReductionOptions& options, BalancingUse use) {
-  if (choice.sparse())
+  if (choice.sparse()) {
+    if (!forms.sparse)
+      forms.sparse = &forms.sparse_of_dense.emplace(to_sparse(*forms.dense));
     return sparse_balancing(*forms.sparse, options.adi, options.stability_margin, use);
+  }
   if (!forms.dense)
-    forms.dense = to_dense(*forms.sparse);
+    forms.dense = &forms.dense_of_sparse.emplace(to_dense(*forms.sparse));
   return dense_balancing(*forms.dense, options.stability_margin, use);
 }
 
@@ -161,23 +168,22 @@ ReductionResult reduce_balanced(const StateSpace& model, const ReductionOptions&
   check_reduction_options(options, sources);
   validate(model, model.provenance.source_path);
   ModelForms forms;
-  forms.dense = model;
-  if (options.path != ReductionPath::kSparse) {
-    PathChoice dense;
-    dense.reason = "a dense model";
-    return reduce(forms, dense, options, sources);
-  }
-  const SparseStateSpace sparse = to_sparse(model);
-  forms.sparse = &sparse;
-  return reduce(forms, choose_reduction_path(sparse, options), options, sources);
+  forms.dense = &model;
+  return reduce(forms, choose_reduction_path(model, options), options, sources);
 }
 
-HsvResult balanced_hsv(const SparseStateSpace& model, const ReductionOptions& options,
-                       const ReductionOptionSources& sources) {
+ReductionResult reduce_balanced(const StoredModel& model, const ReductionOptions& options,
+                                const ReductionOptionSources& sources) {
+  return std::visit([&](const auto& m) { return reduce_balanced(m, options, sources); }, model);
+}
+
+namespace {
+
+template <typename Model>
+HsvResult hsv_of(const Model& model, ModelForms& forms, const ReductionOptions& options,
+                 const ReductionOptionSources& sources) {
   check_reduction_options(options, sources, /*needs_order=*/false);
   validate(model, model.provenance.source_path);
-  ModelForms forms;
-  forms.sparse = &model;
   HsvResult out;
   out.path = choose_reduction_path(model, options);
   const std::unique_ptr<BalancingPath> path =
@@ -192,6 +198,27 @@ HsvResult balanced_hsv(const SparseStateSpace& model, const ReductionOptions& op
   if (const LowRankGramians* run = path->low_rank_run())
     out.adi = *run;
   return out;
+}
+
+}  // namespace
+
+HsvResult balanced_hsv(const SparseStateSpace& model, const ReductionOptions& options,
+                       const ReductionOptionSources& sources) {
+  ModelForms forms;
+  forms.sparse = &model;
+  return hsv_of(model, forms, options, sources);
+}
+
+HsvResult balanced_hsv(const StateSpace& model, const ReductionOptions& options,
+                       const ReductionOptionSources& sources) {
+  ModelForms forms;
+  forms.dense = &model;
+  return hsv_of(model, forms, options, sources);
+}
+
+HsvResult balanced_hsv(const StoredModel& model, const ReductionOptions& options,
+                       const ReductionOptionSources& sources) {
+  return std::visit([&](const auto& m) { return balanced_hsv(m, options, sources); }, model);
 }
 
 }  // namespace rtmor

@@ -29,6 +29,7 @@
 
 #include "analysis/hinf_norm.hpp"
 #include "model/state_space.hpp"
+#include "model/stored_model.hpp"
 #include "reduce/balancing_path.hpp"
 #include "reduce/low_rank_adi.hpp"
 #include "reduce/reduction_notes.hpp"
@@ -58,8 +59,12 @@ struct ReductionResult {
 // `sources` name where the options came from, for the messages of step 1.
 ReductionResult reduce_balanced(const SparseStateSpace& model, const ReductionOptions& options,
                                 const ReductionOptionSources& sources = {});
-// The same for a model in standard form (E = I); the dense path unless the sparse is forced.
+// The same for a model in standard form (E = I), by the same path choice; it is reduced in
+// place on the dense path and converted only for the sparse one.
 ReductionResult reduce_balanced(const StateSpace& model, const ReductionOptions& options,
+                                const ReductionOptionSources& sources = {});
+// Whichever form the model was read in (model/state_space.hpp, StoredModel).
+ReductionResult reduce_balanced(const StoredModel& model, const ReductionOptions& options,
                                 const ReductionOptionSources& sources = {});
 
 struct HsvResult {
@@ -74,6 +79,10 @@ struct HsvResult {
 
 // Steps 1-3 only; the order options are ignored.
 HsvResult balanced_hsv(const SparseStateSpace& model, const ReductionOptions& options,
+                       const ReductionOptionSources& sources = {});
+HsvResult balanced_hsv(const StateSpace& model, const ReductionOptions& options,
+                       const ReductionOptionSources& sources = {});
+HsvResult balanced_hsv(const StoredModel& model, const ReductionOptions& options,
                        const ReductionOptionSources& sources = {});
 
 }  // namespace rtmor

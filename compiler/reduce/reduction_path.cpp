@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <functional>
 
 #include "model/algebraic_elimination.hpp"
 #include "reduce/shifted_solver.hpp"
@@ -33,9 +34,25 @@ std::string PathChoice::description() const {
   return fmt::format("{} ({})", sparse() ? "sparse low-rank" : "dense", reason);
 }
 
-PathChoice choose_reduction_path(const SparseStateSpace& model, const ReductionOptions& options) {
-  const Index n = model.states();
-  const std::string& where = model.provenance.source_path;
+namespace {
+
+// What the choice needs to know of a model, whichever form it is held in; the factorization cost
+// of A + pE is asked for only when the dense path is over its budget.
+struct PathFacts {
+  Index states = 0, inputs = 0, outputs = 0;
+  double sample_time = 0.0;
+  const std::string* where = nullptr;
+  // E nonsingular, or singular and structurally split (index 1 of the form the sparse path
+  // takes: model/algebraic_elimination.hpp); asked for only when the sparse path is in question.
+  std::function<bool()> sparse_capable_E;
+  std::function<ShiftedSolver::FactorizationCost()> sparse_cost;
+
+  bool is_discrete() const { return sample_time > 0.0; }
+};
+
+PathChoice choose(const PathFacts& model, const ReductionOptions& options) {
+  const Index n = model.states;
+  const std::string& where = *model.where;
   PathChoice choice;
   if (options.path == ReductionPath::kSparse) {
     if (model.is_discrete()) {
@@ -51,7 +68,7 @@ PathChoice choose_reduction_path(const SparseStateSpace& model, const ReductionO
                        "reduce.path: dense in a spec); or use the method sr or bfsr on "
                        "the sparse path");
     }
-    if (has_singular_E(model) && !consistent_index_one_form(model)) {
+    if (!model.sparse_capable_E()) {
       throw InputError({where}, fmt::format("E is singular but not structurally split (the rows "
                                             "and the columns of E without entries must be the "
                                             "same set, the algebraic part): the sparse low-rank "
@@ -70,7 +87,7 @@ PathChoice choose_reduction_path(const SparseStateSpace& model, const ReductionO
     return choice;
   }
   // A singular E the sparse path can take: structurally split, index 1 (or a nonsingular E).
-  const bool sparse_capable_E = !has_singular_E(model) || consistent_index_one_form(model);
+  const bool sparse_capable_E = model.sparse_capable_E();
   if (options.sparse_above) {
     const bool sparse = n > *options.sparse_above && !model.is_discrete() && sparse_capable_E &&
                         options.method != TruncationMethod::kSingularPerturbation;
@@ -103,10 +120,9 @@ PathChoice choose_reduction_path(const SparseStateSpace& model, const ReductionO
         n, dense_text);
     return choice;
   }
-  ShiftedSolver solver(model.A, model.E, false);
-  const ShiftedSolver::FactorizationCost cost = solver.factorization_cost();
+  const ShiftedSolver::FactorizationCost cost = model.sparse_cost();
   const double streamed =
-      8.0 * cost.factor_entries * static_cast<double>(model.inputs() + model.outputs());
+      8.0 * cost.factor_entries * static_cast<double>(model.inputs + model.outputs);
   const double sparse_seconds = kAdiStepsEstimate * (cost.flops + streamed) / kSparseFlopsPerSecond;
   const std::string sparse_text =
       fmt::format("sparse ~{} ({} factor of A + pE: {:.2g} flops, {:.2g} entries, {:g} shifts)",
@@ -117,6 +133,41 @@ PathChoice choose_reduction_path(const SparseStateSpace& model, const ReductionO
   choice.reason = fmt::format("n = {}: {}{}; {}", n, dense_text,
                               dense_fits ? "" : " (over a quarter of the memory)", sparse_text);
   return choice;
+}
+
+}  // namespace
+
+PathChoice choose_reduction_path(const SparseStateSpace& model, const ReductionOptions& options) {
+  PathFacts facts;
+  facts.states = model.states();
+  facts.inputs = model.inputs();
+  facts.outputs = model.outputs();
+  facts.sample_time = model.sample_time;
+  facts.where = &model.provenance.source_path;
+  facts.sparse_capable_E = [&model] {
+    return !has_singular_E(model) || consistent_index_one_form(model);
+  };
+  facts.sparse_cost = [&model] {
+    ShiftedSolver solver(model.A, model.E, false);
+    return solver.factorization_cost();
+  };
+  return choose(facts, options);
+}
+
+PathChoice choose_reduction_path(const StateSpace& model, const ReductionOptions& options) {
+  PathFacts facts;
+  facts.states = model.states();
+  facts.inputs = model.inputs();
+  facts.outputs = model.outputs();
+  facts.sample_time = model.sample_time;
+  facts.where = &model.provenance.source_path;
+  facts.sparse_capable_E = [] { return true; };  // E = I
+  facts.sparse_cost = [&model] {
+    // The pattern the sparse path would factor: A's nonzero entries, E = I.
+    ShiftedSolver solver(model.A.sparseView(), SparseMatrix(), false);
+    return solver.factorization_cost();
+  };
+  return choose(facts, options);
 }
 
 }  // namespace rtmor

@@ -51,5 +51,8 @@ struct PathChoice {
 // Throws InputError (at the model) when the sparse path is forced on what it cannot do: a
 // discrete model (its Lyapunov equations are the continuous ones), or spa, naming the way out.
 PathChoice choose_reduction_path(const SparseStateSpace& model, const ReductionOptions& options);
+// The same rules for a model held dense (E = I): the sparse estimate, when the dense path is
+// over its budget, prices the factorization of A's nonzero pattern; nothing else is converted.
+PathChoice choose_reduction_path(const StateSpace& model, const ReductionOptions& options);
 
 }  // namespace rtmor

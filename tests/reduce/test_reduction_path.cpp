@@ -83,3 +83,35 @@ TEST_CASE("path choice: forced paths, the size threshold, and what only the dens
   o.path = ReductionPath::kAuto;
   CHECK(choose_reduction_path(discrete, o).path == ReductionPath::kDense);
 }
+
+TEST_CASE("path choice: a model held dense is priced by its nonzero pattern, like a sparse one") {
+  // The 40 x 40 lattice (n = 3200, over the dense budget) as a dense standard-form model, as a
+  // MatrixMarket `array` folder or an Adams export would give it: E = diag(I, M) is diagonal,
+  // so E⁻¹A keeps A's pattern and the sparse path stays the cheaper one.
+  const SparseStateSpace sparse = lattice(40, 40);
+  const Vector e = sparse.E.diagonal();
+  REQUIRE(SparseMatrix(sparse.E).nonZeros() == e.size());
+  StateSpace dense;
+  dense.A = Matrix(e.cwiseInverse().asDiagonal() * sparse.A);
+  dense.B = e.cwiseInverse().asDiagonal() * sparse.B;
+  dense.C = sparse.C;
+  dense.D = sparse.D;
+  const PathChoice c = choose_reduction_path(dense, with_order());
+  CHECK(c.path == ReductionPath::kSparse);
+  CHECK(c.reason.find("n = 3200") != std::string::npos);
+  CHECK(c.reason.find("factor of A + pE") != std::string::npos);
+  // A small dense model is dense by the same budget rule, and the forced paths are honoured.
+  StateSpace small;
+  small.A = -Matrix::Identity(4, 4);
+  small.B = Matrix::Ones(4, 1);
+  small.C = Matrix::Ones(1, 4);
+  small.D = Matrix::Zero(1, 1);
+  const PathChoice d = choose_reduction_path(small, with_order());
+  CHECK(d.path == ReductionPath::kDense);
+  CHECK(d.reason.find("within the 30 s budget") != std::string::npos);
+  ReductionOptions forced = with_order();
+  forced.path = ReductionPath::kSparse;
+  CHECK(choose_reduction_path(small, forced).path == ReductionPath::kSparse);
+  small.sample_time = 1e-3;
+  CHECK_THROWS_AS(choose_reduction_path(small, forced), InputError);
+}

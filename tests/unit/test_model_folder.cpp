@@ -223,3 +223,32 @@ TEST_CASE("a folder without C.mtx is refused and writing replaces stale files") 
       ((dir / "m" / "C.mtx").string() + ": missing: a model folder needs C.mtx").c_str(),
       rtmor::InputError);
 }
+
+TEST_CASE("a folder is loaded in the form it stores: dense A without E dense, else sparse") {
+  TempDir dir;
+  // A dense folder (every matrix an `array`), with a time unit so that the rescaling of the
+  // dense form is checked against that of the sparse one.
+  rtmor::StateSpace model = rtmor::test::TwoMass{}.model();
+  rtmor::write_model_folder(model, dir / "dense");
+  rtmor::LoadOptions options;
+  options.units.time = "ms";
+  const rtmor::StoredModel stored = rtmor::load_stored_model(dir / "dense", options);
+  REQUIRE(std::holds_alternative<rtmor::StateSpace>(stored));
+  const rtmor::StateSpace& dense = std::get<rtmor::StateSpace>(stored);
+  const rtmor::StateSpace reference =
+      rtmor::to_dense(rtmor::load_sparse_model(dir / "dense", options));
+  CHECK(dense.A == reference.A);
+  CHECK(dense.B == reference.B);
+  CHECK(dense.C == reference.C);
+  CHECK(dense.D == reference.D);
+  CHECK(dense.state_names == reference.state_names);
+  CHECK(dense.input_names == reference.input_names);
+  CHECK(dense.units.source == reference.units.source);
+  CHECK(dense.provenance.sha256 == reference.provenance.sha256);
+  CHECK(rtmor::state_count(stored) == model.states());
+  // An E.mtx (or a coordinate A) keeps the model sparse: its E is the path's to handle.
+  write_descriptor_folder(dir / "descriptor");
+  const rtmor::StoredModel descriptor = rtmor::load_stored_model(dir / "descriptor");
+  REQUIRE(std::holds_alternative<rtmor::SparseStateSpace>(descriptor));
+  CHECK_FALSE(std::get<rtmor::SparseStateSpace>(descriptor).has_identity_E());
+}
