@@ -5,7 +5,9 @@
 //
 // Numerical aspects: the matrix is factored by LU with partial pivoting; it counts as singular
 // when its reciprocal condition estimate is below n·ε·100, since then the gain is dominated by
-// round-off (a rigid-body mode gives rcond of order ε).
+// round-off (a rigid-body mode gives rcond of order ε). An upper Hessenberg matrix (a real Schur
+// form: the stable part a reduction measures its DC error on) is factored in LAPACK's band
+// storage with one subdiagonal, O(n²) instead of O(n³), by the same pivoting rule.
 #pragma once
 
 #include <optional>
