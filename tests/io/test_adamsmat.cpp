@@ -247,25 +247,36 @@ TEST_CASE("ADAMSMAT2: the header's units are applied, and an option given overri
   Diagnostics diagnostics;
   const StateSpace si = load_model(dir / "plant.mtx", LoadOptions{}, &diagnostics);
   CHECK(si.A == state_space_a());  // SECOND: A and B as written
-  // MILLIMETER: the outputs (here the one row of C) come out in meters.
-  CHECK(si.C(0, 0) == 1e-3);
-  CHECK(si.C(0, 2) == -0.25e-3);
+  // MILLIMETER is the model's length unit, but the file does not say what its input and output
+  // measure, so they keep their values (issue 20: no signal is taken for a length by guess;
+  // before, the one row of C came out multiplied by 1e-3) and each is named in a warning.
+  CHECK(si.C(0, 0) == 1.0);
+  CHECK(si.C(0, 2) == -0.25);
   CHECK(si.units.source.find("ADAMSMAT2 header units (LENGTH=MILLIMETER, TIME=SECOND, "
                              "FORCE=NEWTON, MASS=KILOGRAM)") == 0);
-  CHECK(diagnostics.empty());
-  // An explicit option wins over the file, which a warning names; the unit the option leaves
-  // out (time) still comes from the header.
+  REQUIRE(diagnostics.size() == 2);
+  CHECK(diagnostics[0].message.find("input 'u1' has no known dimension") == 0);
+  CHECK(diagnostics[1].message.find("output 'y1' has no known dimension") == 0);
+  // An explicit option wins over the file, which a warning names; the units the option leaves
+  // out (time, force) still come from the header.
   LoadOptions meters;
   meters.units.length = "m";
   Diagnostics warned;
   const StateSpace as_given = load_model(dir / "plant.mtx", meters, &warned);
   CHECK(as_given.C(0, 0) == 1.0);
   CHECK(as_given.A == state_space_a());
-  REQUIRE(warned.size() == 1);
+  CHECK(as_given.units.source.find("options") == 0);
+  REQUIRE_FALSE(warned.empty());
   CHECK(warned[0].message ==
-        "the ADAMSMAT2 header units say LENGTH=MILLIMETER TIME=SECOND; the options given take "
-        "precedence");
+        "the ADAMSMAT2 header units say LENGTH=MILLIMETER TIME=SECOND FORCE=NEWTON; the options "
+        "given take precedence");
   CHECK(warned[0].where.line == 1);
+  // A time unit in the header rescales A and B (per model time unit -> per second).
+  std::string ms = kStateSpace2017;
+  ms.replace(ms.find("SECOND"), 6, "MILLISECOND");
+  std::ofstream(dir / "ms.mtx", std::ios::binary) << ms;
+  const StateSpace in_ms = load_model(dir / "ms.mtx");
+  CHECK(in_ms.A == state_space_a() / 1e-3);
   // The flexible body through load_model: exit 2 naming the file.
   std::ofstream(dir / "PART_3.mtx", std::ios::binary) << kFlexibleBody2016;
   CHECK_THROWS_WITH_AS(load_model(dir / "PART_3.mtx"),
