@@ -23,12 +23,11 @@ FrequencyResponse::FrequencyResponse(const StateSpace& model)
   CQ_ = model.C * Q;
 }
 
-Eigen::MatrixXcd FrequencyResponse::at_point(std::complex<double> s) const {
+void FrequencyResponse::solve_shifted(std::complex<double> s, Eigen::MatrixXcd& X) const {
   using Complex = std::complex<double>;
   const Index n = H_.rows();
   Eigen::MatrixXcd M = -H_.cast<Complex>();
   M.diagonal().array() += s;
-  Eigen::MatrixXcd X = QtB_.cast<Complex>();
   // Elimination on the single subdiagonal, with adjacent-row pivoting.
   for (Index k = 0; k + 1 < n; ++k) {
     if (std::abs(M(k + 1, k)) > std::abs(M(k, k))) {
@@ -43,6 +42,12 @@ Eigen::MatrixXcd FrequencyResponse::at_point(std::complex<double> s) const {
     X.row(k + 1) -= l * X.row(k);
   }
   M.triangularView<Eigen::Upper>().solveInPlace(X);
+}
+
+Eigen::MatrixXcd FrequencyResponse::at_point(std::complex<double> s) const {
+  using Complex = std::complex<double>;
+  Eigen::MatrixXcd X = QtB_.cast<Complex>();
+  solve_shifted(s, X);
   Eigen::MatrixXcd G = CQ_.cast<Complex>() * X;
   G += D_.cast<Complex>();
   return G;
@@ -59,6 +64,24 @@ double FrequencyResponse::gain(double omega) const {
   if (G.size() == 0)
     return 0.0;
   return Eigen::JacobiSVD<Eigen::MatrixXcd>(G).singularValues()(0);
+}
+
+FrequencyResponse::GainSlope FrequencyResponse::gain_and_slope(double omega) const {
+  using Complex = std::complex<double>;
+  const Complex s(0.0, omega);
+  Eigen::MatrixXcd X = QtB_.cast<Complex>();
+  solve_shifted(s, X);
+  Eigen::MatrixXcd G = CQ_.cast<Complex>() * X;
+  G += D_.cast<Complex>();
+  if (G.size() == 0)
+    return {};
+  // dG/dω = j dG/ds = -j C (sI - A)⁻² B: one more solve with the same shift.
+  Eigen::MatrixXcd Y = X;
+  solve_shifted(s, Y);
+  const Eigen::MatrixXcd dG = Complex(0.0, -1.0) * (CQ_.cast<Complex>() * Y);
+  const Eigen::JacobiSVD<Eigen::MatrixXcd> svd(G, Eigen::ComputeThinU | Eigen::ComputeThinV);
+  const Eigen::VectorXcd u = svd.matrixU().col(0), v = svd.matrixV().col(0);
+  return {svd.singularValues()(0), (u.adjoint() * dG * v)(0).real()};
 }
 
 }  // namespace rtmor

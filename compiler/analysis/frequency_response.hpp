@@ -40,7 +40,20 @@ class FrequencyResponse {
   // Largest singular value of G(jω) (resp. G(e^{jωT})).
   double gain(double omega) const;
 
+  // σ_max(G(jω)) and its slope dσ_max/dω = Re(u₁ᴴ (dG/dω) v₁), where u₁, v₁ are the leading
+  // singular vectors and dG/dω = -j·C (jωI - A)⁻² B (continuous models only: the slope is what
+  // locates a flat peak, where the gain itself changes by less than its round-off). Where two
+  // singular values coincide σ_max is not differentiable; the slope is then that of one of them.
+  struct GainSlope {
+    double gain = 0.0;
+    double slope = 0.0;
+  };
+  GainSlope gain_and_slope(double omega) const;
+
  private:
+  // (sI - H)⁻¹ X in place, for the Hessenberg H (adjacent-row pivoting keeps it Hessenberg).
+  void solve_shifted(std::complex<double> s, Eigen::MatrixXcd& X) const;
+
   Matrix H_, QtB_, CQ_, D_;
   double sample_time_ = 0.0;
 };

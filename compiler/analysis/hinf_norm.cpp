@@ -7,9 +7,11 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <vector>
 
 #include "analysis/frequency_response.hpp"
+#include "analysis/peak_frequency.hpp"
 #include "analysis/poles.hpp"
 #include "support/errors.hpp"
 
@@ -66,6 +68,10 @@ Matrix hamiltonian(const StateSpace& g, double gamma) {
 }  // namespace
 
 HinfNorm hinf_norm(const StateSpace& model, double tol) {
+  return hinf_norm(model, FrequencyBand{}, tol);
+}
+
+HinfNorm hinf_norm(const StateSpace& model, const FrequencyBand& band, double tol) {
   HinfNorm out;
   const bool discrete = model.is_discrete();
   const Eigen::VectorXcd lambda = poles(model.A);
@@ -76,25 +82,39 @@ HinfNorm hinf_norm(const StateSpace& model, double tol) {
     }
   }
   const StateSpace g = discrete ? bilinear_to_continuous(model) : model;
+  // The bilinear model's frequency ν and the model's ω: ν = tan(ωT/2), ω = 2·atan(ν)/T.
   const auto to_model_frequency = [&](double nu) {
     return discrete ? 2.0 * std::atan(nu) / model.sample_time : nu;
   };
+  const auto to_bilinear_frequency = [&](double omega) {
+    if (!discrete)
+      return omega;
+    const double half_turn = std::numbers::pi / model.sample_time;
+    return omega >= half_turn ? std::numeric_limits<double>::infinity()
+                              : std::tan(0.5 * omega * model.sample_time);
+  };
+  const double low = to_bilinear_frequency(band.low), high = to_bilinear_frequency(band.high);
+  const auto in_band = [&](double nu) { return nu >= low && nu <= high; };
   StateSpace gc = g;
   gc.sample_time = 0.0;
   const FrequencyResponse response(gc);
 
-  // Initial lower bound: ω = 0, ω = ∞ (σ_max(D)) and the pole frequencies.
-  double lower = response.gain(0.0), peak = 0.0;
+  // Initial lower bound: the band's edges (ω = 0 and ω = ∞, σ_max(D), for the whole axis) and
+  // the pole frequencies inside the band.
   const double at_infinity =
       g.D.size() == 0 ? 0.0 : Eigen::JacobiSVD<Matrix>(g.D).singularValues()(0);
-  if (at_infinity > lower) {
-    lower = at_infinity;
-    peak = std::numeric_limits<double>::infinity();
+  const auto gain_at = [&](double nu) { return std::isinf(nu) ? at_infinity : response.gain(nu); };
+  double lower = gain_at(low), peak = low;
+  if (const double value = gain_at(high); value > lower) {
+    lower = value;
+    peak = high;
   }
   for (const auto& l : poles(g.A)) {
     if (l.imag() < 0.0)
       continue;
     for (const double w : {l.imag(), std::abs(l)}) {
+      if (!in_band(w))
+        continue;
       const double value = response.gain(w);
       if (value > lower) {
         lower = value;
@@ -102,7 +122,7 @@ HinfNorm hinf_norm(const StateSpace& model, double tol) {
       }
     }
   }
-  if (lower == 0.0 || g.states() == 0) {
+  if (lower == 0.0 || g.states() == 0 || low == high) {
     out.value = lower;
     out.upper = lower;
     out.frequency = to_model_frequency(peak);
@@ -124,9 +144,12 @@ HinfNorm hinf_norm(const StateSpace& model, double tol) {
     }
     std::sort(crossings.begin(), crossings.end());
     // Between consecutive crossings σ_max - γ keeps its sign, so a genuine crossing pair has a
-    // midpoint above γ; when none is, the candidates were round-off and ‖G‖∞ < γ.
+    // midpoint above γ; when none is, the candidates were round-off and the norm is below γ.
     for (std::size_t i = 0; i + 1 < crossings.size(); ++i) {
-      const double mid = 0.5 * (crossings[i] + crossings[i + 1]);
+      const double from = std::max(crossings[i], low), to = std::min(crossings[i + 1], high);
+      if (!(from < to))
+        continue;
+      const double mid = 0.5 * (from + to);
       const double value = response.gain(mid);
       if (value > lower) {
         lower = value;
@@ -138,6 +161,14 @@ HinfNorm hinf_norm(const StateSpace& model, double tol) {
   }
   if (out.iterations > kMaxIterations)
     throw NumericalError("the H-infinity norm iteration did not converge");
+  if (peak > 0.0 && std::isfinite(peak)) {
+    const PeakFrequency refined = refine_peak_frequency(response, peak, low, high);
+    if (refined.refined) {
+      peak = refined.frequency;
+      lower = std::max(lower, refined.gain);
+      out.frequency_refined = true;
+    }
+  }
   out.value = lower;
   out.upper = (1.0 + 2.0 * tol) * lower;
   out.frequency = to_model_frequency(peak);

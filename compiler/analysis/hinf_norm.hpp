@@ -18,6 +18,12 @@
 //   midpoints raise nothing), ‖G‖∞ < γ and the bounds are final. Convergence is quadratic.
 //   A discrete model is first mapped to continuous time by the bilinear transform
 //   z = (1 + s)/(1 - s), which leaves the H∞ norm unchanged.
+//   Over a band [ω_lo, ω_hi] (the band-limited norm sup over the band only) the same iteration
+//   runs with the band's edges as starting points and each crossing interval clipped to the
+//   band before its midpoint is taken: since the gain at the edges is already below γ, every
+//   part of the band where σ_max > γ lies between two crossings inside it.
+//   Finally the peak frequency is refined as a zero of dσ_max/dω (analysis/peak_frequency.hpp):
+//   the level set certifies the value, not where it is attained.
 //
 // References
 //   S. Boyd, V. Balakrishnan, "A regularity result for the singular values of a transfer matrix
@@ -36,6 +42,8 @@
 //   eigenvalue on or right of the imaginary axis (resp. on or outside the unit circle).
 #pragma once
 
+#include <limits>
+
 #include "model/state_space.hpp"
 
 namespace rtmor {
@@ -45,10 +53,21 @@ inline constexpr double kDefaultHinfTolerance = 1e-9;
 struct HinfNorm {
   double value = 0.0;      // the certified lower bound, attained at `frequency`
   double upper = 0.0;      // (1 + 2·tol)·value
-  double frequency = 0.0;  // rad/s (continuous ω; discrete ω with z = e^{jωT})
+  double frequency = 0.0;  // rad/s (continuous ω; discrete ω with z = e^{jωT}); may be +∞
   int iterations = 0;
+  bool frequency_refined = false;  // the peak was located as a zero of the gain's slope
+};
+
+// A frequency interval in rad/s, 0 ≤ low ≤ high ≤ ∞ (discrete: high ≤ π/T).
+struct FrequencyBand {
+  double low = 0.0;
+  double high = std::numeric_limits<double>::infinity();
 };
 
 HinfNorm hinf_norm(const StateSpace& model, double tol = kDefaultHinfTolerance);
+
+// sup over ω in `band` of σ_max(G(jω)) (discrete: of G(e^{jωT})).
+HinfNorm hinf_norm(const StateSpace& model, const FrequencyBand& band,
+                   double tol = kDefaultHinfTolerance);
 
 }  // namespace rtmor

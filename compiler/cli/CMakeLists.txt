@@ -12,4 +12,5 @@ target_sources(rtmor PRIVATE
   command_discretize.cpp
   command_compile.cpp
   command_compare.cpp
+  command_norm.cpp
 )

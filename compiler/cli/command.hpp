@@ -19,5 +19,6 @@ Command add_compile_command(CLI::App& parent);
 Command add_hsv_command(CLI::App& parent);
 Command add_reduce_command(CLI::App& parent);
 Command add_compare_command(CLI::App& parent);
+Command add_norm_command(CLI::App& parent);
 
 }  // namespace rtmor::cli

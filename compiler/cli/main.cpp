@@ -42,7 +42,7 @@ int main(int argc, char** argv) {
       rtmor::cli::add_info_command(app),       rtmor::cli::add_convert_command(app),
       rtmor::cli::add_discretize_command(app), rtmor::cli::add_compile_command(app),
       rtmor::cli::add_hsv_command(app),        rtmor::cli::add_reduce_command(app),
-      rtmor::cli::add_compare_command(app),
+      rtmor::cli::add_compare_command(app),    rtmor::cli::add_norm_command(app),
   };
 
   std::string activity = "read the command line", input;
