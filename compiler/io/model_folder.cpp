@@ -69,7 +69,7 @@ FolderContents read_folder(const fs::path& folder, long long max_elements) {
     throw InputError({folder.string()}, "expected a model folder with A.mtx, B.mtx and C.mtx");
   }
   FolderContents contents;
-  std::string digest_input;
+  Sha256 digest;
   std::map<std::string, std::pair<fs::path, std::string>> files;  // name -> path, bytes
   for (const char* name : {"A", "B", "C", "D", "E"}) {
     const fs::path file = folder / (std::string(name) + ".mtx");
@@ -83,21 +83,22 @@ FolderContents read_folder(const fs::path& folder, long long max_elements) {
       continue;
     }
     std::string bytes = read_file_bytes(file);
-    digest_input += std::string(name) + ".mtx\n" + bytes;
+    digest.update(std::string(name) + ".mtx\n").update(bytes);
     files.emplace(name, std::pair{file, std::move(bytes)});
   }
   check_declared_shapes(files, folder, max_elements);
-  for (const auto& [name, file] : files) {
+  for (auto& [name, file] : files) {
     contents.matrices.emplace(name,
                               parse_matrix_market(file.second, file.first.string(), max_elements));
+    std::string().swap(file.second);  // the text is parsed: its memory serves the next steps
   }
   const fs::path signals_path = folder / "signals.yaml";
   if (entry_exists(signals_path)) {
     const std::string bytes = read_file_bytes(signals_path);
-    digest_input += "signals.yaml\n" + bytes;
+    digest.update("signals.yaml\n").update(bytes);
     contents.signals = parse_signals_file(bytes, signals_path.string());
   }
-  contents.sha256 = sha256_hex(digest_input);
+  contents.sha256 = digest.hex();
   return contents;
 }
 
@@ -133,8 +134,9 @@ bool is_model_folder(const fs::path& path) {
   return fs::is_directory(path, ec) && entry_exists(path / "A.mtx");
 }
 
-SparseStateSpace read_sparse_model_folder(const fs::path& folder, long long max_elements) {
-  const FolderContents contents = read_folder(folder, max_elements);
+namespace {
+
+SparseStateSpace sparse_model(const FolderContents& contents, const fs::path& folder) {
   SparseStateSpace model;
   model.A = contents.matrices.at("A").to_sparse();
   model.B = contents.matrices.at("B").to_dense();
@@ -150,6 +152,37 @@ SparseStateSpace read_sparse_model_folder(const fs::path& folder, long long max_
   apply_signals(model, contents, folder);
   validate(model, folder.string());
   return model;
+}
+
+// The folder's model as it is stored: A in `array` storage and no E.mtx give the dense model
+// with A taken over from the parse, everything else the sparse one.
+StoredModel stored_model(FolderContents& contents, const fs::path& folder) {
+  MatrixMarketMatrix& a = contents.matrices.at("A");
+  if (a.is_sparse || contents.matrices.count("E") > 0)
+    return sparse_model(contents, folder);
+  StateSpace model;
+  model.A = std::move(a.dense);
+  model.B = contents.matrices.at("B").to_dense();
+  model.C = contents.matrices.at("C").to_dense();
+  if (const auto d = contents.matrices.find("D"); d != contents.matrices.end()) {
+    model.D = d->second.to_dense();
+  } else {
+    model.D = Matrix::Zero(model.C.rows(), model.B.cols());
+  }
+  apply_signals(model, contents, folder);
+  validate(model, folder.string());
+  return model;
+}
+
+}  // namespace
+
+SparseStateSpace read_sparse_model_folder(const fs::path& folder, long long max_elements) {
+  return sparse_model(read_folder(folder, max_elements), folder);
+}
+
+StoredModel read_stored_model_folder(const fs::path& folder, long long max_elements) {
+  FolderContents contents = read_folder(folder, max_elements);
+  return stored_model(contents, folder);
 }
 
 StateSpace read_model_folder(const fs::path& folder, long long max_elements) {
