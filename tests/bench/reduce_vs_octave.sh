@@ -7,8 +7,10 @@
 #   defaults: build, 3 repetitions, sizes 500 1000. Needs octave-cli with `pkg load control`.
 # rtmor is timed as a process (reading the folder, the reduction, writing the result); Octave
 # only inside `btamodred` (tic/toc, its start-up and file reading left out), so the ratio is in
-# Octave's favour. Both with one BLAS thread. Prints one line per model with the medians and
-# rtmor/Octave.
+# Octave's favour. Both with one BLAS thread. Prints one line per model with the medians of the
+# wall times and of the CPU times (user + system; Octave's `cputime` around `btamodred`) and
+# both ratios rtmor/Octave. On a shared machine the CPU-time ratio is the steadier one: wall
+# time there measures the other jobs as much as the two programs.
 set -euo pipefail
 
 build=${1:-build}
@@ -30,8 +32,8 @@ function bt_octave(folder, order)
   A = read_mtx([folder '/A.mtx']); B = read_mtx([folder '/B.mtx']);
   C = read_mtx([folder '/C.mtx']); D = read_mtx([folder '/D.mtx']);
   sys = ss(A, B, C, D);
-  tic; r = btamodred(sys, order); t = toc;
-  printf('%.6f %d\n', t, size(r.a, 1));
+  c = cputime; tic; r = btamodred(sys, order); t = toc; c = cputime - c;
+  printf('%.6f %.6f %d\n', t, c, size(r.a, 1));
 end
 function M = read_mtx(file)
   f = fopen(file, 'r'); line = fgetl(f);
@@ -44,23 +46,30 @@ OCT
 median() { sort -g | awk '{ v[NR] = $1 } END { print v[int((NR + 1) / 2)] }'; }
 now() { date +%s.%N; }
 
-printf '%-10s %6s %10s %10s %8s\n' model n rtmor_s octave_s ratio
+printf '%-10s %6s %10s %10s %8s %10s %10s %8s\n' model n rtmor_s octave_s ratio \
+  rtmor_cpu octave_cpu cpu_ratio
 for kind in structure chain; do
   for n in "${sizes[@]}"; do
     model="$work/${kind}_$n"
     "$bench" generate "$kind" "$n" "$model"
-    : >"$work/r.txt"; : >"$work/o.txt"
+    : >"$work/r.txt"; : >"$work/o.txt"; : >"$work/rc.txt"; : >"$work/oc.txt"
     for ((i = 0; i < reps; i++)); do
       t0=$(now)
-      "$rtmor" reduce "$model" --order 20 --dense --quiet -o "$work/out" >/dev/null
+      TIMEFORMAT='%U %S'
+      { time "$rtmor" reduce "$model" --order 20 --dense --quiet -o "$work/out" >/dev/null; } \
+        2>"$work/cpu.txt"
       t1=$(now)
       awk -v a="$t0" -v b="$t1" 'BEGIN { print b - a }' >>"$work/r.txt"
+      awk '{ print $1 + $2 }' "$work/cpu.txt" >>"$work/rc.txt"
       (cd "$work" && octave-cli --no-gui -q -W --eval \
-        "source('bt_octave.m'); bt_octave('$model', 20);" 2>/dev/null) | tail -1 | cut -d' ' -f1 \
-        >>"$work/o.txt"
+        "source('bt_octave.m'); bt_octave('$model', 20);" 2>/dev/null) | tail -1 >"$work/oct.txt"
+      cut -d' ' -f1 "$work/oct.txt" >>"$work/o.txt"
+      cut -d' ' -f2 "$work/oct.txt" >>"$work/oc.txt"
     done
     tr=$(median <"$work/r.txt"); to=$(median <"$work/o.txt")
-    printf '%-10s %6d %10.3f %10.3f %8.2f\n' "$kind" "$n" "$tr" "$to" \
-      "$(awk -v a="$tr" -v b="$to" 'BEGIN { print a / b }')"
+    cr=$(median <"$work/rc.txt"); co=$(median <"$work/oc.txt")
+    printf '%-10s %6d %10.3f %10.3f %8.2f %10.3f %10.3f %8.2f\n' "$kind" "$n" "$tr" "$to" \
+      "$(awk -v a="$tr" -v b="$to" 'BEGIN { print a / b }')" "$cr" "$co" \
+      "$(awk -v a="$cr" -v b="$co" 'BEGIN { print a / b }')"
   done
 done
