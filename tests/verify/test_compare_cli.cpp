@@ -232,19 +232,19 @@ TEST_CASE("rtmor compare: emitted code skipped without a compiler, failing when 
   CHECK(r.out.find("emitted_relative") != std::string::npos);
 }
 
-TEST_CASE("rtmor compare: a 20 000-state sparse lattice against its reduced model, not densified") {
-  // A 100 x 100 structural lattice (n = 20 000, rtmor-generate's model), damped enough that
-  // hsv_tol 1e-5 gives a reduced model of about 25 states whose errors are far below the
-  // limits, reduced on the sparse path. Densified it would be 3.2 GB per matrix and an O(n³)
-  // Hessenberg form; sparse, each of the 20 frequencies is one LU and the time responses one LU
-  // for all 2 x 1000 steps (the response needs about half a second to cross the lattice from the
-  // input node to the output node) (the benchmark records time and peak memory,
-  // docs/performance.md).
+TEST_CASE("rtmor compare: a 5 000-state sparse lattice against its reduced model, not densified") {
+  // A 50 x 50 structural lattice (n = 5 000, rtmor-generate's model), damped enough that
+  // hsv_tol 1e-5 gives a small reduced model whose errors are far below the limits, reduced on
+  // the sparse path. The spec forces `path: sparse` (at this size the cost estimate might pick
+  // the dense path), and the report must say the full model's responses came from its sparse
+  // form: each of the 20 frequencies one LU, the time responses one LU for all 2 x 1000 steps.
+  // A quarter of the benchmark's 20 000 states (23.7 s, 330 MB there; docs/performance.md,
+  // "rtmor compare on large models") keeps the test to seconds, under the sanitizers too.
   const TempDir dir;
   const auto model = dir / "lattice";
   rtmor::LatticeParameters p;
-  p.nx = 100;
-  p.ny = 100;
+  p.nx = 50;
+  p.ny = 50;
   p.alpha = 10.0;
   p.beta = 5e-3;
   rtmor::write_model_folder(rtmor::lattice_model(p), model);
@@ -265,7 +265,7 @@ TEST_CASE("rtmor compare: a 20 000-state sparse lattice against its reduced mode
       run_rtmor("compare " + shell_word(spec) + " --no-emitted --json " + shell_word(json_path));
   INFO(r.out << r.err);
   REQUIRE(r.exit_code == 0);
-  CHECK(r.out.find("full 20000 states") != std::string::npos);
+  CHECK(r.out.find("full 5000 states") != std::string::npos);
   CHECK(r.out.find("full model   sparse") != std::string::npos);
   CHECK(r.out.find("time         full = trapezoidal rule at the step 0.001 s") !=
         std::string::npos);
