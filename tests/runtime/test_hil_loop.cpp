@@ -47,16 +47,17 @@ TEST_CASE("hil loop: 2 s at 5 kHz, the washer model tracked by the simulated sha
   const auto records = run_logged(loop, ring, result);
   CHECK(result.ran_to_end);
   CHECK(loop.safety().trip_count() == 0);
-  // Every release up to the last cycle's is either a cycle or a skipped period, and the last
-  // cycle is released before the end (its own skipped periods may reach past it).
+  // Every release of the run is either a cycle or a skipped period, exactly: the last cycle's
+  // skipped periods stop at the run's end.
   REQUIRE(records.size() == loop.monitor().cycles());
   const auto& last = records.back();
   const std::int64_t last_release = last.release_ns / f.config.period;
   CHECK(last.release_ns % f.config.period == 0);
   CHECK(last_release == static_cast<std::int64_t>(loop.monitor().cycles()) - 1 +
                             loop.monitor().skipped_periods() - last.skipped_periods);
-  CHECK(last_release < 10000);
-  CHECK(last_release + 1 + last.skipped_periods >= 10000);
+  CHECK(last_release + 1 + last.skipped_periods == 10000);
+  CHECK(loop.monitor().cycles() + static_cast<std::uint64_t>(loop.monitor().skipped_periods()) ==
+        10000);
   CHECK(loop.monitor().wake_latency().count() == loop.monitor().cycles());
   // The washer moves by millimetres (40 N on 6000 N/m + the strut) and the shaker follows it
   // to within a few percent of that.
@@ -105,6 +106,37 @@ TEST_CASE("hil loop: an injected 5 ms overrun is detected, the missed periods sk
   CHECK(records[201].release_ns - records[200].release_ns ==
         (1 + records[200].skipped_periods) * 1'000'000);
   CHECK(loop.monitor().overruns() >= 1);
+}
+
+TEST_CASE("hil loop: an overrun in the last cycle skips no period past the run's end") {
+  // The last of 300 releases at 1 kHz takes 5 ms longer: its end is 5 periods past the run's
+  // end, which before counted 5 skipped periods that were never part of the run (the rig
+  // demo's summary then said 5004 cycles + skipped for a 5000-release run).
+  rtmor::test::RigFixture<1000> f;
+  f.config.releases = 300;
+  f.config.faults.overrun_cycle = 299;
+  f.config.faults.overrun_count = 1;
+  f.config.faults.overrun_extra = 5'000'000;
+  f.config.overrun.max_consecutive = 0;  // count and continue
+  f.config.overrun.max_in_window = 0;
+  SpscRing<CycleRecord> ring(1024);
+  HilLoop<decltype(f.model)> loop(f.model, f.rig, &f.rig, f.rig, f.config, &ring);
+  HilRunResult result;
+  const auto records = run_logged(loop, ring, result);
+  CHECK(result.ran_to_end);
+  REQUIRE(!records.empty());
+  const auto& last = records.back();
+  // The last cycle's release plus its skipped periods ends exactly at the 300th release.
+  CHECK(last.release_ns % f.config.period == 0);
+  CHECK(last.release_ns / f.config.period + 1 + last.skipped_periods == 300);
+  // When the loaded machine skipped nothing earlier, the last cycle is cycle 299, the injected
+  // overrun (otherwise the run had fewer cycles and 299 never came; the counts above still hold).
+  if (records.size() == 300) {
+    CHECK(last.overrun == 1);
+    CHECK(last.exec_ns >= 5'000'000);
+    CHECK(last.skipped_periods == 0);
+  }
+  CHECK(result.cycles + static_cast<std::uint64_t>(loop.monitor().skipped_periods()) == 300);
 }
 
 TEST_CASE(

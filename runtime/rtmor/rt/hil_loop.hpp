@@ -137,7 +137,12 @@ class HilLoop {
       const DeadlineVerdict verdict = monitor_.record(release, wake, end);
       if (verdict == DeadlineVerdict::stop)
         safety_.trip(cycle, TripCause::overrun_policy, static_cast<double>(end - release));
-      const std::int64_t skipped = timer_.advance(end);
+      std::int64_t skipped = timer_.advance(end);
+      // Releases after the run's last one are not missed, the run is over: counting them
+      // would break cycles + skipped periods = releases, the accounting a rig report checks.
+      const std::uint64_t releases_left = config_.releases - release_index - 1;
+      if (static_cast<std::uint64_t>(skipped) > releases_left)
+        skipped = static_cast<std::int64_t>(releases_left);
       monitor_.add_skipped_periods(skipped);
       ++cycles_;
       release_index += 1 + static_cast<std::uint64_t>(skipped);
