@@ -1,5 +1,6 @@
-// `rtmor reduce MODEL (--order N | --hsv-tol T | --error-budget E) [--method sr|bfsr|spa]
-//  [--stability-margin A] [--dense | --sparse | --sparse-above N] [ADI options] -o OUTDIR
+// `rtmor reduce MODEL (--order N | --hsv-tol T | --error-budget E)
+//  [--method sr|bfsr|spa|fl-bfsr] [--band-hz LO HI]... [--stability-margin A] [--dense | --sparse |
+//  --sparse-above N] [ADI options] -o OUTDIR
 //  [--json]`: balanced truncation by the library's one driver (reduce/balanced_truncation.hpp):
 // the path chosen by cost (reduce/reduction_path.hpp), the stable part reduced and the marginal
 // and unstable part kept exactly. Writes the reduced model as a MatrixMarket folder with the
@@ -29,6 +30,7 @@ struct ReduceCliOptions {
   std::string model, out, method = "bfsr";
   std::optional<Index> order;
   std::optional<double> hsv_tol, error_budget;
+  std::vector<std::pair<double, double>> bands_hz;
   double stability_margin = kDefaultStabilityMargin;
   bool json = false;
   LoadOptions load;
@@ -47,6 +49,8 @@ ReductionOptions reduction_options(const ReduceCliOptions& o) {
   options.order = o.order;
   options.hsv_tolerance = o.hsv_tol;
   options.error_budget = o.error_budget;
+  for (const auto& [low, high] : o.bands_hz)
+    options.bands.push_back({2 * M_PI * low, 2 * M_PI * high});
   options.stability_margin = o.stability_margin;
   apply_path_options(o.path, options);
   options.adi = make_adi_options(o.adi);
@@ -61,6 +65,7 @@ ReductionOptionSources cli_sources() {
   s.error_budget = {"--error-budget"};
   s.stability_margin = {"--stability-margin"};
   s.method = {"--method"};
+  s.bands = {"--band-hz"};
   s.adi_tolerance = {"--adi-tol"};
   s.adi_max_iterations = {"--adi-max-iterations"};
   return s;
@@ -83,6 +88,19 @@ void print_json(const ReductionResult& result, Index full_states, TruncationMeth
       result.hinf_norm ? std::optional<double>(result.hinf_norm->frequency / (2 * M_PI))
                        : std::nullopt);
   out["minimal_order"] = optional_json(result.minimal_order);
+  if (method == TruncationMethod::kFrequencyLimited) {
+    nlohmann::ordered_json bands = nlohmann::ordered_json::array();
+    for (const FrequencyBand& band : result.bands)
+      bands.push_back({band.low / (2 * M_PI), band.high / (2 * M_PI)});
+    out["bands_hz"] = bands;
+    out["band_error"] = optional_json(result.band_error);
+    out["band_norm"] = optional_json(
+        result.band_norm ? std::optional<double>(result.band_norm->value) : std::nullopt);
+    out["band_error_relative"] =
+        optional_json(result.band_error && result.band_norm && result.band_norm->value > 0.0
+                          ? std::optional<double>(*result.band_error / result.band_norm->value)
+                          : std::nullopt);
+  }
   out["notes"] = notes_json(result.notes);
   out["path"] = result.path.name();
   out["path_reason"] = result.path.reason;
@@ -103,7 +121,25 @@ void print_text(const ReductionResult& result, Index full_states, TruncationMeth
   }
   if (result.kept_unstable > 0)
     fmt::print("separation     {}\n", separation_text(result.separation));
-  fmt::print("error bound    2*sum(discarded sigma) = {:.6e}\n", result.error_bound);
+  if (method == TruncationMethod::kFrequencyLimited) {
+    std::string bands;
+    for (const FrequencyBand& band : result.bands)
+      bands += fmt::format("{}[{:g}, {:g}]", bands.empty() ? "" : " ", band.low / (2 * M_PI),
+                           band.high / (2 * M_PI));
+    fmt::print("bands          {} Hz (no a-priori error bound: the in-band error is measured)\n",
+               bands);
+    if (result.band_error)
+      fmt::print("in-band error  {:.6e}\n", *result.band_error);
+    if (result.band_norm) {
+      fmt::print("in-band norm   {:.6e} of the full model, at {:.6g} Hz\n", result.band_norm->value,
+                 result.band_norm->frequency / (2 * M_PI));
+      if (result.band_error && result.band_norm->value > 0.0)
+        fmt::print("in-band error  {:.3e} relative to the in-band norm\n",
+                   *result.band_error / result.band_norm->value);
+    }
+  } else {
+    fmt::print("error bound    2*sum(discarded sigma) = {:.6e}\n", result.error_bound);
+  }
   if (result.hinf_error)
     fmt::print("hinf error     {:.6e}\n", *result.hinf_error);
   if (result.dc_gain_error)
@@ -128,13 +164,15 @@ Command add_reduce_command(CLI::App& parent) {
                     ->check(integer_in(0, kMaxStateCount));
   auto* tol = app->add_option("--hsv-tol", o->hsv_tol, "Keep sigma_i > T*sigma_1")
                   ->check(finite_non_negative());
-  auto* budget = app->add_option("--error-budget", o->error_budget,
-                                 "Smallest order with 2*sum(discarded sigma) <= E")
-                     ->check(finite_non_negative());
+  auto* budget =
+      app->add_option("--error-budget", o->error_budget,
+                      "Smallest order with 2*sum(discarded sigma) <= E (fl-bfsr: with the "
+                      "measured in-band error <= E)")
+          ->check(finite_non_negative());
   order->excludes(tol)->excludes(budget);
   tol->excludes(budget);
   app->add_option("--method", o->method,
-                  fmt::format("{} (spa: dense path only)", kTruncationMethodNames))
+                  fmt::format("{} (spa, fl-bfsr: dense path only)", kTruncationMethodNames))
       ->capture_default_str()
       ->check(CLI::Validator(
           [](const std::string& name) {
@@ -145,6 +183,9 @@ Command add_reduce_command(CLI::App& parent) {
                                      kTruncationMethodNames);
           },
           "METHOD"));
+  app->add_option("--band-hz", o->bands_hz,
+                  "fl-bfsr: a frequency band LO HI in Hz (repeat for several)")
+      ->check(finite_non_negative());
   app->add_option("--stability-margin", o->stability_margin,
                   "Poles with |Re p| <= margin*max(1,|p|) count as marginal")
       ->capture_default_str()

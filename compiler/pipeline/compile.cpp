@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "emit/c_wrapper.hpp"
 #include "emit/cpp_header.hpp"
@@ -122,13 +123,22 @@ CompileOutput compile_model(const CompileSpec& spec) {
     }
     const ReductionResult reduction = reduce_balanced(full, *spec.reduce, spec.reduce_sources);
     provenance.hsv = reduction.hsv;
-    provenance.error_bound = reduction.error_bound;
     provenance.reduction_notes = reduction.notes_text();
-    result.summary += fmt::format(
-        "reduced      {} -> {} states ({} marginal/unstable kept), {}, bound 2*sum(tail) = "
-        "{:.3e}\n",
-        full.states(), reduction.order, reduction.kept_unstable, to_string(spec.reduce->method),
-        reduction.error_bound);
+    if (std::isfinite(reduction.error_bound)) {
+      provenance.error_bound = reduction.error_bound;
+      result.summary += fmt::format(
+          "reduced      {} -> {} states ({} marginal/unstable kept), {}, bound 2*sum(tail) = "
+          "{:.3e}\n",
+          full.states(), reduction.order, reduction.kept_unstable, to_string(spec.reduce->method),
+          reduction.error_bound);
+    } else {
+      // fl-bfsr has no a-priori bound; its measured in-band error takes the bound's place.
+      result.summary += fmt::format(
+          "reduced      {} -> {} states ({} marginal/unstable kept), {}, in-band error {}\n",
+          full.states(), reduction.order, reduction.kept_unstable, to_string(spec.reduce->method),
+          reduction.band_error ? fmt::format("{:.3e}", *reduction.band_error)
+                               : std::string("not computed"));
+    }
     result.summary += fmt::format("             path {}\n", reduction.path.description());
     for (const ReductionNote& note : reduction.notes)
       result.summary += "             " + note.message + "\n";

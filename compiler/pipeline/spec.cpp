@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <numbers>
 
 #include "emit/generated_identifiers.hpp"
 #include "io/number_token.hpp"
@@ -176,6 +177,25 @@ CompileSpec load_compile_spec(const std::filesystem::path& file) {
        [&](const YAML::Node& v) {
          spec.reduce->stability_margin = in.number(v, "reduce.stability_margin");
          sources.stability_margin = in.at(v);
+       }},
+      {"band_hz",
+       [&](const YAML::Node& v) {
+         // [low, high], or a list of such bands: [[low, high], [low, high]].
+         const auto band = [&](const YAML::Node& b, const std::string& key) {
+           if (!b.IsSequence() || b.size() != 2 || !b[0].IsScalar())
+             in.fail(b, fmt::format("'{}' must be a band [low, high] in Hz, or a list of bands "
+                                    "[[low, high], ...]",
+                                    key));
+           const double low = in.number(b[0], key + "[0]"), high = in.number(b[1], key + "[1]");
+           spec.reduce->bands.push_back({2 * std::numbers::pi * low, 2 * std::numbers::pi * high});
+         };
+         if (v.IsSequence() && v.size() > 0 && v[0].IsSequence()) {
+           for (std::size_t i = 0; i < v.size(); ++i)
+             band(v[i], fmt::format("reduce.band_hz[{}]", i));
+         } else {
+           band(v, "reduce.band_hz");
+         }
+         sources.bands = in.at(v);
        }},
       {"path",
        [&](const YAML::Node& v) {
@@ -484,6 +504,13 @@ CompileSpec load_compile_spec(const std::filesystem::path& file) {
       o.emplace_back("reduce.stability_margin", fmt::format("{}", spec.reduce->stability_margin));
     if (sources.path.line > 0)
       o.emplace_back("reduce.path", std::string(to_string(spec.reduce->path)));
+    if (!spec.reduce->bands.empty()) {
+      std::string bands;
+      for (const FrequencyBand& b : spec.reduce->bands)
+        bands += fmt::format("{}[{}, {}]", bands.empty() ? "" : ", ",
+                             b.low / (2 * std::numbers::pi), b.high / (2 * std::numbers::pi));
+      o.emplace_back("reduce.band_hz", bands);
+    }
   }
   if (spec.discretize) {
     o.emplace_back("discretize.sample_time", fmt::format("{}", spec.discretize->sample_time));

@@ -2,12 +2,15 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <memory>
 
 #include "analysis/approximation_error.hpp"
 #include "analysis/dc_gain.hpp"
 #include "reduce/dense_balancing.hpp"
+#include "reduce/in_band_order.hpp"
 #include "reduce/order_selection.hpp"
 #include "reduce/sparse_balancing.hpp"
 #include "support/errors.hpp"
@@ -31,7 +34,7 @@ std::unique_ptr<BalancingPath> balancing_for(ModelForms& forms, const PathChoice
     return sparse_balancing(*forms.sparse, options.adi, options.stability_margin, use);
   if (!forms.dense)
     forms.dense = to_dense(*forms.sparse);
-  return dense_balancing(*forms.dense, options.stability_margin, use);
+  return dense_balancing(*forms.dense, options.stability_margin, use, options.bands);
 }
 
 void note_kept_part(const BalancingPath& path, double margin, ReductionNotes& notes) {
@@ -103,10 +106,30 @@ ReductionResult reduce(ModelForms& forms, const PathChoice& choice, const Reduct
     result.adi = *run;
   note_kept_part(*path, options.stability_margin, result.notes);
 
-  // Steps 4-6.
-  const Index rs = choose_stable_order(hsv, options, kept.states(), result.notes);
+  // Steps 4-6. A frequency-limited error budget is met by measurement (reduce/in_band_order.hpp):
+  // the frequency-limited σ bound no error, in band or out of it.
+  const bool frequency_limited = options.method == TruncationMethod::kFrequencyLimited;
+  std::optional<InBandOrder> searched;
+  Index rs = 0;
+  if (frequency_limited && options.error_budget) {
+    const Index last = hsv.minimal_order.value_or(hsv.sigma.size());
+    const Index first = std::min<Index>(kept.states() > 0 ? 0 : 1, last);
+    searched = smallest_order_within_in_band_budget(
+        *path, *path->dense_stable_part(), options.bands, *options.error_budget, first, last);
+    rs = searched->stable_order;
+    if (!searched->reached) {
+      result.notes.push_back(
+          {NoteCode::kInBandBudgetNotReached,
+           fmt::format("no order meets the in-band error budget {:.3e}: the numerically minimal "
+                       "stable order {} has the in-band error {:.3e}",
+                       *options.error_budget, rs, searched->error)});
+    }
+  } else {
+    rs = choose_stable_order(hsv, options, kept.states(), result.notes);
+  }
   require_a_kept_state(hsv, options, sources, rs, kept.states());
-  result.error_bound = truncation_error_bound(hsv.sigma, rs);
+  result.error_bound = frequency_limited ? std::numeric_limits<double>::quiet_NaN()
+                                         : truncation_error_bound(hsv.sigma, rs);
   const StateSpace gsr = path->reduce_stable_part(rs, options.method);
   result.reduced = assemble(gsr, kept, signals_of(forms));
   result.order = result.reduced.states();
@@ -131,6 +154,20 @@ ReductionResult reduce(ModelForms& forms, const PathChoice& choice, const Reduct
       const HinfNorm h = hinf_norm(full);
       if (std::isfinite(h.value))
         result.hinf_norm = h;
+    }
+    // The a-posteriori in-band figures of fl-bfsr, by the band-limited level set.
+    if (frequency_limited) {
+      result.bands = options.bands;
+      if (searched) {
+        result.band_error = searched->error;
+      } else if (gs->states() + gsr.states() <= options.hinf_error_max_states) {
+        result.band_error = in_band_hinf_norm(difference(*gs, gsr), options.bands).value;
+      }
+      if (full.states() <= options.hinf_error_max_states && kept.states() == 0) {
+        const HinfNorm h = in_band_hinf_norm(full, options.bands);
+        if (std::isfinite(h.value))
+          result.band_norm = h;
+      }
     }
   } else {
     const std::optional<Matrix> g0 = dc_gain(*forms.sparse), r0 = dc_gain(result.reduced);

@@ -17,6 +17,8 @@
 //   6. Gr = Gsr + Gu, its states named z1..zr, the model's input and output names and units.
 //   7. Measure ‖Gs − Gsr‖∞ and the DC-gain error (analysis/approximation_error.hpp, the
 //      functions `rtmor compare` uses too); Gu cancels exactly, so the error system is stable.
+//      For fl-bfsr also the in-band error over its bands (reduce/in_band_order.hpp), by which
+//      an error budget chooses the order in step 4 instead of the σ.
 //   Everything the user should know is a structured note (reduce/reduction_notes.hpp).
 //
 // Numerical aspects
@@ -26,6 +28,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "analysis/hinf_norm.hpp"
 #include "model/state_space.hpp"
@@ -42,12 +45,18 @@ struct ReductionResult {
   Index order = 0;           // states of `reduced`
   Index kept_unstable = 0;   // marginal and unstable states kept exactly
   Vector hsv;                // Hankel singular values of the stable part (resolved), descending
-  double error_bound = 0.0;  // 2·Σ of the discarded σ
+  double error_bound = 0.0;  // 2·Σ of the discarded σ; NaN for fl-bfsr (no a-priori bound)
   ReductionNotes notes;      // what was done that the user should know (e.g. order clipped)
   std::optional<Index> minimal_order;  // σ_i above the round-off floor ns·ε·σ_1 (dense path)
   std::optional<double> hinf_error;  // ‖G − Gr‖∞ (= ‖Gs − Gsr‖∞), relative accuracy 1e-9
   std::optional<double> dc_gain_error;  // σ_max(G(0) − Gr(0)) (discrete: at z = 1)
   std::optional<HinfNorm> hinf_norm;    // ‖G‖∞ of a stable full model, when affordable
+  // fl-bfsr: the bands (rad/s), the in-band error sup_{ω∈bands} σ_max(G − Gr)(jω) (= that of
+  // Gs − Gsr), and the in-band norm of a stable full model; both by the band-limited level set
+  // within hinf_error_max_states.
+  std::vector<FrequencyBand> bands;
+  std::optional<double> band_error;
+  std::optional<HinfNorm> band_norm;
   PathChoice path;
   SeparationReport separation;
   std::optional<LowRankGramians> adi;  // the sparse path's run

@@ -1,5 +1,7 @@
 #include "reduce/dense_balancing.hpp"
 
+#include <fmt/format.h>
+
 #include <Eigen/LU>
 #include <Eigen/QR>
 #include <limits>
@@ -7,6 +9,7 @@
 #include "analysis/additive_decomposition.hpp"
 #include "analysis/dense_svd.hpp"
 #include "analysis/equilibration.hpp"
+#include "analysis/frequency_limited_gramians.hpp"
 #include "analysis/gramian_factors.hpp"
 #include "analysis/leading_singular_vectors.hpp"
 #include "analysis/reciprocal_condition.hpp"
@@ -77,8 +80,8 @@ StateSpace singular_perturbation(const StateSpace& bal, Index r) {
 
 class DenseBalancing final : public BalancingPath {
  public:
-  DenseBalancing(const StateSpace& model, double margin)
-      : D_(model.D), sample_time_(model.sample_time) {
+  DenseBalancing(const StateSpace& model, double margin, const std::vector<FrequencyBand>& bands)
+      : D_(model.D), sample_time_(model.sample_time), frequency_limited_(!bands.empty()) {
     const bool discrete = model.is_discrete();
     const Equilibration scaled = equilibrate(model.A, model.B, model.C);
     parts_ = decompose_stable_unstable(scaled.A, scaled.B, scaled.C, model.D, discrete, margin);
@@ -93,8 +96,26 @@ class DenseBalancing final : public BalancingPath {
     separation_.condition = parts_.separation_condition;
     separation_.distance = parts_.separation_distance;
 
-    S_ = controllability_factor(parts_.As, parts_.Bs, discrete);
-    R_ = observability_factor(parts_.As, parts_.Cs, discrete);
+    if (frequency_limited_) {
+      if (discrete) {
+        throw InputError({model.provenance.source_path},
+                         fmt::format("the method fl-bfsr takes frequency bands of a "
+                                     "continuous-time model, and this model is discrete "
+                                     "(sample time {:g} s); reduce the continuous model",
+                                     model.sample_time));
+      }
+      // The definite right-hand sides B̃ B̃ᵀ = |S_Ω Bs Bsᵀ + Bs Bsᵀ S_Ωᵀ| and likewise for C̃.
+      const Matrix S = frequency_limited_operator(parts_.As, bands);
+      const Matrix Bt = definite_rhs_factor(S * parts_.Bs, parts_.Bs);
+      const Matrix Ct =
+          definite_rhs_factor(S.transpose() * parts_.Cs.transpose(), parts_.Cs.transpose())
+              .transpose();
+      S_ = controllability_factor(parts_.As, Bt, false);
+      R_ = observability_factor(parts_.As, Ct, false);
+    } else {
+      S_ = controllability_factor(parts_.As, parts_.Bs, discrete);
+      R_ = observability_factor(parts_.As, parts_.Cs, discrete);
+    }
     // Every σ now; the singular vectors only of the states a reduction keeps, once it knows
     // how many (analysis/leading_singular_vectors.hpp).
     svd_.emplace(upper_triangular_product(R_, S_));
@@ -113,7 +134,9 @@ class DenseBalancing final : public BalancingPath {
   const StateSpace& kept_part() const override { return kept_; }
   const SeparationReport& separation() const override { return separation_; }
   ReductionNotes notes() const override { return {}; }
-  bool supports(TruncationMethod) const override { return true; }
+  bool supports(TruncationMethod method) const override {
+    return (method == TruncationMethod::kFrequencyLimited) == frequency_limited_;
+  }
 
   StateSpace reduce_stable_part(Index r, TruncationMethod method) const override {
     switch (method) {
@@ -121,7 +144,8 @@ class DenseBalancing final : public BalancingPath {
         const auto [TL, TR] = square_root_projection(S_, R_, svd_->leading(r), r);
         return project(parts_, TL, TR, D_, sample_time_);
       }
-      case TruncationMethod::kBalancingFree: {
+      case TruncationMethod::kBalancingFree:
+      case TruncationMethod::kFrequencyLimited: {
         const DenseSvd svd = svd_->leading(r);
         const Matrix X = orthonormal_basis(S_ * svd.V);
         const Matrix Y = orthonormal_basis(R_.transpose() * svd.U);
@@ -156,15 +180,17 @@ class DenseBalancing final : public BalancingPath {
   Matrix S_, R_;
   std::optional<LeadingSingularVectors> svd_;  // of R S
   HsvSet hsv_;
+  bool frequency_limited_ = false;  // S_, R_ factor the definite frequency-limited Gramians
 };
 
 }  // namespace
 
 std::unique_ptr<BalancingPath> dense_balancing(const StateSpace& model, double stability_margin,
-                                               BalancingUse /*use*/) {
+                                               BalancingUse /*use*/,
+                                               const std::vector<FrequencyBand>& bands) {
   // Either use costs the same here: the bidiagonalization behind every σ is also the first
   // step of the singular vectors, which are formed only for the kept states.
-  return std::make_unique<DenseBalancing>(model, stability_margin);
+  return std::make_unique<DenseBalancing>(model, stability_margin, bands);
 }
 
 }  // namespace rtmor

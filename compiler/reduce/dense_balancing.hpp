@@ -18,6 +18,11 @@
 //        spa   balance the minimal part (sr with all σ above the floor), then eliminate the
 //              weak states by singular perturbation: Gsr(0) = Gs(0) exactly (discrete: z=1).
 //      and Asr = T_L As T_R, Bsr = T_L Bs, Csr = Cs T_R.
+//   Frequency-limited (fl-bfsr, continuous models, given bands): step 3 factors instead the
+//   definite frequency-limited Gramians P̃, Q̃ of (As, B̃, C̃) (analysis/frequency_limited
+//   _gramians.hpp: S_Ω from the Schur form As, B̃ B̃ᵀ = |S_Ω Bs Bsᵀ + Bs Bsᵀ S_Ωᵀ|, likewise C̃),
+//   σ are the singular values of R̃ S̃, and step 4 is bfsr's projection of (As, Bs, Cs) with
+//   them. P̃, Q̃ are Gramians of As with semidefinite right-hand sides, so Asr is stable.
 //
 // References
 //   B. C. Moore, IEEE Trans. Autom. Control 26 (1981) 17-32. M. S. Tombs, I. Postlethwaite,
@@ -32,13 +37,19 @@
 #pragma once
 
 #include <memory>
+#include <vector>
+
+#include "analysis/hinf_norm.hpp"
 
 #include "reduce/balancing_path.hpp"
 
 namespace rtmor {
 
-// Steps 1-3 for `model` (continuous or discrete); the projection is done on demand.
+// Steps 1-3 for `model` (continuous or discrete); the projection is done on demand. With
+// `bands` (rad/s) not empty, the frequency-limited Gramians of a continuous model, and only the
+// method fl-bfsr is supported; with none, every other method.
 std::unique_ptr<BalancingPath> dense_balancing(const StateSpace& model, double stability_margin,
-                                               BalancingUse use);
+                                               BalancingUse use,
+                                               const std::vector<FrequencyBand>& bands = {});
 
 }  // namespace rtmor

@@ -26,6 +26,8 @@ std::string_view to_string(NoteCode code) {
       return "sparse_marginal_part";
     case NoteCode::kHinfNotComputed:
       return "hinf_not_computed";
+    case NoteCode::kInBandBudgetNotReached:
+      return "in_band_budget_not_reached";
   }
   return "unknown";
 }

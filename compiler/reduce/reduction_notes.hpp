@@ -24,6 +24,7 @@ enum class NoteCode {
   kSparseResolution,           // sparse path: σ resolved to about the ADI accuracy only
   kSparseMarginalPart,         // sparse path: marginal/unstable poles split off by Arnoldi
   kHinfNotComputed,            // the error system is too large for the level-set H∞ norm
+  kInBandBudgetNotReached,     // fl-bfsr: no order meets the in-band error budget
 };
 
 // "kept_exactly", "kept_by_proximity", ...: the stable spelling of the JSON.

@@ -2,17 +2,20 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
+#include <numbers>
 #include <utility>
 
 namespace rtmor {
 namespace {
 
-constexpr std::array<std::pair<std::string_view, TruncationMethod>, 3> kMethods = {{
+constexpr std::array<std::pair<std::string_view, TruncationMethod>, 4> kMethods = {{
     {"sr", TruncationMethod::kSquareRoot},
     {"bfsr", TruncationMethod::kBalancingFree},
     {"spa", TruncationMethod::kSingularPerturbation},
+    {"fl-bfsr", TruncationMethod::kFrequencyLimited},
 }};
 
 constexpr std::array<std::pair<std::string_view, ReductionPath>, 3> kPaths = {{
@@ -40,6 +43,45 @@ auto value_in(const Table& table, std::string_view name)
   return std::nullopt;
 }
 
+std::string band_text(const FrequencyBand& band) {
+  return fmt::format("[{:g}, {:g}] Hz", band.low / (2 * std::numbers::pi),
+                     band.high / (2 * std::numbers::pi));
+}
+
+void check_bands(const ReductionOptions& o, const ReductionOptionSources& where) {
+  const bool frequency_limited = o.method == TruncationMethod::kFrequencyLimited;
+  if (frequency_limited && o.bands.empty()) {
+    throw InputError(where.method,
+                     "the method fl-bfsr needs at least one frequency band "
+                     "(--band-hz LO HI, or reduce.band_hz: [LO, HI] in a spec)");
+  }
+  if (!frequency_limited && !o.bands.empty()) {
+    throw InputError(where.bands,
+                     fmt::format("a frequency band is used by the method fl-bfsr only, and the "
+                                 "method is {}; add --method fl-bfsr (reduce.method: fl-bfsr), "
+                                 "or drop the band",
+                                 to_string(o.method)));
+  }
+  for (const FrequencyBand& band : o.bands) {
+    if (!(band.low >= 0.0 && std::isfinite(band.low) && band.low < band.high)) {
+      throw InputError(where.bands, fmt::format("a frequency band must be [low, high] with 0 <= "
+                                                "low < high, got {}",
+                                                band_text(band)));
+    }
+  }
+  std::vector<FrequencyBand> sorted = o.bands;
+  std::sort(sorted.begin(), sorted.end(),
+            [](const FrequencyBand& a, const FrequencyBand& b) { return a.low < b.low; });
+  for (std::size_t i = 1; i < sorted.size(); ++i) {
+    // Overlapping bands would count their common part twice in the Gramians.
+    if (sorted[i].low < sorted[i - 1].high) {
+      throw InputError(where.bands,
+                       fmt::format("the frequency bands {} and {} overlap; give them as one band",
+                                   band_text(sorted[i - 1]), band_text(sorted[i])));
+    }
+  }
+}
+
 }  // namespace
 
 std::optional<TruncationMethod> truncation_method_named(std::string_view name) {
@@ -47,6 +89,11 @@ std::optional<TruncationMethod> truncation_method_named(std::string_view name) {
 }
 std::string_view to_string(TruncationMethod method) {
   return name_in(kMethods, method);
+}
+
+bool needs_dense_path(TruncationMethod method) {
+  return method == TruncationMethod::kSingularPerturbation ||
+         method == TruncationMethod::kFrequencyLimited;
 }
 
 std::optional<ReductionPath> reduction_path_named(std::string_view name) {
@@ -89,6 +136,7 @@ void check_reduction_options(const ReductionOptions& o, const ReductionOptionSou
     throw InputError(where.adi_tolerance, fmt::format("the ADI tolerance must be in (0, 1), got {}",
                                                       o.adi.residual_tolerance));
   }
+  check_bands(o, where);
   if (o.adi.max_iterations < 1) {
     throw InputError(
         where.adi_max_iterations,

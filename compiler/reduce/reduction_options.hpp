@@ -10,6 +10,9 @@
 #include <string>
 #include <string_view>
 
+#include <vector>
+
+#include "analysis/hinf_norm.hpp"
 #include "analysis/poles.hpp"
 #include "model/state_space.hpp"
 #include "reduce/low_rank_adi.hpp"
@@ -21,12 +24,16 @@ enum class TruncationMethod {
   kSquareRoot,            // "sr": balanced realization (Gramians of the result both diag(σ))
   kBalancingFree,         // "bfsr": balancing-free square root (Varga), better conditioned basis
   kSingularPerturbation,  // "spa": singular perturbation approximation, exact DC gain of Gs
+  kFrequencyLimited,      // "fl-bfsr": bfsr on the definite frequency-limited Gramians of `bands`
 };
 
 // The spellings of the CLI and the spec, "sr", "bfsr", "spa": the one table of them.
 std::optional<TruncationMethod> truncation_method_named(std::string_view name);
 std::string_view to_string(TruncationMethod method);
-inline constexpr std::string_view kTruncationMethodNames = "sr, bfsr, spa";
+inline constexpr std::string_view kTruncationMethodNames = "sr, bfsr, spa, fl-bfsr";
+
+// spa and fl-bfsr need the Schur form of the stable part: the dense path only.
+bool needs_dense_path(TruncationMethod method);
 
 // Where the Gramian factors come from (reduce/reduction_path.hpp chooses for kAuto).
 enum class ReductionPath {
@@ -43,7 +50,11 @@ struct ReductionOptions {
   TruncationMethod method = TruncationMethod::kBalancingFree;
   std::optional<Index> order;           // total order r, counting the kept unstable states
   std::optional<double> hsv_tolerance;  // keep σ_i > hsv_tolerance · σ_1
-  std::optional<double> error_budget;   // smallest r with 2·Σ_{i>r} σ_i <= error_budget
+  // smallest r with 2·Σ_{i>r} σ_i <= error_budget; for fl-bfsr the smallest r whose measured
+  // in-band error sup_{ω∈bands} σ_max(G − Gr)(jω) is <= error_budget
+  std::optional<double> error_budget;
+  // fl-bfsr only: the frequency bands in rad/s (the CLI and the spec take Hz), disjoint
+  std::vector<FrequencyBand> bands;
   double stability_margin = kDefaultStabilityMargin;
   ReductionPath path = ReductionPath::kAuto;
   // With path kAuto: take the sparse path above this many states instead of estimating the
@@ -64,6 +75,7 @@ struct ReductionOptionSources {
   SourceLocation stability_margin{"reduce.stability_margin"};
   SourceLocation method{"reduce.method"};
   SourceLocation path{"reduce.path"};
+  SourceLocation bands{"reduce.band_hz"};
   SourceLocation adi_tolerance{"adi tolerance"};
   SourceLocation adi_max_iterations{"adi max iterations"};
 };
@@ -72,7 +84,9 @@ struct ReductionOptionSources {
 // error_budget (unless `needs_order` is false: Hankel singular values only); order < 0;
 // hsv_tolerance < 0 or not finite (1 or above keeps no stable state, which require_a_kept_state
 // judges); error_budget < 0 or not finite; stability_margin < 0 or not finite (above 1 every pole
-// would be marginal); an ADI tolerance outside (0, 1) or fewer than 1 ADI iteration.
+// would be marginal); an ADI tolerance outside (0, 1) or fewer than 1 ADI iteration; fl-bfsr
+// without a band, a band without fl-bfsr, a band not 0 <= low < high (low finite), or two
+// bands that overlap.
 void check_reduction_options(const ReductionOptions& options,
                              const ReductionOptionSources& sources = {}, bool needs_order = true);
 

@@ -51,6 +51,12 @@ PathChoice choose_reduction_path(const SparseStateSpace& model, const ReductionO
                        "reduce.path: dense in a spec); or use the method sr or bfsr on "
                        "the sparse path");
     }
+    if (options.method == TruncationMethod::kFrequencyLimited) {
+      throw InputError({where},
+                       "frequency-limited balanced truncation (fl-bfsr) needs the dense path "
+                       "(--dense, or reduce.path: dense in a spec); or use the method sr or "
+                       "bfsr on the sparse path");
+    }
     if (has_singular_E(model) && !consistent_index_one_form(model)) {
       throw InputError({where}, fmt::format("E is singular but not structurally split (the rows "
                                             "and the columns of E without entries must be the "
@@ -73,7 +79,7 @@ PathChoice choose_reduction_path(const SparseStateSpace& model, const ReductionO
   const bool sparse_capable_E = !has_singular_E(model) || consistent_index_one_form(model);
   if (options.sparse_above) {
     const bool sparse = n > *options.sparse_above && !model.is_discrete() && sparse_capable_E &&
-                        options.method != TruncationMethod::kSingularPerturbation;
+                        !needs_dense_path(options.method);
     choice.path = sparse ? ReductionPath::kSparse : ReductionPath::kDense;
     choice.reason = fmt::format("n = {} {} {}, the --sparse-above threshold", n,
                                 n > *options.sparse_above ? ">" : "<=", *options.sparse_above);
@@ -85,9 +91,11 @@ PathChoice choose_reduction_path(const SparseStateSpace& model, const ReductionO
   const bool dense_fits = dense_bytes(n) <= 0.25 * memory;
   const std::string dense_text =
       fmt::format("dense ~{}, {:.2g} GB", seconds_text(dense_seconds), dense_bytes(n) / 1e9);
-  if (model.is_discrete() || options.method == TruncationMethod::kSingularPerturbation) {
-    choice.reason = fmt::format("n = {}: {} only the dense path can do ({})", n,
-                                model.is_discrete() ? "a discrete model," : "spa,", dense_text);
+  if (model.is_discrete() || needs_dense_path(options.method)) {
+    choice.reason = fmt::format(
+        "n = {}: {} only the dense path can do ({})", n,
+        model.is_discrete() ? "a discrete model," : fmt::format("{},", to_string(options.method)),
+        dense_text);
     return choice;
   }
   if (dense_fits && dense_seconds <= kDenseBudgetSeconds) {

@@ -3,4 +3,5 @@ target_sources(rtmor_tests PRIVATE
   test_additive_decomposition.cpp
   test_leading_singular_vectors.cpp
   test_system_norms.cpp
+  test_frequency_limited_gramians.cpp
 )

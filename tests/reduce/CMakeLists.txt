@@ -8,5 +8,6 @@ target_sources(rtmor_tests PRIVATE
   test_tall_matrices.cpp
   test_reduction_path.cpp
   test_descriptor_reduction.cpp
+  test_frequency_limited_reduction.cpp
 )
 target_link_libraries(rtmor_tests PRIVATE rtmor_washer_model)
