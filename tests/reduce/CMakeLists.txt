@@ -9,5 +9,6 @@ target_sources(rtmor_tests PRIVATE
   test_reduction_path.cpp
   test_descriptor_reduction.cpp
   test_frequency_limited_reduction.cpp
+  test_cli_frequency_limited.cpp
 )
 target_link_libraries(rtmor_tests PRIVATE rtmor_washer_model)
