@@ -4,4 +4,5 @@ target_sources(rtmor_tests PRIVATE
   test_leading_singular_vectors.cpp
   test_dc_gain.cpp
   test_system_norms.cpp
+  test_frequency_limited_gramians.cpp
 )
