@@ -3,9 +3,12 @@
 //
 //   rtmor-generate OUT_FOLDER [--kind structural|heat] [--nx 100] [--ny 100] [--mass 1]
 //       [--mass-gradient 0.5] [--stiffness 1e4] [--ground-stiffness 1e2] [--alpha 0.5]
-//       [--beta 1e-4] [--inputs 1] [--outputs 1]
+//       [--beta 1e-4] [--inputs 1] [--outputs 1] [--bodies 1] [--negative-springs 0]
+//       [--negative-stiffness 1]
 //
 // States: 2·nx·ny (structural) or nx·ny (heat); e.g. --nx 1000 --ny 500 gives n = 10^6.
+// `--ground-stiffness 0 --bodies K` makes K free-floating strips (K rigid-body modes), and
+// `--negative-springs N` turns N of them into exactly N unstable poles (model/lattice_model.hpp).
 #include <fmt/core.h>
 #include <CLI/CLI.hpp>
 
@@ -67,6 +70,21 @@ int main(int argc, char** argv) {
   app.add_option("--outputs", p.outputs, "displacement outputs")
       ->capture_default_str()
       ->check(integer_in(1, kMaxNodes));
+  app.add_option("--bodies", p.bodies,
+                 "cut the lattice into this many strips along x, not joined to each other (with "
+                 "--ground-stiffness 0: that many rigid-body modes)")
+      ->capture_default_str()
+      ->check(integer_in(1, kMaxNodes));
+  app.add_option("--negative-springs", p.negative_springs,
+                 "springs of stiffness -c to ground, at the middle of the first N bodies (needs "
+                 "--ground-stiffness 0; structural: --alpha > 0): exactly N unstable poles")
+      ->capture_default_str()
+      ->check(integer_in(0, kMaxNodes));
+  app.add_option("--negative-stiffness", p.negative_stiffness,
+                 "c of the negative springs (unstable pole about c/M_body, heat, or "
+                 "c/(alpha M_body), structural)")
+      ->capture_default_str()
+      ->check(finite_positive());
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

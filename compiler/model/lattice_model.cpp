@@ -2,6 +2,7 @@
 
 #include <fmt/core.h>
 
+#include <cmath>
 #include <vector>
 
 #include "support/errors.hpp"
@@ -35,11 +36,27 @@ LatticeMatrices lattice_matrices(const LatticeParameters& p) {
   check(p.stiffness >= 0.0 && p.ground_stiffness >= 0.0,
         "stiffness and ground stiffness must be >= 0");
   check(p.alpha >= 0.0 && p.beta >= 0.0, "Rayleigh damping alpha and beta must be >= 0");
+  check(p.bodies >= 1 && p.bodies <= p.nx,
+        fmt::format("bodies {}: must be between 1 and the {} columns (nx)", p.bodies, p.nx));
+  check(p.negative_springs >= 0 && p.negative_springs <= p.bodies,
+        fmt::format("negative springs {}: must be between 0 and the {} bodies", p.negative_springs,
+                    p.bodies));
+  if (p.negative_springs > 0) {
+    check(p.ground_stiffness == 0.0 && p.stiffness > 0.0,
+          "negative springs need free bodies (ground stiffness 0, stiffness > 0): only then is "
+          "the number of unstable poles exactly the number of negative springs");
+    check(p.negative_stiffness > 0.0 && std::isfinite(p.negative_stiffness),
+          "the negative springs' stiffness c must be positive (the spring is -c)");
+    check(p.kind == LatticeKind::kHeat || p.alpha > 0.0,
+          "negative springs on a structural lattice need alpha > 0 (mass-proportional damping "
+          "makes the number of unstable poles exactly the number of negative springs)");
+  }
   const Index nodes = p.nx * p.ny;
   check(p.inputs >= 1 && p.inputs <= nodes && p.outputs >= 1 && p.outputs <= nodes,
         fmt::format("inputs and outputs must be between 1 and the {} nodes", nodes));
 
   const auto node = [&](Index i, Index j) { return static_cast<int>(i + p.nx * j); };
+  const auto body = [&](Index i) { return i * p.bodies / p.nx; };  // strip of column i
   std::vector<Eigen::Triplet<double, int>> k_entries, m_entries;
   k_entries.reserve(static_cast<std::size_t>(5 * nodes));
   const auto spring = [&](int a, int b) {
@@ -54,7 +71,7 @@ LatticeMatrices lattice_matrices(const LatticeParameters& p) {
       k_entries.emplace_back(a, a, p.ground_stiffness);
       const double along = p.nx > 1 ? static_cast<double>(i) / static_cast<double>(p.nx - 1) : 0.0;
       m_entries.emplace_back(a, a, p.mass * (1.0 + p.mass_gradient * along));
-      if (i + 1 < p.nx)
+      if (i + 1 < p.nx && body(i + 1) == body(i))
         spring(a, node(i + 1, j));
       if (j + 1 < p.ny)
         spring(a, node(i, j + 1));
@@ -66,6 +83,15 @@ LatticeMatrices lattice_matrices(const LatticeParameters& p) {
   out.M.resize(nodes, nodes);
   out.M.setFromTriplets(m_entries.begin(), m_entries.end());
   out.D = p.alpha * out.M + p.beta * out.K;
+  // The negative springs, at the middle node of strips 0..N-1 (strip b: the columns i with
+  // body(i) = b, i.e. from ceil(b·nx/K)).
+  for (Index b = 0; b < p.negative_springs; ++b) {
+    const Index first = (b * p.nx + p.bodies - 1) / p.bodies;
+    const Index last = ((b + 1) * p.nx + p.bodies - 1) / p.bodies - 1;
+    const int middle = node((first + last) / 2, p.ny / 2);
+    out.K.coeffRef(middle, middle) -= p.negative_stiffness;
+  }
+  out.K.makeCompressed();
   out.input_map = Matrix::Zero(nodes, p.inputs);
   const std::vector<Index> in = spread(nodes, p.inputs, 0.25);
   for (Index j = 0; j < p.inputs; ++j)

@@ -14,6 +14,20 @@
 //                              ζ(ω) = α/(2ω) + βω/2 at natural frequency ω)
 //   heat (n = nx·ny):          E = M,  A = −K   (a symmetric negative definite pencil)
 //
+// Free bodies and unstable poles, for the sparse path's marginal/unstable part (issue 19):
+//   bodies = K cuts the lattice into K strips of about nx/K columns each, with no springs
+//   across the cuts. With k0 = 0 (and k > 0) each strip floats free: K rigid-body modes, i.e.
+//   K eigenvalues 0 of the heat pencil, and of the structural one K eigenvalues 0 (each with
+//   its partner at −α) when α > 0, 2K (Jordan blocks) when α = 0.
+//   negative_springs = N (needs k0 = 0, N <= K) adds a spring of stiffness −c to ground at the
+//   middle node of each of the first N strips. On a free strip K_b = k·L_b >= 0 with kernel 1,
+//   and 1ᵀ(K_b − c e eᵀ)1 = −c < 0, so the rank-one change turns the zero eigenvalue into
+//   exactly one negative one: exactly N unstable poles (heat, λ ≈ c/M_b with M_b the strip's
+//   mass; structural with α > 0, s ≈ c/(α M_b): with M, D = αM + βK_springs positive definite
+//   the right half-plane holds as many eigenvalues as K has negative ones, the inertia theorem
+//   of Bilharz / Lancaster–Tismenetsky), and K − N rigid-body modes. The damping D is built
+//   from the positive springs only.
+//
 // Inputs: force (structural) or heat flux (heat) at `inputs` nodes spread evenly over the node
 // indices; outputs: displacement (temperature) at `outputs` nodes, spread with a half offset.
 // With the defaults the natural frequencies lie in [10, 283] rad/s and ζ in [4.5 %, 14 %]
@@ -38,9 +52,13 @@ struct LatticeParameters {
   double alpha = 2.0;               // Rayleigh damping, mass part (1/s)
   double beta = 1.0e-3;             // Rayleigh damping, stiffness part (s)
   Index inputs = 1, outputs = 1;
+  Index bodies = 1;                 // K: strips not joined to each other (see above)
+  Index negative_springs = 0;       // N: springs of stiffness −c to ground, one per strip
+  double negative_stiffness = 1.0;  // c > 0
 };
 
-// The lattice's second-order matrices (all nx·ny square or tall) and its input/output nodes.
+// The lattice's second-order matrices (all nx·ny square or tall) and its input/output nodes;
+// K includes the negative springs, D = αM + βK does not.
 struct LatticeMatrices {
   SparseMatrix K, M, D;
   Matrix input_map;   // nx·ny x inputs:  F = input_map · u

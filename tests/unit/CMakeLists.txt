@@ -7,6 +7,7 @@ target_sources(rtmor_tests PRIVATE
   test_input_file.cpp
   test_descriptor_to_dense.cpp
   test_two_mass_analysis.cpp
+  test_lattice_bodies.cpp
   test_identifiers.cpp
   test_physical_units.cpp
   test_output_files.cpp
