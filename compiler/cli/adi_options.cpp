@@ -59,12 +59,12 @@ LowRankAdiOptions make_adi_options(const AdiCliOptions& options) {
   return adi;
 }
 
-nlohmann::ordered_json adi_json(const LowRankGramians& run, const AdiCliOptions& options) {
+nlohmann::ordered_json adi_json(const LowRankGramians& run, double tolerance) {
   nlohmann::ordered_json out;
   out["controllability"] = factor_json(run.controllability);
   out["observability"] = factor_json(run.observability);
   out["shifts_used"] = run.shifts.size();  // a complex pair counts once
-  out["tolerance"] = options.tolerance;
+  out["tolerance"] = tolerance;
   out["shift_strategy"] = to_string(run.strategy);  // what `auto` resolved to
   out["factorizations"] = run.factorizations;
   out["seconds"] = run.seconds;

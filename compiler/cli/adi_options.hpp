@@ -27,7 +27,9 @@ LowRankAdiOptions make_adi_options(const AdiCliOptions& options);
 
 // {"controllability": {"iterations", "relative_residual", "rank"}, "observability": {...},
 //  "shifts_used", "tolerance", "shift_strategy", "factorizations", "seconds"}
-nlohmann::ordered_json adi_json(const LowRankGramians& run, const AdiCliOptions& options);
+// `tolerance`: the one the run stopped at (smaller than --adi-tol when the driver reran ADI to
+// resolve the HSVs, reduce/balanced_truncation.hpp).
+nlohmann::ordered_json adi_json(const LowRankGramians& run, double tolerance);
 
 // One line, controllability / observability: "41 / 41 iterations, relative residual
 // 8.9e-11 / 8.9e-11, factor ranks 96 / 96, 0.42 s" (the factorization counts are

@@ -29,22 +29,32 @@ struct HsvOptions {
   AdiCliOptions adi;
 };
 
-void print_hsv_table(const Vector& hsv) {
-  fmt::print("{:>6} {:>24}\n", "#", "hankel singular value");
+// With the sparse path's estimated relative error of each σ (reduce/hsv_accuracy.hpp) beside it.
+void print_hsv_table(const Vector& hsv, const Vector& relative_error) {
+  if (relative_error.size() != hsv.size()) {
+    fmt::print("{:>6} {:>24}\n", "#", "hankel singular value");
+    for (Index i = 0; i < hsv.size(); ++i)
+      fmt::print("{:>6} {:>24.17g}\n", i + 1, hsv(i));
+    return;
+  }
+  fmt::print("{:>6} {:>24} {:>16}\n", "#", "hankel singular value", "est. rel. error");
   for (Index i = 0; i < hsv.size(); ++i)
-    fmt::print("{:>6} {:>24.17g}\n", i + 1, hsv(i));
+    fmt::print("{:>6} {:>24.17g} {:>16.1e}\n", i + 1, hsv(i), relative_error(i));
 }
 
-void print_json(const HsvResult& h, const AdiCliOptions& adi) {
+void print_json(const HsvResult& h) {
   nlohmann::ordered_json out;
   out["hsv"] = std::vector<double>(h.hsv.data(), h.hsv.data() + h.hsv.size());
+  if (h.hsv_relative_error.size() > 0)
+    out["hsv_relative_error"] = std::vector<double>(
+        h.hsv_relative_error.data(), h.hsv_relative_error.data() + h.hsv_relative_error.size());
   out["unstable_states"] = h.unstable_states;
   out["path"] = h.path.name();
   out["path_reason"] = h.path.reason;
   out["separation"] = separation_json(h.separation);
   out["notes"] = notes_json(h.notes);
   if (h.adi)
-    out["adi"] = adi_json(*h.adi, adi);
+    out["adi"] = adi_json(*h.adi, h.adi_tolerance);
   std::cout << out.dump(2) << "\n";
 }
 
@@ -56,7 +66,7 @@ void print_text(const HsvResult& h, const HsvOptions& o, Index states) {
     fmt::print("stable states    {}\n", h.hsv.size());
   } else {
     fmt::print("resolved hsv     {} (those below about {:g}*sigma_1, the ADI tolerance, are not)\n",
-               h.hsv.size(), o.adi.tolerance);
+               h.hsv.size(), h.adi_tolerance);
   }
   fmt::print("unstable states  {} (marginal or unstable, margin {:g})\n", h.unstable_states,
              o.stability_margin);
@@ -66,7 +76,7 @@ void print_text(const HsvResult& h, const HsvOptions& o, Index states) {
     fmt::print("adi              {}\n", adi_text(*h.adi));
     fmt::print("factorizations   {}\n", h.adi->factorizations);
   }
-  print_hsv_table(h.hsv);
+  print_hsv_table(h.hsv, h.hsv_relative_error);
 }
 
 }  // namespace
@@ -102,8 +112,9 @@ Command add_hsv_command(CLI::App& parent) {
                 load_sparse_model(options->model, options->load, &diagnostics);
             print_diagnostics(diagnostics);
             const HsvResult h = balanced_hsv(model, reduction, sources);
+            print_warnings(h.notes);
             if (options->json) {
-              print_json(h, options->adi);
+              print_json(h);
             } else {
               print_text(h, *options, model.states());
             }

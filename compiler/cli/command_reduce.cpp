@@ -66,14 +66,17 @@ ReductionOptionSources cli_sources() {
   return s;
 }
 
-void print_json(const ReductionResult& result, Index full_states, TruncationMethod method,
-                const AdiCliOptions& adi) {
+void print_json(const ReductionResult& result, Index full_states, TruncationMethod method) {
   nlohmann::ordered_json out;
   out["order"] = result.order;
   out["full_order"] = full_states;
   out["kept_unstable"] = result.kept_unstable;
   out["method"] = std::string(to_string(method));
   out["hsv"] = std::vector<double>(result.hsv.data(), result.hsv.data() + result.hsv.size());
+  if (result.hsv_relative_error.size() > 0)
+    out["hsv_relative_error"] =
+        std::vector<double>(result.hsv_relative_error.data(),
+                            result.hsv_relative_error.data() + result.hsv_relative_error.size());
   out["error_bound"] = result.error_bound;
   out["hinf_error"] = optional_json(result.hinf_error);
   out["dc_gain_error"] = optional_json(result.dc_gain_error);
@@ -88,7 +91,7 @@ void print_json(const ReductionResult& result, Index full_states, TruncationMeth
   out["path_reason"] = result.path.reason;
   out["separation"] = separation_json(result.separation);
   if (result.adi)
-    out["adi"] = adi_json(*result.adi, adi);
+    out["adi"] = adi_json(*result.adi, result.adi_tolerance);
   std::cout << out.dump(2) << "\n";
 }
 
@@ -169,8 +172,9 @@ Command add_reduce_command(CLI::App& parent) {
             print_diagnostics(diagnostics);
             const ReductionResult result = reduce_balanced(model, options, cli_sources());
             write_model_folder(result.reduced, o->out);
+            print_warnings(result.notes);
             if (o->json) {
-              print_json(result, model.states(), options.method, o->adi);
+              print_json(result, model.states(), options.method);
             } else {
               print_text(result, model.states(), options.method, o->out);
             }

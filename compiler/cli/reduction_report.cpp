@@ -21,6 +21,13 @@ void print_notes(const ReductionNotes& notes) {
     fmt::print("  {}\n", note.message);
 }
 
+void print_warnings(const ReductionNotes& notes) {
+  for (const ReductionNote& note : notes) {
+    if (note.code == NoteCode::kHsvUnresolved)
+      fmt::print(stderr, "rtmor: warning: {}\n", note.message);
+  }
+}
+
 nlohmann::ordered_json separation_json(const SeparationReport& s) {
   nlohmann::ordered_json out;
   out["kept"] = s.kept;

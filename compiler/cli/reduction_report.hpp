@@ -14,6 +14,9 @@ namespace rtmor::cli {
 nlohmann::ordered_json notes_json(const ReductionNotes& notes);
 // "notes" and one indented line per note; nothing when there are none.
 void print_notes(const ReductionNotes& notes);
+// The notes that are warnings (unresolved Hankel singular values), as "rtmor: warning: ..."
+// lines on stderr, so that they are seen whatever stdout carries (a table or JSON).
+void print_warnings(const ReductionNotes& notes);
 
 // {"kept", "kept_by_proximity", "condition", "distance"} (distance null when infinite).
 nlohmann::ordered_json separation_json(const SeparationReport& separation);

@@ -2,12 +2,15 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
+#include <functional>
 #include <memory>
 
 #include "analysis/approximation_error.hpp"
 #include "analysis/dc_gain.hpp"
 #include "reduce/dense_balancing.hpp"
+#include "reduce/hsv_accuracy.hpp"
 #include "reduce/order_selection.hpp"
 #include "reduce/sparse_balancing.hpp"
 #include "support/errors.hpp"
@@ -32,6 +35,56 @@ std::unique_ptr<BalancingPath> balancing_for(ModelForms& forms, const PathChoice
   if (!forms.dense)
     forms.dense = to_dense(*forms.sparse);
   return dense_balancing(*forms.dense, options.stability_margin, use);
+}
+
+// Steps 3-4 of the sparse path with its accuracy check (reduce/hsv_accuracy.hpp): while some
+// of the σ that matter (`checked` of them: those the order rule keeps, or the leading ones)
+// are not resolved to kHsvResolution, the factors are recomputed at a hundred times smaller
+// ADI tolerance, down to kTightestAdiTolerance (ADI restarts: its factors are not kept between
+// runs, so this costs a run at each tolerance, and is done only when needed). What remains
+// unresolved is a warning note naming the σ and the option that resolves them.
+constexpr double kTighteningFactor = 1e-2;
+constexpr double kTightestAdiTolerance = 1e-14;
+
+std::unique_ptr<BalancingPath> resolved_balancing(
+    ModelForms& forms, const PathChoice& choice, const ReductionOptions& options, BalancingUse use,
+    const std::function<Index(const BalancingPath&)>& checked, const char* what,
+    double& adi_tolerance, ReductionNotes& notes) {
+  adi_tolerance = options.adi.residual_tolerance;
+  std::unique_ptr<BalancingPath> path = balancing_for(forms, choice, options, use);
+  if (!choice.sparse())
+    return path;
+  const auto unresolved = [&](const BalancingPath& p) {
+    return unresolved_hsv(p.hsv().relative_error, checked(p));
+  };
+  ReductionOptions tighter = options;
+  std::string stopped;
+  while (!unresolved(*path).empty() && adi_tolerance > kTightestAdiTolerance) {
+    tighter.adi.residual_tolerance =
+        std::max(kTightestAdiTolerance, adi_tolerance * kTighteningFactor);
+    try {
+      path = balancing_for(forms, choice, tighter, use);
+    } catch (const NumericalError& e) {
+      stopped = fmt::format("; at {:g} it stopped ({}), so the factors of {:g} are used",
+                            tighter.adi.residual_tolerance, e.what(), adi_tolerance);
+      break;
+    }
+    adi_tolerance = tighter.adi.residual_tolerance;
+  }
+  if (adi_tolerance != options.adi.residual_tolerance || !stopped.empty()) {
+    notes.push_back(
+        {NoteCode::kAdiToleranceTightened,
+         fmt::format("sparse path: the {} Hankel singular values were not resolved to {:g} "
+                     "relative at --adi-tol {:g}; ADI was rerun at {:g}{}",
+                     what, kHsvResolution, options.adi.residual_tolerance, adi_tolerance,
+                     stopped)});
+  }
+  const std::vector<Index> left = unresolved(*path);
+  if (!left.empty()) {
+    notes.push_back(unresolved_hsv_note(path->hsv().sigma, path->hsv().relative_error, left,
+                                        adi_tolerance, what));
+  }
+  return path;
 }
 
 void note_kept_part(const BalancingPath& path, double margin, ReductionNotes& notes) {
@@ -84,8 +137,14 @@ ReductionResult reduce(ModelForms& forms, const PathChoice& choice, const Reduct
                        const ReductionOptionSources& sources) {
   ReductionResult result;
   result.path = choice;
-  const std::unique_ptr<BalancingPath> path =
-      balancing_for(forms, choice, options, BalancingUse::kReduction);
+  ReductionNotes accuracy_notes;
+  const std::unique_ptr<BalancingPath> path = resolved_balancing(
+      forms, choice, options, BalancingUse::kReduction,
+      [&](const BalancingPath& p) {
+        ReductionNotes ignored;
+        return choose_stable_order(p.hsv(), options, p.kept_part().states(), ignored);
+      },
+      "kept", result.adi_tolerance, accuracy_notes);
   const std::string& where = signals_of(forms).provenance.source_path;
   if (!path->supports(options.method)) {
     throw InputError({where}, fmt::format("--method {} needs the dense path, and this model "
@@ -111,6 +170,8 @@ ReductionResult reduce(ModelForms& forms, const PathChoice& choice, const Reduct
   result.reduced = assemble(gsr, kept, signals_of(forms));
   result.order = result.reduced.states();
   for (const ReductionNote& note : path->notes())
+    result.notes.push_back(note);
+  for (const ReductionNote& note : accuracy_notes)
     result.notes.push_back(note);
 
   // Step 7.
@@ -180,14 +241,19 @@ HsvResult balanced_hsv(const SparseStateSpace& model, const ReductionOptions& op
   forms.sparse = &model;
   HsvResult out;
   out.path = choose_reduction_path(model, options);
-  const std::unique_ptr<BalancingPath> path =
-      balancing_for(forms, out.path, options, BalancingUse::kHsvOnly);
+  ReductionNotes accuracy_notes;
+  const std::unique_ptr<BalancingPath> path = resolved_balancing(
+      forms, out.path, options, BalancingUse::kHsvOnly,
+      [](const BalancingPath& p) { return leading_hsv_count(p.hsv().sigma); }, "leading",
+      out.adi_tolerance, accuracy_notes);
   out.hsv = path->hsv().sigma;
   out.all_resolved = path->hsv().all_resolved;
   out.unstable_states = path->kept_part().states();
   out.separation = path->separation();
   note_kept_part(*path, options.stability_margin, out.notes);
   for (const ReductionNote& note : path->notes())
+    out.notes.push_back(note);
+  for (const ReductionNote& note : accuracy_notes)
     out.notes.push_back(note);
   if (const LowRankGramians* run = path->low_rank_run())
     out.adi = *run;

@@ -38,12 +38,13 @@
 namespace rtmor {
 
 struct ReductionResult {
-  StateSpace reduced;        // order r = kept_unstable + stable order; names of G's inputs/outputs
-  Index order = 0;           // states of `reduced`
-  Index kept_unstable = 0;   // marginal and unstable states kept exactly
-  Vector hsv;                // Hankel singular values of the stable part (resolved), descending
-  double error_bound = 0.0;  // 2·Σ of the discarded σ
-  ReductionNotes notes;      // what was done that the user should know (e.g. order clipped)
+  StateSpace reduced;         // order r = kept_unstable + stable order; names of G's inputs/outputs
+  Index order = 0;            // states of `reduced`
+  Index kept_unstable = 0;    // marginal and unstable states kept exactly
+  Vector hsv;                 // Hankel singular values of the stable part (resolved), descending
+  Vector hsv_relative_error;  // per σ, estimated (sparse path, reduce/hsv_accuracy.hpp); else empty
+  double error_bound = 0.0;   // 2·Σ of the discarded σ
+  ReductionNotes notes;       // what was done that the user should know (e.g. order clipped)
   std::optional<Index> minimal_order;  // σ_i above the round-off floor ns·ε·σ_1 (dense path)
   std::optional<double> hinf_error;  // ‖G − Gr‖∞ (= ‖Gs − Gsr‖∞), relative accuracy 1e-9
   std::optional<double> dc_gain_error;  // σ_max(G(0) − Gr(0)) (discrete: at z = 1)
@@ -51,6 +52,7 @@ struct ReductionResult {
   PathChoice path;
   SeparationReport separation;
   std::optional<LowRankGramians> adi;  // the sparse path's run
+  double adi_tolerance = 0.0;  // the ADI tolerance of that run (smaller than asked when rerun)
 
   std::string notes_text() const { return joined_messages(notes); }
 };
@@ -64,12 +66,14 @@ ReductionResult reduce_balanced(const StateSpace& model, const ReductionOptions&
 
 struct HsvResult {
   Vector hsv;                 // of the stable part, descending (the resolved ones)
+  Vector hsv_relative_error;  // per σ, estimated (sparse path, reduce/hsv_accuracy.hpp); else empty
   Index unstable_states = 0;  // marginal and unstable states, excluded from hsv
   bool all_resolved = true;   // false on the sparse path
   PathChoice path;
   SeparationReport separation;
   ReductionNotes notes;
   std::optional<LowRankGramians> adi;
+  double adi_tolerance = 0.0;  // the ADI tolerance of that run (smaller than asked when rerun)
 };
 
 // Steps 1-3 only; the order options are ignored.

@@ -79,6 +79,7 @@ struct Equation {
     }
     store.leftCols(columns) = z;
     fresh_from = columns;  // the compressed columns mix old and new ones: do not project on them
+    std::fill(result.column_history.begin(), result.column_history.end(), Index{0});
   }
 
   // The newest columns since the shifts were last computed, at most `limit` of them.
@@ -319,6 +320,7 @@ AdiShiftStrategy run_adi(std::vector<Equation>& equations, bool shared_solver,
     for (Equation* eq : active) {
       const double residual = eq->relative_residual();
       eq->result.residual_history.push_back(residual);
+      eq->result.column_history.push_back(eq->columns);
       if (residual <= options.residual_tolerance) {
         eq->done = true;
         eq->result.iterations = iteration;

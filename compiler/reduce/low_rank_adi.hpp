@@ -100,7 +100,11 @@ struct LowRankFactor {
   Index iterations = 0;                  // shifts used until this equation converged
   double relative_residual = 0.0;        // ||W^T W|| / ||B^T B|| at the end
   std::vector<double> residual_history;  // after every step
-  Matrix residual_factor;                // W: the residual is exactly W W^T
+  // Columns of Z after every step: Z.leftCols(column_history[j]) is the factor of iterate j + 1
+  // (ADI only appends), which reduce/hsv_accuracy.hpp compares with the final one. 0 for the
+  // steps before a compression, whose iterates are no longer a column prefix.
+  std::vector<Index> column_history;
+  Matrix residual_factor;  // W: the residual is exactly W W^T
 };
 
 struct LowRankGramians {

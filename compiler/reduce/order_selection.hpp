@@ -29,6 +29,9 @@ struct HsvSet {
   std::optional<Index> minimal_order;
   double floor = 0.0;
   bool all_resolved = true;  // false on the sparse path
+  // Per σ_i, the estimated relative error (sparse path, reduce/hsv_accuracy.hpp); empty when
+  // every σ is accurate to round-off (dense path).
+  Vector relative_error;
 };
 
 // r_s as above; `kept` states are kept exactly besides.

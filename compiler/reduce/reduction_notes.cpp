@@ -26,6 +26,10 @@ std::string_view to_string(NoteCode code) {
       return "sparse_marginal_part";
     case NoteCode::kHinfNotComputed:
       return "hinf_not_computed";
+    case NoteCode::kHsvUnresolved:
+      return "hsv_unresolved";
+    case NoteCode::kAdiToleranceTightened:
+      return "adi_tolerance_tightened";
   }
   return "unknown";
 }

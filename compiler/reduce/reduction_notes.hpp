@@ -24,6 +24,8 @@ enum class NoteCode {
   kSparseResolution,           // sparse path: σ resolved to about the ADI accuracy only
   kSparseMarginalPart,         // sparse path: marginal/unstable poles split off by Arnoldi
   kHinfNotComputed,            // the error system is too large for the level-set H∞ norm
+  kHsvUnresolved,              // sparse path: kept/leading σ not resolved to 1e-6 (a warning)
+  kAdiToleranceTightened,      // sparse path: ADI rerun at a smaller tolerance to resolve them
 };
 
 // "kept_exactly", "kept_by_proximity", ...: the stable spelling of the JSON.

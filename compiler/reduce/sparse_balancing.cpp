@@ -7,6 +7,7 @@
 
 #include "analysis/dense_svd.hpp"
 #include "model/algebraic_elimination.hpp"
+#include "reduce/hsv_accuracy.hpp"
 #include "reduce/marginal_subspaces.hpp"
 #include "reduce/tall_matrices.hpp"
 #include "support/errors.hpp"
@@ -25,11 +26,13 @@ class SparseBalancing final : public BalancingPath {
         })) {
     const Matrix& zc = run_.controllability.Z;
     const Matrix& zo = run_.observability.Z;
-    svd_ = dense_svd(transposed_product(zo, times_E(zc)), use == BalancingUse::kReduction);
+    const Matrix product = transposed_product(zo, times_E(zc));
+    svd_ = dense_svd(product, use == BalancingUse::kReduction);
     Index nonzero = 0;
     while (nonzero < svd_.sigma.size() && svd_.sigma(nonzero) > 0.0)
       ++nonzero;
     hsv_.sigma = svd_.sigma.head(nonzero);
+    hsv_.relative_error = estimate_hsv_accuracy(product, hsv_.sigma, run_).relative_error;
     hsv_.stable_states = model.states() - marginal_.size();
     hsv_.all_resolved = false;
     kept_ = marginal_.kept;

@@ -188,3 +188,72 @@ TEST_CASE("rtmor hsv/reduce: path usage errors exit 2 and name what to use") {
   CHECK(refused.err.find("discrete") != std::string::npos);
   CHECK(refused.err.find("--dense") != std::string::npos);
 }
+
+namespace {
+
+// rtmor-generate OUT ARGS, then `rtmor hsv` on it by both paths; the sparse HSVs against the
+// dense ones (10 leading to 1e-7), and both paths' count of kept states.
+void check_generated_on_both_paths(const std::string& arguments, int kept) {
+  CAPTURE(arguments);
+  rtmor::test::TempDir dir;
+  const std::string folder = "'" + (dir / "generated").string() + "'";
+  const auto generated = rtmor::test::run_command(std::string("'") + RTMOR_GENERATE_EXE + "' " +
+                                                  folder + " " + arguments);
+  REQUIRE(generated.exit_code == 0);
+  const auto dense = run_rtmor("hsv --json --dense " + folder);
+  const auto sparse = run_rtmor("hsv --json --sparse --quiet " + folder);
+  REQUIRE(dense.exit_code == 0);
+  REQUIRE(sparse.exit_code == 0);
+  const auto d = nlohmann::json::parse(dense.out);
+  const auto s = nlohmann::json::parse(sparse.out);
+  CHECK(d["unstable_states"] == kept);
+  CHECK(s["unstable_states"] == kept);
+  REQUIRE(s["hsv"].size() >= 10);
+  REQUIRE(s["hsv_relative_error"].size() == s["hsv"].size());
+  for (std::size_t i = 0; i < 10; ++i) {
+    CAPTURE(i);
+    const double reference = d["hsv"][i].get<double>();
+    CHECK(std::abs(s["hsv"][i].get<double>() - reference) <= 1e-7 * reference);
+  }
+}
+
+}  // namespace
+
+TEST_CASE("rtmor-generate --bodies/--negative-springs: the sparse hsv keeps them, as dense") {
+  // Three free heat strips: 3 zero eigenvalues; one of them with a negative spring: one unstable
+  // pole and 2 zero ones (tests/unit/test_lattice_bodies.cpp counts them independently).
+  check_generated_on_both_paths(
+      "--kind heat --nx 12 --ny 8 --ground-stiffness 0 --bodies 3 --inputs 3 --outputs 3", 3);
+  check_generated_on_both_paths(
+      "--kind heat --nx 12 --ny 8 --ground-stiffness 0 --bodies 3 "
+      "--negative-springs 1 --inputs 3 --outputs 3",
+      3);
+  // Structural, two free strips (alpha > 0: one zero eigenvalue each), one with a negative
+  // spring: one unstable pole, one rigid-body mode.
+  check_generated_on_both_paths(
+      "--nx 8 --ny 6 --ground-stiffness 0 --bodies 2 --alpha 0.5 "
+      "--beta 1e-2 --negative-springs 1 --inputs 2 --outputs 2",
+      2);
+}
+
+TEST_CASE("rtmor hsv: a leading HSV the sparse path cannot resolve is a warning on stderr") {
+  // Inputs and outputs 150 nodes apart on a stiffly grounded heat chain: σ₁ is far below what
+  // any ADI tolerance resolves from these factors (the dense path has it, 1e-19).
+  rtmor::test::TempDir dir;
+  const std::string folder = "'" + (dir / "chain").string() + "'";
+  REQUIRE(rtmor::test::run_command(std::string("'") + RTMOR_GENERATE_EXE + "' " + folder +
+                                   " --kind heat --nx 2 --ny 300 --ground-stiffness 1e3")
+              .exit_code == 0);
+  const auto r = run_rtmor("hsv --json --sparse --quiet " + folder);
+  REQUIRE(r.exit_code == 0);
+  CHECK(r.err.find("rtmor: warning: ") != std::string::npos);
+  CHECK(r.err.find("sigma_1 = ") != std::string::npos);
+  CHECK(r.err.find("--adi-tol") != std::string::npos);
+  const auto s = nlohmann::json::parse(r.out);
+  CHECK(s["adi"]["tolerance"].get<double>() == 1e-14);  // rerun down to the tightest
+  bool warned = false;
+  for (const auto& note : s["notes"])
+    warned = warned || note["code"] == "hsv_unresolved";
+  CHECK(warned);
+  CHECK(s["hsv_relative_error"][0].get<double>() > 1e-6);
+}
