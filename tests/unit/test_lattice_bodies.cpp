@@ -26,7 +26,9 @@ SpectrumCounts count_spectrum(const SparseStateSpace& model) {
   const Vector e = Matrix(model.E).diagonal();
   const Matrix standard = e.cwiseInverse().asDiagonal() * A;
   const Eigen::VectorXcd lambda = Eigen::EigenSolver<Matrix>(standard, false).eigenvalues();
-  const double zero_radius = 1e-6 * std::max(1.0, standard.norm());
+  // A zero eigenvalue comes out at about ε‖E⁻¹A‖ (1e-11 here); the slightly unstable poles the
+  // negative springs make are about 1e-2 to 1e-1, far above this radius.
+  const double zero_radius = 1e-9 * std::max(1.0, standard.norm());
   SpectrumCounts c;
   for (Index i = 0; i < lambda.size(); ++i) {
     if (std::abs(lambda(i)) <= zero_radius) {
