@@ -155,6 +155,7 @@ ReductionResult reduce(ModelForms& forms, const PathChoice& choice, const Reduct
   const HsvSet& hsv = path->hsv();
   const StateSpace& kept = path->kept_part();
   result.hsv = hsv.sigma;
+  result.hsv_relative_error = hsv.relative_error;
   result.minimal_order = hsv.minimal_order;
   result.separation = path->separation();
   result.kept_unstable = kept.states();
@@ -247,6 +248,7 @@ HsvResult balanced_hsv(const SparseStateSpace& model, const ReductionOptions& op
       [](const BalancingPath& p) { return leading_hsv_count(p.hsv().sigma); }, "leading",
       out.adi_tolerance, accuracy_notes);
   out.hsv = path->hsv().sigma;
+  out.hsv_relative_error = path->hsv().relative_error;
   out.all_resolved = path->hsv().all_resolved;
   out.unstable_states = path->kept_part().states();
   out.separation = path->separation();
