@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <nlohmann/json.hpp>
 
 #include "analysis/dc_gain.hpp"
@@ -191,12 +192,27 @@ TEST_CASE("rtmor hsv/reduce: path usage errors exit 2 and name what to use") {
 
 namespace {
 
-// rtmor-generate OUT ARGS, then `rtmor hsv` on it by both paths; the sparse HSVs against the
-// dense ones (10 leading to 1e-7), and both paths' count of kept states.
-void check_generated_on_both_paths(const std::string& arguments, int kept) {
+// The round-off level of the stable part's HSVs after the kept part is split off: the spectral
+// projector is perturbed by about ε‖A‖/d (d: the distance from the kept poles to the closest
+// stable one, Stewart's bound for invariant subspaces), and so is G_s, whose Hankel norm that
+// perturbation moves by up to ε‖A‖/d · ‖B‖‖C‖/d. σ below ten times that are noise on either
+// path and are not compared (A, B folded with E⁻¹).
+double hsv_noise_floor(const std::string& folder, double distance) {
+  const rtmor::StateSpace m = rtmor::read_model_folder(folder);
+  const double eps = std::numeric_limits<double>::epsilon();
+  return 10.0 * eps * rtmor::dense_svd(m.A, false).sigma(0) *
+         rtmor::dense_svd(m.B, false).sigma(0) * rtmor::dense_svd(m.C, false).sigma(0) /
+         (distance * distance);
+}
+
+// rtmor-generate OUT ARGS, then `rtmor hsv` on it by both paths: both paths' count of kept
+// states, and the sparse HSVs against the dense ones to 1e-7, the 10 leading ones above the
+// noise floor, `compared` of them at least (0: both paths' σ₁ must be below the floor).
+void check_generated_on_both_paths(const std::string& arguments, int kept, std::size_t compared) {
   CAPTURE(arguments);
   rtmor::test::TempDir dir;
-  const std::string folder = "'" + (dir / "generated").string() + "'";
+  const std::string path = (dir / "generated").string();
+  const std::string folder = "'" + path + "'";
   const auto generated = rtmor::test::run_command(std::string("'") + RTMOR_GENERATE_EXE + "' " +
                                                   folder + " " + arguments);
   REQUIRE(generated.exit_code == 0);
@@ -208,12 +224,22 @@ void check_generated_on_both_paths(const std::string& arguments, int kept) {
   const auto s = nlohmann::json::parse(sparse.out);
   CHECK(d["unstable_states"] == kept);
   CHECK(s["unstable_states"] == kept);
-  REQUIRE(s["hsv"].size() >= 10);
   REQUIRE(s["hsv_relative_error"].size() == s["hsv"].size());
-  for (std::size_t i = 0; i < 10; ++i) {
+  const double floor = hsv_noise_floor(path, d["separation"]["distance"].get<double>());
+  CAPTURE(floor);
+  std::size_t above = 0;
+  while (above < 10 && above < d["hsv"].size() && d["hsv"][above].get<double>() > floor)
+    ++above;
+  CHECK(above >= compared);
+  REQUIRE(s["hsv"].size() >= above);
+  for (std::size_t i = 0; i < above; ++i) {
     CAPTURE(i);
     const double reference = d["hsv"][i].get<double>();
     CHECK(std::abs(s["hsv"][i].get<double>() - reference) <= 1e-7 * reference);
+  }
+  if (compared == 0) {
+    CHECK(d["hsv"][0].get<double>() <= floor);
+    CHECK(s["hsv"][0].get<double>() <= floor);
   }
 }
 
@@ -223,17 +249,28 @@ TEST_CASE("rtmor-generate --bodies/--negative-springs: the sparse hsv keeps them
   // Three free heat strips: 3 zero eigenvalues; one of them with a negative spring: one unstable
   // pole and 2 zero ones (tests/unit/test_lattice_bodies.cpp counts them independently).
   check_generated_on_both_paths(
-      "--kind heat --nx 12 --ny 8 --ground-stiffness 0 --bodies 3 --inputs 3 --outputs 3", 3);
+      "--kind heat --nx 12 --ny 8 --ground-stiffness 0 --bodies 3 --inputs 3 --outputs 3", 3, 10);
   check_generated_on_both_paths(
       "--kind heat --nx 12 --ny 8 --ground-stiffness 0 --bodies 3 "
       "--negative-springs 1 --inputs 3 --outputs 3",
-      3);
+      3, 10);
   // Structural, two free strips (alpha > 0: one zero eigenvalue each), one with a negative
-  // spring: one unstable pole, one rigid-body mode.
+  // spring: one unstable pole, one rigid-body mode. With 4 inputs and 4 outputs each strip has
+  // two of each, and the HSVs agree (with an independent ordered-Schur + Bartels-Stewart
+  // computation in Octave too: σ₁ = 0.11965825739, 4e-11 relative).
+  check_generated_on_both_paths(
+      "--nx 8 --ny 6 --ground-stiffness 0 --bodies 2 --alpha 0.5 "
+      "--beta 1e-2 --negative-springs 1 --inputs 4 --outputs 4",
+      2, 10);
+  // With 2 inputs and 2 outputs (spread over the node numbering, which runs along the rows) both
+  // inputs land on strip 1 and both outputs on strip 0, which are not joined: G ≡ 0 exactly
+  // (C·A^k·B = 0 for all k, in Octave), and every σ either path reports is round-off of the
+  // spectral split (σ₁ was 1.6e-13 dense, 1.3e-11 sparse, 8.3e-13 in Octave, floor 4e-10).
+  // What is checked here is only that both keep the 2 states and report noise below the floor.
   check_generated_on_both_paths(
       "--nx 8 --ny 6 --ground-stiffness 0 --bodies 2 --alpha 0.5 "
       "--beta 1e-2 --negative-springs 1 --inputs 2 --outputs 2",
-      2);
+      2, 0);
 }
 
 TEST_CASE("rtmor hsv: a leading HSV the sparse path cannot resolve is a warning on stderr") {
