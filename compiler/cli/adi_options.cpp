@@ -24,10 +24,12 @@ nlohmann::ordered_json factor_json(const LowRankFactor& factor) {
 }  // namespace
 
 void add_adi_options(CLI::App* app, AdiCliOptions& options) {
-  app->add_option("--adi-tol", options.tolerance,
-                  "Sparse path: stop ADI at this relative Lyapunov residual")
-      ->capture_default_str()
-      ->check(finite_positive(1.0, UpperLimit::kExcluded));
+  options.tolerance_option =
+      app->add_option("--adi-tol", options.tolerance,
+                      "Sparse path: stop ADI at this relative Lyapunov residual (without it, "
+                      "ADI is rerun at smaller ones until the leading HSVs are resolved)")
+          ->capture_default_str()
+          ->check(finite_positive(1.0, UpperLimit::kExcluded));
   app->add_option("--adi-max-iterations", options.max_iterations,
                   "Sparse path: fail (exit 3) beyond this many ADI shifts")
       ->capture_default_str()

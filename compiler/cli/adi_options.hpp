@@ -14,8 +14,14 @@ namespace rtmor::cli {
 struct AdiCliOptions {
   double tolerance = LowRankAdiOptions{}.residual_tolerance;  // --adi-tol
   Index max_iterations = LowRankAdiOptions{}.max_iterations;  // --adi-max-iterations
-  std::string shifts = "auto";  // --shifts auto|projection|penzl|wachspress
-  bool quiet = false;           // --quiet: no progress lines
+  std::string shifts = "auto";                    // --shifts auto|projection|penzl|wachspress
+  bool quiet = false;                             // --quiet: no progress lines
+  const CLI::Option* tolerance_option = nullptr;  // set by add_adi_options
+
+  // --adi-tol was on the command line (even at the default value): the driver then keeps it.
+  bool tolerance_given() const {
+    return tolerance_option != nullptr && tolerance_option->count() > 0;
+  }
 };
 
 // Registers the options above on `app`; `options` must outlive `app`.

@@ -102,6 +102,7 @@ Command add_hsv_command(CLI::App& parent) {
             reduction.stability_margin = options->stability_margin;
             apply_path_options(options->path, reduction);
             reduction.adi = make_adi_options(options->adi);
+            reduction.adi_tolerance_given = options->adi.tolerance_given();
             ReductionOptionSources sources;
             sources.stability_margin = {"--stability-margin"};
             sources.adi_tolerance = {"--adi-tol"};

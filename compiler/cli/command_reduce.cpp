@@ -50,6 +50,7 @@ ReductionOptions reduction_options(const ReduceCliOptions& o) {
   options.stability_margin = o.stability_margin;
   apply_path_options(o.path, options);
   options.adi = make_adi_options(o.adi);
+  options.adi_tolerance_given = o.adi.tolerance_given();
   return options;
 }
 

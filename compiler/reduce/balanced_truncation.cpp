@@ -41,8 +41,10 @@ std::unique_ptr<BalancingPath> balancing_for(ModelForms& forms, const PathChoice
 // of the σ that matter (`checked` of them: those the order rule keeps, or the leading ones)
 // are not resolved to kHsvResolution, the factors are recomputed at a hundred times smaller
 // ADI tolerance, down to kTightestAdiTolerance (ADI restarts: its factors are not kept between
-// runs, so this costs a run at each tolerance, and is done only when needed). What remains
-// unresolved is a warning note naming the σ and the option that resolves them.
+// runs, so this costs a run at each tolerance, and is done only when needed). Only when the
+// tolerance is the default: one the user gave (options.adi_tolerance_given) is used as given,
+// since silently running past it would override a choice of time against accuracy. What
+// remains unresolved is a warning note naming the σ and the option that resolves them.
 constexpr double kTighteningFactor = 1e-2;
 constexpr double kTightestAdiTolerance = 1e-14;
 
@@ -59,7 +61,8 @@ std::unique_ptr<BalancingPath> resolved_balancing(
   };
   ReductionOptions tighter = options;
   std::string stopped;
-  while (!unresolved(*path).empty() && adi_tolerance > kTightestAdiTolerance) {
+  while (!options.adi_tolerance_given && !unresolved(*path).empty() &&
+         adi_tolerance > kTightestAdiTolerance) {
     tighter.adi.residual_tolerance =
         std::max(kTightestAdiTolerance, adi_tolerance * kTighteningFactor);
     try {
@@ -75,14 +78,18 @@ std::unique_ptr<BalancingPath> resolved_balancing(
     notes.push_back(
         {NoteCode::kAdiToleranceTightened,
          fmt::format("sparse path: the {} Hankel singular values were not resolved to {:g} "
-                     "relative at --adi-tol {:g}; ADI was rerun at {:g}{}",
+                     "relative at the default --adi-tol {:g}; ADI was rerun at {:g}{}",
                      what, kHsvResolution, options.adi.residual_tolerance, adi_tolerance,
                      stopped)});
   }
   const std::vector<Index> left = unresolved(*path);
   if (!left.empty()) {
+    const HsvRemedy remedy = options.adi_tolerance_given ? HsvRemedy::kSmallerGivenTolerance
+                             : adi_tolerance > kTightestAdiTolerance || !stopped.empty()
+                                 ? HsvRemedy::kMoreIterations
+                                 : HsvRemedy::kDensePath;
     notes.push_back(unresolved_hsv_note(path->hsv().sigma, path->hsv().relative_error, left,
-                                        adi_tolerance, what));
+                                        adi_tolerance, what, remedy));
   }
   return path;
 }

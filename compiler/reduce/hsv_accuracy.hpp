@@ -13,22 +13,32 @@
 //   HSVs of an earlier iterate are the singular values of a leading block of the M already
 //   formed: no n-sized work, one SVD (values only) of a block of M. The iterate compared is, for
 //   each factor, the last one whose relative residual was at least kResidualStep (10) times the
-//   final one (usually the one before the last step; the start, Z = [] with residual 1, when
-//   none was). The estimate of σ_i is its relative change since then, |σ_i − σ_i'| / σ_i.
-//   The σ_i of the iterates grow monotonically towards the limit (X_j ⪯ X_{j+1} ⪯ X, and
-//   appending rows and columns to M only raises its singular values), so a change that is
-//   still large says the σ are not converged; with an error proportional to the residual the
-//   change is 0.9 times the error left.
+//   final one (usually the one before the last step). The σ_i of the iterates grow towards the
+//   limit (X_j ⪯ X_{j+1} ⪯ X), so the change c_i = |σ_i − σ_i'| / σ_i since then is the part of
+//   the earlier iterate's error that the last steps removed. Assuming the error of σ_i falls in
+//   proportion to the residual (first order: X − X_j solves the Lyapunov equation whose right
+//   side is the residual), the error left is c_i / (q − 1), q the residual reduction since the
+//   earlier iterate (the smaller of the two factors'), as long as c_i <= kExtrapolatedChange
+//   (1e-2); a larger change says σ_i is still forming (the first order does not hold: on a
+//   10 x 100 heat lattice with k0 = 1e3 the last step cut the residual 4947 times while σ₁ was
+//   still 2 % low), and c_i itself is the estimate. This extrapolation is what makes the
+//   estimate sharp enough: the plain change c_i (the estimate before) was 10² to 10⁵ times the
+//   actual error on easy models, so that e.g. rail_1357 and a 20 x 40 heat lattice were rerun for
+//   σ already resolved to 1e-7. A σ_i absent from the earlier iterate, or an earlier iterate
+//   that is the start, gives 1 (nothing is known).
 //
 // Numerical aspects
-//   An estimate, not a bound. Measured on heat lattices against the dense path (tests/sparse/
+//   An estimate, not a bound. Measured against the dense path (tests/sparse/
 //   test_hsv_accuracy.cpp, docs/performance.md): where the leading σ converge late (inputs and
-//   outputs far apart: the last small shifts bring most of σ₁) the estimate was 10 to 10³ times
-//   the actual error (it warns, as it should); where they converge early it can be below the
-//   actual error, which was then below 1e-6 itself (2.5e-7 against an estimate of 4e-9 on
-//   σ₃ of a 4 x 100 lattice at --adi-tol 1e-10). σ_i below about ε·‖M‖ are round-off in every
-//   iterate. After a column compression (only factors of more than about 1 GiB) the earlier
-//   iterates are no longer prefixes: the estimate then compares with the start, i.e. says 1.
+//   outputs far apart: the last small shifts bring most of σ₁) the error falls faster than the
+//   residual and the estimate is 2 to 10 times the error (10 x 50 heat lattice, k0 = 1e3, at
+//   --adi-tol 1e-10: 3.3e-4 against 1.0e-4 on σ₁); on easy models 3 to 30 times; where the σ
+//   stall while the residual still falls it is below the error (σ₅ of a 4 x 100 heat lattice at
+//   1e-10: 1.2e-9 against 2.2e-6). Near the round-off level of M (about ε·‖Zo‖·‖E Zc‖) the σ
+//   of every iterate are noise and so is the estimate (σ₁ of a stiffly grounded 2 x 300 heat
+//   chain, 1e6 times too small at every tolerance: estimate 3e-3, which still warns).
+//   After a column compression (only factors of more than about 1 GiB) the earlier iterates
+//   are no longer prefixes: the estimate then says 1.
 #pragma once
 
 #include <vector>
@@ -40,6 +50,9 @@ namespace rtmor {
 
 // Residual reduction between the iterates compared.
 inline constexpr double kResidualStep = 10.0;
+// The largest change c_i that is extrapolated (divided by q − 1); above it σ_i is still forming
+// and the change itself is the estimate.
+inline constexpr double kExtrapolatedChange = 1e-2;
 // The relative accuracy the leading σ must reach to count as resolved.
 inline constexpr double kHsvResolution = 1e-6;
 
@@ -63,11 +76,16 @@ Index leading_hsv_count(const Vector& sigma);
 // reports no estimate: the dense path).
 std::vector<Index> unresolved_hsv(const Vector& relative_error, Index checked);
 
+// What the warning proposes: the user's own --adi-tol made smaller (or left out, so that the
+// driver tightens it); a larger --adi-max-iterations where a rerun stopped there; the dense path
+// where ADI reached the tightest tolerance and they are still unresolved.
+enum class HsvRemedy { kSmallerGivenTolerance, kMoreIterations, kDensePath };
+
 // The warning for them: each σ (1-based index, value, estimated relative error, at most five
-// named) and what resolves them: a smaller --adi-tol than `adi_tolerance`, more
-// --adi-max-iterations, or the dense path. `what` names the set checked ("kept", "leading").
+// named), the --adi-tol of the run, and the remedy. `what` names the set checked ("kept",
+// "leading").
 ReductionNote unresolved_hsv_note(const Vector& sigma, const Vector& relative_error,
                                   const std::vector<Index>& unresolved, double adi_tolerance,
-                                  const char* what);
+                                  const char* what, HsvRemedy remedy);
 
 }  // namespace rtmor

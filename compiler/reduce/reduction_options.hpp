@@ -50,6 +50,9 @@ struct ReductionOptions {
   // cost (`--sparse-above N`).
   std::optional<Index> sparse_above;
   LowRankAdiOptions adi;  // the sparse path's iteration
+  // The user chose adi.residual_tolerance (`--adi-tol`): it is used as given, never tightened
+  // to resolve the HSVs (reduce/balanced_truncation.cpp); unresolved ones are only warned of.
+  bool adi_tolerance_given = false;
   // ‖G − Gr‖∞ costs O((n_s + r_s)³) per iteration; above this many states of the error system
   // it is not computed (hinf_error stays empty and a note says so).
   Index hinf_error_max_states = 600;

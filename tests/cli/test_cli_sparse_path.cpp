@@ -293,4 +293,40 @@ TEST_CASE("rtmor hsv: a leading HSV the sparse path cannot resolve is a warning 
     warned = warned || note["code"] == "hsv_unresolved";
   CHECK(warned);
   CHECK(s["hsv_relative_error"][0].get<double>() > 1e-6);
+  CHECK(r.err.find("--dense") != std::string::npos);  // ADI went as far as it goes
+}
+
+TEST_CASE("rtmor hsv: an --adi-tol given is kept; unresolved sigma are a warning, not a rerun") {
+  // The far-apart heat lattice of tests/sparse/test_hsv_accuracy.cpp: σ₁ 1e-4 low at 1e-10.
+  rtmor::test::TempDir dir;
+  const std::string folder = "'" + (dir / "far").string() + "'";
+  REQUIRE(rtmor::test::run_command(std::string("'") + RTMOR_GENERATE_EXE + "' " + folder +
+                                   " --kind heat --nx 10 --ny 50 --ground-stiffness 1e3")
+              .exit_code == 0);
+  const auto notes_of = [](const nlohmann::json& j) {
+    std::string codes;
+    for (const auto& note : j["notes"])
+      codes += note["code"].get<std::string>() + " ";
+    return codes;
+  };
+  const auto given = run_rtmor("hsv --json --sparse --quiet --adi-tol 1e-10 " + folder);
+  REQUIRE(given.exit_code == 0);
+  const auto g = nlohmann::json::parse(given.out);
+  CHECK(g["adi"]["tolerance"].get<double>() == 1e-10);
+  CHECK(notes_of(g).find("adi_tolerance_tightened") == std::string::npos);
+  CHECK(notes_of(g).find("hsv_unresolved") != std::string::npos);
+  CHECK(given.err.find("rtmor: warning: ") != std::string::npos);
+  CHECK(given.err.find("sigma_1 = 4.686") != std::string::npos);
+  CHECK(given.err.find("estimated relative error") != std::string::npos);
+  CHECK(given.err.find("a smaller --adi-tol than the 1e-10 given") != std::string::npos);
+
+  // The same tolerance by default: rerun until resolved, no warning.
+  const auto by_default = run_rtmor("hsv --json --sparse --quiet " + folder);
+  REQUIRE(by_default.exit_code == 0);
+  const auto d = nlohmann::json::parse(by_default.out);
+  CHECK(d["adi"]["tolerance"].get<double>() < 1e-10);
+  CHECK(notes_of(d).find("adi_tolerance_tightened") != std::string::npos);
+  CHECK(notes_of(d).find("hsv_unresolved") == std::string::npos);
+  CHECK(by_default.err.find("warning") == std::string::npos);
+  CHECK(d["hsv_relative_error"][0].get<double>() <= 1e-6);
 }

@@ -1,13 +1,15 @@
 // The a-posteriori accuracy of the sparse path's Hankel singular values
 // (reduce/hsv_accuracy.hpp) and what the driver does with it (reduce/balanced_truncation.cpp):
-// the estimate on a hand-made run, a heat lattice whose inputs and outputs are far apart (σ₁
-// about 2 % low at the default ADI tolerance while both residuals say "converged"), checked
-// against the dense path, and a well-converged lattice that needs nothing.
+// the estimate on hand-made runs, a heat lattice whose inputs and outputs are far apart (σ₁
+// 1e-4 low at the default ADI tolerance while both residuals say "converged"), checked against
+// the dense path, the same with a tolerance the user gave (warned, not rerun), and two
+// well-converged lattices that need nothing.
 #include <doctest/doctest.h>
 
 #include <memory>
 #include <string>
 
+#include "analysis/dense_svd.hpp"
 #include "model/lattice_model.hpp"
 #include "reduce/balanced_truncation.hpp"
 #include "reduce/hsv_accuracy.hpp"
@@ -31,22 +33,26 @@ std::string note_text(const ReductionNotes& notes, NoteCode code) {
   return "";
 }
 
-// A 10 x 40 heat lattice with stiff ground springs (k0 = 1e3, k = 1e4): the input node sits a
-// quarter, the output node three quarters along the node numbering, 20 rows apart, so G is tiny
-// (σ₁ ≈ 1e-12 against ‖X‖ ≈ 5e-4) and σ₁ of the ADI factors converges only in the last steps.
+// A 10 x 50 heat lattice (n = 500) with stiff ground springs (k0 = 1e3, k = 1e4): the input node
+// sits a quarter, the output node three quarters along the node numbering, 25 rows apart, so G
+// is tiny (σ₁ = 4.7e-9) and σ₁ of the ADI factors converges only in the last steps: at
+// --adi-tol 1e-10 it is 1.0e-4 low, at 1e-12 3e-7, at 1e-14 2.5e-9 (against the dense path).
+// (The 10 x 40 lattice tried first is only 4.5e-6 low at 1e-10.)
 LatticeParameters far_apart_lattice() {
   LatticeParameters p;
   p.kind = LatticeKind::kHeat;
   p.nx = 10;
-  p.ny = 40;
+  p.ny = 50;
   p.ground_stiffness = 1e3;
   return p;
 }
 
-HsvResult hsv_on(const SparseStateSpace& model, ReductionPath path, double adi_tolerance) {
+HsvResult hsv_on(const SparseStateSpace& model, ReductionPath path, double adi_tolerance,
+                 bool tolerance_given = false) {
   ReductionOptions options;
   options.path = path;
   options.adi.residual_tolerance = adi_tolerance;
+  options.adi_tolerance_given = tolerance_given;
   return balanced_hsv(model, options);
 }
 
@@ -87,6 +93,27 @@ TEST_CASE("HSV accuracy estimate: the change since the iterate of a ten times la
   CHECK(a.relative_error(0) == 1.0);
 }
 
+TEST_CASE("HSV accuracy estimate: the change extrapolated by the residual reduction") {
+  // The last column raises σ₁ of the 2 x 2 prefix diag(2, 1.25) to σ₁ of the whole M; the
+  // residuals fell 1e-6 -> 1e-9 (q = 1000) and 1e-5 -> 1e-9 (q = 1e4) in that step: the error
+  // left is the change divided by q − 1 of the slower factor, 999.
+  Matrix m = Matrix::Zero(3, 3);
+  m(0, 0) = 2.0;
+  m(1, 1) = 1.25;
+  m(2, 2) = 0.5;
+  m(0, 2) = 0.1;
+  const Vector sigma = dense_svd(m, false).sigma;
+  LowRankGramians run;
+  run.controllability.residual_history = {1e-2, 1e-6, 1e-9};
+  run.observability.residual_history = {1e-2, 1e-5, 1e-9};
+  for (LowRankFactor* f : {&run.controllability, &run.observability})
+    f->column_history = {1, 2, 3};
+  const HsvAccuracy a = estimate_hsv_accuracy(m, sigma, run);
+  const double change = (sigma(0) - 2.0) / sigma(0);
+  REQUIRE(change > 1e-3);
+  CHECK(a.relative_error(0) == doctest::Approx(change / 999.0).epsilon(1e-12));
+}
+
 TEST_CASE("far-apart heat lattice: sigma_1 low at --adi-tol 1e-10 is found and resolved") {
   const SparseStateSpace model = lattice_model(far_apart_lattice());
   const HsvResult dense = hsv_on(model, ReductionPath::kDense, 1e-10);
@@ -97,7 +124,7 @@ TEST_CASE("far-apart heat lattice: sigma_1 low at --adi-tol 1e-10 is found and r
   // At 1e-10 the estimate flagged the leading σ, and the driver reran ADI at a smaller tolerance.
   CHECK(has_note(sparse.notes, NoteCode::kAdiToleranceTightened));
   CHECK(sparse.adi_tolerance < 1e-10);
-  CHECK(note_text(sparse.notes, NoteCode::kAdiToleranceTightened).find("at --adi-tol 1e-10") !=
+  CHECK(note_text(sparse.notes, NoteCode::kAdiToleranceTightened).find("--adi-tol 1e-10") !=
         std::string::npos);
 
   // What is reported now: each leading σ within its stated estimate of the dense one, or named in
@@ -113,18 +140,22 @@ TEST_CASE("far-apart heat lattice: sigma_1 low at --adi-tol 1e-10 is found and r
     const bool named = warning.find("sigma_" + std::to_string(i + 1) + " ") != std::string::npos;
     CHECK((error <= sparse.hsv_relative_error(i) || named));
   }
-  // σ₁ itself is resolved to better than 1e-3 now (it was 2 % off at 1e-10: see below).
-  CHECK(std::abs(sparse.hsv(0) - dense.hsv(0)) <= 1e-3 * dense.hsv(0));
+  // σ₁ itself is resolved now, within its stated estimate, which is below 1e-6 (it was 1e-4 off
+  // at 1e-10: see below).
+  const double error = std::abs(sparse.hsv(0) - dense.hsv(0)) / dense.hsv(0);
+  CAPTURE(error);
+  CHECK(error <= sparse.hsv_relative_error(0));
+  CHECK(sparse.hsv_relative_error(0) <= kHsvResolution);
 
-  // The first run alone (the path without the driver's check): σ₁ off by about a percent while
-  // both residuals are below 1e-10, and its estimate says so, above 1e-6 and above the error.
+  // The first run alone (the path without the driver's check): σ₁ 1e-4 off while both
+  // residuals are below 1e-10, and its estimate says so, above 1e-6 and above the error.
   LowRankAdiOptions adi;
   adi.residual_tolerance = 1e-10;
   const std::unique_ptr<BalancingPath> first =
       sparse_balancing(model, adi, kDefaultStabilityMargin, BalancingUse::kHsvOnly);
   const double first_error = std::abs(first->hsv().sigma(0) - dense.hsv(0)) / dense.hsv(0);
   CAPTURE(first_error);
-  CHECK(first_error > 1e-3);
+  CHECK(first_error > 1e-5);
   CHECK(first->low_rank_run()->controllability.relative_residual <= 1e-10);
   CHECK(first->hsv().relative_error(0) > kHsvResolution);
   CHECK(first->hsv().relative_error(0) >= first_error);
@@ -143,6 +174,47 @@ TEST_CASE("far-apart heat lattice, reduce: the kept sigma are checked, the JSON 
     CAPTURE(i);
     CHECK(
         (r.hsv_relative_error(i) <= kHsvResolution || has_note(r.notes, NoteCode::kHsvUnresolved)));
+  }
+}
+
+TEST_CASE("far-apart heat lattice, --adi-tol given: used as given, the warning names sigma_1") {
+  const SparseStateSpace model = lattice_model(far_apart_lattice());
+  const HsvResult sparse = hsv_on(model, ReductionPath::kSparse, 1e-10, /*tolerance_given=*/true);
+  CHECK_FALSE(has_note(sparse.notes, NoteCode::kAdiToleranceTightened));
+  CHECK(sparse.adi_tolerance == 1e-10);
+  CHECK(sparse.adi->controllability.relative_residual > 1e-12);  // no rerun behind it
+  REQUIRE(sparse.hsv_relative_error.size() == sparse.hsv.size());
+  CHECK(sparse.hsv_relative_error(0) > kHsvResolution);
+  const std::string warning = note_text(sparse.notes, NoteCode::kHsvUnresolved);
+  CAPTURE(warning);
+  CHECK(warning.find("sigma_1 = ") != std::string::npos);
+  CHECK(warning.find("estimated relative error") != std::string::npos);
+  CHECK(warning.find("a smaller --adi-tol than the 1e-10 given") != std::string::npos);
+  CHECK(warning.find("leaving --adi-tol out") != std::string::npos);
+}
+
+TEST_CASE("heat lattice with inputs and outputs close: no rerun, no warning, estimates honest") {
+  // 20 x 40, four inputs and four outputs interleaved along the node numbering (five rows apart):
+  // the easy heat case. Its leading σ (those >= 1e-3·σ₁) are resolved to about 4e-9 at the
+  // default tolerance, and the estimate says <= 1e-6 for all of them.
+  LatticeParameters p;
+  p.kind = LatticeKind::kHeat;
+  p.nx = 20;
+  p.ny = 40;
+  p.inputs = 4;
+  p.outputs = 4;
+  const SparseStateSpace model = lattice_model(p);
+  const HsvResult sparse = hsv_on(model, ReductionPath::kSparse, 1e-10);
+  const HsvResult dense = hsv_on(model, ReductionPath::kDense, 1e-10);
+  CHECK_FALSE(has_note(sparse.notes, NoteCode::kAdiToleranceTightened));
+  CHECK_FALSE(has_note(sparse.notes, NoteCode::kHsvUnresolved));
+  CHECK(sparse.adi_tolerance == 1e-10);
+  const Index leading = leading_hsv_count(sparse.hsv);
+  REQUIRE(leading >= 10);
+  for (Index i = 0; i < leading; ++i) {
+    CAPTURE(i);
+    CHECK(sparse.hsv_relative_error(i) <= kHsvResolution);
+    CHECK(std::abs(sparse.hsv(i) - dense.hsv(i)) <= kHsvResolution * dense.hsv(i));
   }
 }
 
