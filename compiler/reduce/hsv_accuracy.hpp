@@ -21,24 +21,26 @@
 //   earlier iterate (the smaller of the two factors'), as long as c_i <= kExtrapolatedChange
 //   (1e-2); a larger change says σ_i is still forming (the first order does not hold: on a
 //   10 x 100 heat lattice with k0 = 1e3 the last step cut the residual 4947 times while σ₁ was
-//   still 2 % low), and c_i itself is the estimate. This extrapolation is what makes the
-//   estimate sharp enough: the plain change c_i (the estimate before) was 10² to 10⁵ times the
-//   actual error on easy models, so that e.g. rail_1357 and a 20 x 40 heat lattice were rerun for
-//   σ already resolved to 1e-7. A σ_i absent from the earlier iterate, or an earlier iterate
-//   that is the start, gives 1 (nothing is known).
+//   still 2 % low), and c_i itself is the estimate. The extrapolation is what makes the
+//   estimate sharp enough for easy models: the plain change c_i (the estimate before) was 10² to
+//   10⁵ times the actual error there, and every one of them was rerun. Now a 20 x 40 heat lattice
+//   with four inputs and four outputs interleaved and the damped 15 x 10 structural lattice are
+//   not rerun (estimates <= 1e-7); rail_1357 still is, once, at 1e-12 (its σ₃ estimated 1.6e-6
+//   at 1e-10 against an actual 9.8e-8), and so is the 20 x 40 lattice with one input and one
+//   output (σ₆ still moving 2e-2 in the last step, actual error 2e-7).
+//   A σ_i absent from the earlier iterate, or an earlier iterate that is the start, gives 1.
 //
 // Numerical aspects
 //   An estimate, not a bound. Measured against the dense path (tests/sparse/
-//   test_hsv_accuracy.cpp, docs/performance.md): where the leading σ converge late (inputs and
-//   outputs far apart: the last small shifts bring most of σ₁) the error falls faster than the
-//   residual and the estimate is 2 to 10 times the error (10 x 50 heat lattice, k0 = 1e3, at
-//   --adi-tol 1e-10: 3.3e-4 against 1.0e-4 on σ₁); on easy models 3 to 30 times; where the σ
-//   stall while the residual still falls it is below the error (σ₅ of a 4 x 100 heat lattice at
-//   1e-10: 1.2e-9 against 2.2e-6). Near the round-off level of M (about ε·‖Zo‖·‖E Zc‖) the σ
-//   of every iterate are noise and so is the estimate (σ₁ of a stiffly grounded 2 x 300 heat
-//   chain, 1e6 times too small at every tolerance: estimate 3e-3, which still warns).
-//   After a column compression (only factors of more than about 1 GiB) the earlier iterates
-//   are no longer prefixes: the estimate then says 1.
+//   test_hsv_accuracy.cpp, docs/performance.md), at --adi-tol 1e-10: where the leading σ
+//   converge late (inputs and outputs far apart: the last small shifts bring most of σ₁) the
+//   estimate of σ₁ is 3 to 400 times its error (10 x 50 heat lattice, k0 = 1e3: 3.3e-4 against
+//   1.0e-4; 20 x 50, k0 = 3e3: 0.41 against 1.1e-3); on easy models 1 to 30 times; where the σ
+//   stall while the residual still falls it is below the error (σ₅ of a 4 x 100 heat lattice:
+//   1.2e-9 against 2.2e-6, not warned). Near the round-off level of M (about ε·‖Zo‖·‖E Zc‖) the
+//   σ of every iterate are noise (σ₁ of a stiffly grounded 2 x 300 heat chain, 10⁶ times too
+//   small at every tolerance: estimate 0.97, warned). After a column compression (only factors
+//   of more than about 1 GiB) the earlier iterates are no longer prefixes: the estimate says 1.
 #pragma once
 
 #include <vector>
