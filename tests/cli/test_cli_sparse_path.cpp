@@ -205,17 +205,24 @@ double hsv_noise_floor(const std::string& folder, double distance) {
          (distance * distance);
 }
 
+// `rtmor-generate DIR/NAME ARGUMENTS`; the folder, quoted for a command line.
+std::string generated(const rtmor::test::TempDir& dir, const std::string& name,
+                      const std::string& arguments) {
+  const std::string folder = "'" + (dir / name).string() + "'";
+  const auto run = rtmor::test::run_command(std::string("'") + RTMOR_GENERATE_EXE + "' " + folder +
+                                            " " + arguments);
+  REQUIRE(run.exit_code == 0);
+  return folder;
+}
+
 // rtmor-generate OUT ARGS, then `rtmor hsv` on it by both paths: both paths' count of kept
 // states, and the sparse HSVs against the dense ones to 1e-7, the 10 leading ones above the
 // noise floor, `compared` of them at least (0: both paths' σ₁ must be below the floor).
 void check_generated_on_both_paths(const std::string& arguments, int kept, std::size_t compared) {
   CAPTURE(arguments);
   rtmor::test::TempDir dir;
+  const std::string folder = generated(dir, "generated", arguments);
   const std::string path = (dir / "generated").string();
-  const std::string folder = "'" + path + "'";
-  const auto generated = rtmor::test::run_command(std::string("'") + RTMOR_GENERATE_EXE + "' " +
-                                                  folder + " " + arguments);
-  REQUIRE(generated.exit_code == 0);
   const auto dense = run_rtmor("hsv --json --dense " + folder);
   const auto sparse = run_rtmor("hsv --json --sparse --quiet " + folder);
   REQUIRE(dense.exit_code == 0);
@@ -277,10 +284,8 @@ TEST_CASE("rtmor hsv: a leading HSV the sparse path cannot resolve is a warning 
   // Inputs and outputs 150 nodes apart on a stiffly grounded heat chain: σ₁ is far below what
   // any ADI tolerance resolves from these factors (the dense path has it, 1e-19).
   rtmor::test::TempDir dir;
-  const std::string folder = "'" + (dir / "chain").string() + "'";
-  REQUIRE(rtmor::test::run_command(std::string("'") + RTMOR_GENERATE_EXE + "' " + folder +
-                                   " --kind heat --nx 2 --ny 300 --ground-stiffness 1e3")
-              .exit_code == 0);
+  const std::string folder =
+      generated(dir, "chain", "--kind heat --nx 2 --ny 300 --ground-stiffness 1e3");
   const auto r = run_rtmor("hsv --json --sparse --quiet " + folder);
   REQUIRE(r.exit_code == 0);
   CHECK(r.err.find("rtmor: warning: ") != std::string::npos);
@@ -299,10 +304,8 @@ TEST_CASE("rtmor hsv: a leading HSV the sparse path cannot resolve is a warning 
 TEST_CASE("rtmor hsv: an --adi-tol given is kept; unresolved sigma are a warning, not a rerun") {
   // The far-apart heat lattice of tests/sparse/test_hsv_accuracy.cpp: σ₁ 1e-4 low at 1e-10.
   rtmor::test::TempDir dir;
-  const std::string folder = "'" + (dir / "far").string() + "'";
-  REQUIRE(rtmor::test::run_command(std::string("'") + RTMOR_GENERATE_EXE + "' " + folder +
-                                   " --kind heat --nx 10 --ny 50 --ground-stiffness 1e3")
-              .exit_code == 0);
+  const std::string folder =
+      generated(dir, "far", "--kind heat --nx 10 --ny 50 --ground-stiffness 1e3");
   const auto notes_of = [](const nlohmann::json& j) {
     std::string codes;
     for (const auto& note : j["notes"])

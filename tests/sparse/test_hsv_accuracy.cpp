@@ -193,29 +193,39 @@ TEST_CASE("far-apart heat lattice, --adi-tol given: used as given, the warning n
   CHECK(warning.find("leaving --adi-tol out") != std::string::npos);
 }
 
-TEST_CASE("heat lattice with inputs and outputs close: no rerun, no warning, estimates honest") {
-  // 20 x 40, four inputs and four outputs interleaved along the node numbering (five rows apart):
-  // the easy heat case. Its leading σ (those >= 1e-3·σ₁) are resolved to about 4e-9 at the
-  // default tolerance, and the estimate says <= 1e-6 for all of them.
-  LatticeParameters p;
-  p.kind = LatticeKind::kHeat;
-  p.nx = 20;
-  p.ny = 40;
-  p.inputs = 4;
-  p.outputs = 4;
-  const SparseStateSpace model = lattice_model(p);
+namespace {
+
+// An easy model at the default tolerance: no rerun, no warning, and each leading σ (at least
+// `leading_at_least` of them) estimated <= 1e-6 and within 1e-6 of the dense one (the estimate
+// is not a bound, but here it is right about the σ being resolved).
+void check_resolved_without_rerun(const SparseStateSpace& model, Index leading_at_least) {
   const HsvResult sparse = hsv_on(model, ReductionPath::kSparse, 1e-10);
   const HsvResult dense = hsv_on(model, ReductionPath::kDense, 1e-10);
   CHECK_FALSE(has_note(sparse.notes, NoteCode::kAdiToleranceTightened));
   CHECK_FALSE(has_note(sparse.notes, NoteCode::kHsvUnresolved));
   CHECK(sparse.adi_tolerance == 1e-10);
   const Index leading = leading_hsv_count(sparse.hsv);
-  REQUIRE(leading >= 10);
+  REQUIRE(leading >= leading_at_least);
   for (Index i = 0; i < leading; ++i) {
     CAPTURE(i);
     CHECK(sparse.hsv_relative_error(i) <= kHsvResolution);
     CHECK(std::abs(sparse.hsv(i) - dense.hsv(i)) <= kHsvResolution * dense.hsv(i));
   }
+}
+
+}  // namespace
+
+TEST_CASE("heat lattice with inputs and outputs close: no rerun, no warning, estimates honest") {
+  // 20 x 40, four inputs and four outputs interleaved along the node numbering (five rows apart):
+  // the easy heat case. Its 14 leading σ (those >= 1e-3·σ₁) are resolved to about 4e-9 at the
+  // default tolerance, and the estimate says <= 1e-8 for all of them.
+  LatticeParameters p;
+  p.kind = LatticeKind::kHeat;
+  p.nx = 20;
+  p.ny = 40;
+  p.inputs = 4;
+  p.outputs = 4;
+  check_resolved_without_rerun(lattice_model(p), 10);
 }
 
 TEST_CASE("well-converged lattice: no rerun, no warning, leading estimates <= 1e-6 and honest") {
@@ -225,19 +235,5 @@ TEST_CASE("well-converged lattice: no rerun, no warning, leading estimates <= 1e
   p.ny = 10;
   p.alpha = 10.0;
   p.beta = 5e-3;
-  const SparseStateSpace model = lattice_model(p);
-  const HsvResult sparse = hsv_on(model, ReductionPath::kSparse, 1e-10);
-  const HsvResult dense = hsv_on(model, ReductionPath::kDense, 1e-10);
-  CHECK_FALSE(has_note(sparse.notes, NoteCode::kAdiToleranceTightened));
-  CHECK_FALSE(has_note(sparse.notes, NoteCode::kHsvUnresolved));
-  CHECK(sparse.adi_tolerance == 1e-10);
-  const Index leading = leading_hsv_count(sparse.hsv);
-  REQUIRE(leading >= 3);
-  for (Index i = 0; i < leading; ++i) {
-    CAPTURE(i);
-    CHECK(sparse.hsv_relative_error(i) <= kHsvResolution);
-    // The actual error is below 1e-6 too (the estimate is not a bound, but here it is right
-    // about the σ being resolved).
-    CHECK(std::abs(sparse.hsv(i) - dense.hsv(i)) <= kHsvResolution * dense.hsv(i));
-  }
+  check_resolved_without_rerun(lattice_model(p), 3);
 }
