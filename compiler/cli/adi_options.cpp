@@ -24,10 +24,12 @@ nlohmann::ordered_json factor_json(const LowRankFactor& factor) {
 }  // namespace
 
 void add_adi_options(CLI::App* app, AdiCliOptions& options) {
-  app->add_option("--adi-tol", options.tolerance,
-                  "Sparse path: stop ADI at this relative Lyapunov residual")
-      ->capture_default_str()
-      ->check(finite_positive(1.0, UpperLimit::kExcluded));
+  options.tolerance_option =
+      app->add_option("--adi-tol", options.tolerance,
+                      "Sparse path: stop ADI at this relative Lyapunov residual (without it, "
+                      "ADI is rerun at smaller ones until the leading HSVs are resolved)")
+          ->capture_default_str()
+          ->check(finite_positive(1.0, UpperLimit::kExcluded));
   app->add_option("--adi-max-iterations", options.max_iterations,
                   "Sparse path: fail (exit 3) beyond this many ADI shifts")
       ->capture_default_str()
@@ -59,12 +61,12 @@ LowRankAdiOptions make_adi_options(const AdiCliOptions& options) {
   return adi;
 }
 
-nlohmann::ordered_json adi_json(const LowRankGramians& run, const AdiCliOptions& options) {
+nlohmann::ordered_json adi_json(const LowRankGramians& run, double tolerance) {
   nlohmann::ordered_json out;
   out["controllability"] = factor_json(run.controllability);
   out["observability"] = factor_json(run.observability);
   out["shifts_used"] = run.shifts.size();  // a complex pair counts once
-  out["tolerance"] = options.tolerance;
+  out["tolerance"] = tolerance;
   out["shift_strategy"] = to_string(run.strategy);  // what `auto` resolved to
   out["factorizations"] = run.factorizations;
   out["seconds"] = run.seconds;

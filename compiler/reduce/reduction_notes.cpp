@@ -28,6 +28,10 @@ std::string_view to_string(NoteCode code) {
       return "hinf_not_computed";
     case NoteCode::kInBandBudgetNotReached:
       return "in_band_budget_not_reached";
+    case NoteCode::kHsvUnresolved:
+      return "hsv_unresolved";
+    case NoteCode::kAdiToleranceTightened:
+      return "adi_tolerance_tightened";
   }
   return "unknown";
 }

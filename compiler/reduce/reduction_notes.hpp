@@ -25,6 +25,8 @@ enum class NoteCode {
   kSparseMarginalPart,         // sparse path: marginal/unstable poles split off by Arnoldi
   kHinfNotComputed,            // the error system is too large for the level-set H∞ norm
   kInBandBudgetNotReached,     // fl-bfsr: no order meets the in-band error budget
+  kHsvUnresolved,              // sparse path: kept/leading σ not resolved to 1e-6 (a warning)
+  kAdiToleranceTightened,      // sparse path: ADI rerun at a smaller tolerance to resolve them
 };
 
 // "kept_exactly", "kept_by_proximity", ...: the stable spelling of the JSON.
