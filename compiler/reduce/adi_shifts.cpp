@@ -220,25 +220,29 @@ std::vector<Complex> select_shifts(const std::vector<Complex>& candidates, Index
   return shifts;
 }
 
-std::vector<Complex> projection_shifts(const ShiftedSolver& solver, const Matrix& columns,
-                                       bool transposed) {
+ProjectedPencil project_pencil(const ShiftedSolver& solver, const Matrix& columns,
+                               bool transposed) {
   // A basis of the numerically independent part of span(columns), U = Z V_r Λ_r^{-1/2}
   // (orthonormal up to about ε·λ_1/λ_r, which Ritz values for shifts tolerate); directions
   // with λ at the Gram matrix's rounding level are dropped.
   const GramRange range = gram_range(columns, kGramResolution);
-  const Index rank = range.lambda.size();
-  if (rank == 0)
+  if (range.lambda.size() == 0)
     throw NumericalError("projection shifts: the ADI columns are numerically zero");
-  const Matrix u =
-      tall_product(columns, range.V * range.lambda.cwiseSqrt().cwiseInverse().asDiagonal());
-  const Matrix projected_a = transposed_product(u, solver.multiply_A(u, transposed));
-  const Matrix projected_e = transposed_product(u, solver.multiply_E(u, transposed));
-  Eigen::GeneralizedEigenSolver<Matrix> eig(projected_a, projected_e, false);
+  ProjectedPencil pencil;
+  pencil.U = tall_product(columns, range.V * range.lambda.cwiseSqrt().cwiseInverse().asDiagonal());
+  pencil.EU = solver.multiply_E(pencil.U, transposed);
+  pencil.A = transposed_product(pencil.U, solver.multiply_A(pencil.U, transposed));
+  pencil.E = transposed_product(pencil.U, pencil.EU);
+  return pencil;
+}
+
+std::vector<Complex> pencil_eigenvalue_shifts(const ProjectedPencil& pencil) {
+  Eigen::GeneralizedEigenSolver<Matrix> eig(pencil.A, pencil.E, false);
   if (eig.info() != Eigen::Success)
     throw NumericalError("projection shifts: the QZ iteration of the projected pencil failed");
 
   std::vector<Complex> shifts;
-  for (Index i = 0; i < rank; ++i) {
+  for (Index i = 0; i < pencil.A.rows(); ++i) {
     const Complex alpha = eig.alphas()(i);
     const double beta = eig.betas()(i);
     if (std::abs(beta) <= 1e-14 * std::abs(alpha))
@@ -255,6 +259,11 @@ std::vector<Complex> projection_shifts(const ShiftedSolver& solver, const Matrix
   if (shifts.empty())
     throw NumericalError("projection shifts: the projected pencil has no usable eigenvalue");
   return shifts;
+}
+
+std::vector<Complex> projection_shifts(const ShiftedSolver& solver, const Matrix& columns,
+                                       bool transposed) {
+  return pencil_eigenvalue_shifts(project_pencil(solver, columns, transposed));
 }
 
 }  // namespace rtmor

@@ -42,6 +42,24 @@ std::vector<Complex> pencil_ritz_values(ShiftedSolver& solver, const SparseMatri
 std::vector<Complex> penzl_shifts(ShiftedSolver& solver, const SparseMatrix& A,
                                   const SparseMatrix& E, const PenzlShiftParameters& parameters);
 
+// The pencil projected onto span(columns): U an orthonormal basis of the numerically
+// independent columns (from their Gram matrix), A = U^T A U, E = U^T E U, and E U kept for
+// the residual predictions of reduce/residual_shifts.hpp. With `transposed`, the pencil
+// (A^T, E^T) of the dual equation. Throws NumericalError when the columns are numerically 0.
+struct ProjectedPencil {
+  Matrix U;   // n x r
+  Matrix EU;  // n x r
+  Matrix A;   // r x r
+  Matrix E;   // r x r
+};
+ProjectedPencil project_pencil(const ShiftedSolver& solver, const Matrix& columns,
+                               bool transposed = false);
+
+// The eigenvalues of a projected pencil as shifts: reflected into the open left half-plane,
+// infinite and purely imaginary ones dropped, one member per conjugate pair. Throws
+// NumericalError when none is left.
+std::vector<Complex> pencil_eigenvalue_shifts(const ProjectedPencil& pencil);
+
 // Projection shifts: the eigenvalues of the pencil projected onto span(columns),
 // (U^T A U, U^T E U) with U an orthonormal basis of the (numerically independent) columns.
 // Eigenvalues in the right half-plane are reflected into the left one (the projected pencil

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <deque>
 #include <limits>
+#include <memory>
 
 #include "reduce/tall_matrices.hpp"
 #include "support/errors.hpp"
@@ -29,19 +30,6 @@ double squared_norm2(const Matrix& w) {
   const Matrix gram = gram_matrix(w);  // m x m: ||W^T W||_2 = λ_max(W^T W)
   Eigen::SelfAdjointEigenSolver<Matrix> eig(gram, Eigen::EigenvaluesOnly);
   return eig.eigenvalues().maxCoeff();
-}
-
-Matrix concatenate(const std::vector<Matrix>& blocks, Index rows) {
-  Index cols = 0;
-  for (const Matrix& b : blocks)
-    cols += b.cols();
-  Matrix z(rows, cols);
-  Index at = 0;
-  for (const Matrix& b : blocks) {
-    z.middleCols(at, b.cols()) = b;
-    at += b.cols();
-  }
-  return z;
 }
 
 // The state of one of the (one or two) equations being solved.
@@ -81,9 +69,10 @@ struct Equation {
     fresh_from = columns;  // the compressed columns mix old and new ones: do not project on them
   }
 
-  // The newest columns since the shifts were last computed, at most `limit` of them.
-  Matrix fresh_columns(Index limit) const {
-    const Index first = std::max(fresh_from, columns - limit);
+  // The newest columns of Z as a shift strategy asks for them.
+  Matrix newest_columns(const ColumnRequest& request) const {
+    const Index first = std::max(request.unseen_only ? fresh_from : Index{0},
+                                 columns - std::min(request.limit, columns));
     return store.middleCols(first, columns - first);
   }
 
@@ -92,41 +81,6 @@ struct Equation {
     return std::move(store);
   }
 };
-
-// Wachspress shifts (reduce/adi_shifts.hpp) for the interval spanned by the pencil's Ritz
-// values, when they are all real (a symmetric definite pencil); empty otherwise. The Ritz
-// values bound the spectrum from inside, so the interval is widened by kWachspressMargin at
-// both ends (which costs only a few shifts: J grows with ln(b/a)). The contraction target
-// sqrt(tolerance) makes the residual W W^T, quadratic in the contraction, about the tolerance.
-constexpr double kWachspressMargin = 2.0;
-
-std::vector<Complex> real_spectrum_shifts(ShiftedSolver& solver, const SparseMatrix& A,
-                                          const SparseMatrix& E, const LowRankAdiOptions& options) {
-  double a = std::numeric_limits<double>::infinity(), b = 0.0;
-  PenzlShiftParameters steps;
-  steps.arnoldi_steps = options.spectral_bound_steps;
-  steps.inverse_steps = options.spectral_bound_steps;
-  for (const Complex r : pencil_ritz_values(solver, A, E, steps)) {
-    if (std::abs(r.imag()) > 1e-8 * std::abs(r))
-      return {};
-    a = std::min(a, -r.real());
-    b = std::max(b, -r.real());
-  }
-  std::vector<Complex> shifts;
-  for (const double p : wachspress_shifts(a / kWachspressMargin, b * kWachspressMargin,
-                                          std::sqrt(options.residual_tolerance)))
-    shifts.emplace_back(p, 0.0);
-  return shifts;
-}
-
-// [W, A W]: the first projection space. span(W) alone can miss the dynamics entirely (for a
-// structural model with C^T = [c; 0], (C^T)^T A C^T = 0 projects A onto a zero eigenvalue).
-Matrix with_image(const ShiftedSolver& solver, const Matrix& w, bool transposed) {
-  Matrix both(w.rows(), 2 * w.cols());
-  both.leftCols(w.cols()) = w;
-  both.rightCols(w.cols()) = solver.multiply_A(w, transposed);
-  return both;
-}
 
 // One ADI step with shift p for the equations in `active`, all with the pencil of `solver` or
 // all (`transposed`) with its transpose: their right-hand sides are solved together.
@@ -218,63 +172,26 @@ AdiShiftStrategy run_adi(std::vector<Equation>& equations, bool shared_solver,
                          const SolveProjection& projection) {
   const auto start = std::chrono::steady_clock::now();
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  constexpr Index kProjectionColumns = 60;
 
+  const std::unique_ptr<AdiShiftSource> source =
+      make_shift_source(*equations.front().solver, A, E, options, shared_solver);
   std::deque<Complex> queue;
-  std::vector<Complex> cycle;  // the fixed shifts of the penzl and wachspress strategies
-  AdiShiftStrategy strategy = options.shifts;
-  if (strategy == AdiShiftStrategy::kAuto) {
-    strategy = AdiShiftStrategy::kProjection;
-    if (shared_solver && equations.front().solver->symmetric()) {
-      cycle = real_spectrum_shifts(*equations.front().solver, A, E, options);
-      if (!cycle.empty())
-        strategy = AdiShiftStrategy::kWachspress;
-    }
-  }
   const auto refill = [&](bool initial) {
-    if (strategy == AdiShiftStrategy::kPenzl || strategy == AdiShiftStrategy::kWachspress) {
-      if (cycle.empty() && strategy == AdiShiftStrategy::kPenzl)
-        cycle = penzl_shifts(*equations.front().solver, A, E, options.penzl);
-      if (cycle.empty()) {
-        cycle = real_spectrum_shifts(*equations.front().solver, A, E, options);
-        if (cycle.empty())
-          throw NumericalError(
-              "Wachspress shifts need a real spectrum, but the pencil has complex Ritz values; "
-              "use the projection or penzl shifts");
-      }
-      queue.assign(cycle.begin(), cycle.end());
-      return;
+    std::vector<AdiIterate> view;
+    for (const Equation& eq : equations) {
+      if (eq.done)
+        continue;
+      AdiIterate iterate;
+      iterate.residual_factor = &eq.W;
+      iterate.transposed = eq.transposed;
+      if (!initial)
+        iterate.newest_columns = eq.newest_columns(source->columns());
+      view.push_back(std::move(iterate));
     }
-    // Projection shifts, from each active equation's newest columns (or its right-hand side
-    // for the first set); for a shared symmetric pencil the columns are projected together.
-    std::vector<Complex> fresh;
-    const auto add = [&](const ShiftedSolver& solver, const Matrix& columns, bool transposed) {
-      for (const Complex s : projection_shifts(solver, columns, transposed))
-        fresh.push_back(s);
-    };
-    if (shared_solver) {
-      std::vector<Matrix> parts;
-      for (const Equation& eq : equations)
-        if (!eq.done)
-          parts.push_back(initial ? with_image(*eq.solver, eq.W, false)
-                                  : eq.fresh_columns(kProjectionColumns));
-      Matrix stacked = concatenate(parts, A.rows());
-      if (stacked.cols() > kProjectionColumns)
-        stacked = Matrix(stacked.rightCols(kProjectionColumns));
-      add(*equations.front().solver, stacked, false);
-    } else {
-      for (const Equation& eq : equations)
-        if (!eq.done)
-          add(*eq.solver,
-              initial ? with_image(*eq.solver, eq.W, eq.transposed)
-                      : eq.fresh_columns(kProjectionColumns),
-              eq.transposed);
-    }
+    const std::vector<Complex> shifts = source->next_shifts(view, initial);
     for (Equation& eq : equations)
       eq.fresh_from = eq.columns;
-    if (static_cast<Index>(fresh.size()) > options.projection_shift_count)
-      fresh = select_shifts(fresh, options.projection_shift_count);
-    queue.assign(fresh.begin(), fresh.end());
+    queue.assign(shifts.begin(), shifts.end());
   };
 
   for (Equation& eq : equations) {
@@ -353,24 +270,10 @@ AdiShiftStrategy run_adi(std::vector<Equation>& equations, bool shared_solver,
     eq.result.Z = eq.take_factor();
     eq.result.residual_factor = eq.W;
   }
-  return strategy;
+  return source->strategy();
 }
 
 }  // namespace
-
-const char* to_string(AdiShiftStrategy strategy) {
-  switch (strategy) {
-    case AdiShiftStrategy::kAuto:
-      return "auto";
-    case AdiShiftStrategy::kProjection:
-      return "projection";
-    case AdiShiftStrategy::kPenzl:
-      return "penzl";
-    case AdiShiftStrategy::kWachspress:
-      return "wachspress";
-  }
-  return "auto";
-}
 
 Matrix compress_columns(Eigen::Ref<const Matrix> Z, double tolerance) {
   if (Z.cols() == 0)

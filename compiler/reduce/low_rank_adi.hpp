@@ -18,15 +18,13 @@
 //   with (A^T, E^T, C^T). Both share the shifts (the two pencils have the same spectrum) and,
 //   for a symmetric pencil, every factorization: the two right-hand sides are solved together.
 //
-// Shifts (reduce/adi_shifts.hpp): `auto` (default) takes `wachspress` for a symmetric pencil
+// Shifts: an AdiShiftSource (reduce/adi_shift_source.hpp), chosen once per run from the options
+//   and the pencil, hands out shifts: before the first step and whenever those it gave are used
+//   up, from the latest iterate (residual factors and newest columns of Z); the iteration does
+//   not know which strategy it runs. `auto` (default) takes `wachspress` for a symmetric pencil
 //   whose Ritz values are all real (A = A^T, E = E^T > 0: heat-type and steel-profile models)
-//   and `projection` otherwise. `wachspress` computes the optimal real shifts for the spectral
-//   interval spanned by the Ritz values (widened twofold at both ends), as many as the
-//   contraction sqrt(residual_tolerance) needs, and cycles them. `projection` recomputes shifts
-//   from the newest columns of Z each time the current set is used up, starting from
-//   span(B, A B) (resp. span(C^T, A^T C^T)), and keeps at most projection_shift_count of them
-//   (Penzl selection); this adapts to lightly damped structural spectra close to the imaginary
-//   axis. `penzl` computes one cyclic set from Arnoldi Ritz values up front.
+//   and `projection` otherwise (sets of Ritz values of the pencil projected onto the newest
+//   columns of Z, which adapts to lightly damped structural spectra close to the imaginary axis).
 //
 // Column compression: Z is kept as a list of blocks; whenever it grows past a memory budget
 //   (about 1 GiB per factor, so only for n in the 10^5..10^6 range), Z^T Z = V Λ V^T
@@ -56,18 +54,13 @@
 #include <string>
 #include <vector>
 
-#include "reduce/adi_shifts.hpp"
+#include "reduce/adi_shift_source.hpp"
 #include "reduce/shifted_solver.hpp"
 
 namespace rtmor {
 
 inline constexpr double kDivergenceFactor = 1e4;
 inline constexpr Index kStagnationWindow = 100;
-
-enum class AdiShiftStrategy { kAuto, kProjection, kPenzl, kWachspress };
-
-// "auto", "projection", "penzl", "wachspress".
-const char* to_string(AdiShiftStrategy strategy);
 
 // What the progress callback sees after every ADI step.
 struct AdiProgress {

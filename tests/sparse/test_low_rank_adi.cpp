@@ -9,6 +9,7 @@
 #include "model/lattice_model.hpp"
 #include "reduce/adi_shifts.hpp"
 #include "reduce/low_rank_adi.hpp"
+#include "reduce/residual_shifts.hpp"
 #include "support/errors.hpp"
 
 namespace {
@@ -72,8 +73,8 @@ TEST_CASE("LR-ADI on a heat lattice (E != I, CHOLMOD): true residual below toler
   REQUIRE_FALSE(model.has_identity_E());
   for (const AdiShiftStrategy strategy :
        {AdiShiftStrategy::kAuto, AdiShiftStrategy::kProjection, AdiShiftStrategy::kPenzl,
-        AdiShiftStrategy::kWachspress}) {
-    CAPTURE(static_cast<int>(strategy));
+        AdiShiftStrategy::kWachspress, AdiShiftStrategy::kResidual}) {
+    CAPTURE(to_string(strategy));
     LowRankAdiOptions options;
     options.residual_tolerance = 1e-10;
     options.shifts = strategy;
@@ -107,6 +108,55 @@ TEST_CASE("LR-ADI on a damped mass-spring lattice (complex shift pairs, UMFPACK)
     complex_shifts += s.imag() != 0.0 ? 1 : 0;
   CHECK(g.factorizations.find(", " + std::to_string(complex_shifts) + " complex UMFPACK") !=
         std::string::npos);
+}
+
+TEST_CASE("LR-ADI on a damped mass-spring lattice: auto takes the projection shifts") {
+  // The residual strategy is not taken: on this lattice it does not reach 1e-9 within 400
+  // iterations where projection needs about 180 (docs/performance.md, issue 19 item 2).
+  LatticeParameters p;
+  p.nx = 12;
+  p.ny = 8;  // n = 192
+  const SparseStateSpace model = lattice_model(p);
+  LowRankAdiOptions options;
+  options.residual_tolerance = 1e-9;
+  const LowRankGramians g = low_rank_gramians(model, options);
+  CHECK(g.strategy == AdiShiftStrategy::kProjection);
+  CHECK(g.controllability.iterations <= 200);
+}
+
+TEST_CASE("Residual shifts: the predicted contraction is the true one when U spans everything") {
+  // With the newest columns spanning R^n the Galerkin step is the exact step, so the predicted
+  // ||W_+(p)|| / ||W|| must equal the one of the real ADI step (formed densely here), for a real
+  // shift and for a complex pair (there: per step, the square root of the pair's ratio).
+  LatticeParameters p;
+  p.nx = 4;
+  p.ny = 3;  // n = 24
+  const SparseStateSpace model = lattice_model(p);
+  const Index n = model.states();
+  ShiftedSolver solver(model.A, model.E, false);
+  const Matrix W = model.C.transpose();
+  const Matrix everything = Matrix::Identity(n, n);
+  for (const bool transposed : {false, true}) {
+    CAPTURE(transposed);
+    const ProjectedResidual projected = project_residual(solver, W, everything, transposed);
+    const Matrix e = transposed ? Matrix(Matrix(model.E).transpose()) : Matrix(model.E);
+    for (const Complex shift : {Complex(-7.0, 0.0), Complex(-3.0, 40.0)}) {
+      CAPTURE(shift);
+      Matrix next;
+      double steps = 1.0;
+      if (shift.imag() == 0.0) {
+        next = W - 2.0 * shift.real() * e * solver.solve(shift.real(), W, transposed);
+      } else {
+        const ComplexMatrix v = solver.solve(shift, W, transposed);
+        const double delta = shift.real() / shift.imag();
+        next = W - 4.0 * shift.real() * e * (v.real() + delta * v.imag());
+        steps = 2.0;
+      }
+      const double ratio =
+          std::pow(norm2(next.transpose() * next) / norm2(W.transpose() * W), 0.5 / steps);
+      CHECK(predicted_contraction(projected, shift) == doctest::Approx(ratio).epsilon(1e-8));
+    }
+  }
 }
 
 TEST_CASE("LR-ADI with Wachspress shifts: one cycle, every shift factored once, real shifts") {

@@ -15,11 +15,18 @@ namespace {
 
 using namespace rtmor;
 
-// The leading HSVs on the sparse path, to an ADI residual of 1e-12.
-HsvResult sparse_hsv(const SparseStateSpace& model) {
+// The ADI settings of these comparisons: a residual of 1e-12.
+LowRankAdiOptions tight_adi() {
+  LowRankAdiOptions adi;
+  adi.residual_tolerance = 1e-12;
+  return adi;
+}
+
+// The leading HSVs on the sparse path.
+HsvResult sparse_hsv(const SparseStateSpace& model, const LowRankAdiOptions& adi = tight_adi()) {
   ReductionOptions options;
   options.path = ReductionPath::kSparse;
-  options.adi.residual_tolerance = 1e-12;
+  options.adi = adi;
   return balanced_hsv(model, options);
 }
 
@@ -34,12 +41,13 @@ void check_leading_hsv(const Vector& sparse, const Vector& dense, Index count, d
 // Reduced responses agree with each other (same order, same Gramians up to the ADI error) and
 // with the full model within the balanced-truncation bound 2·Σ_{i>r} σ_i.
 void check_reduced_responses(const LatticeParameters& p, const SparseStateSpace& model,
-                             const test::ModalReference& ref, Index r) {
+                             const test::ModalReference& ref, Index r,
+                             const LowRankAdiOptions& adi = tight_adi()) {
   ReductionOptions options;
   options.method = TruncationMethod::kSquareRoot;
   options.order = r;
   options.path = ReductionPath::kSparse;
-  options.adi.residual_tolerance = 1e-12;
+  options.adi = adi;
   const ReductionResult sparse = reduce_balanced(model, options);
   REQUIRE(sparse.order == r);
   const test::ModalReduced dense = test::modal_balanced_truncation(ref, r);
@@ -86,6 +94,28 @@ TEST_CASE("Sparse vs dense: damped mass-spring lattice n = 1000, 10 leading HSVs
   const HsvResult sparse = sparse_hsv(model);
   check_leading_hsv(sparse.hsv, ref.hsv, 10, 1e-8);
   check_reduced_responses(p, model, ref, 16);
+}
+
+// Issue 19 item 2: light damping (ζ = α/(2ω) + βω/2 between 1.6 % at ω = 32 rad/s and 7 % at
+// the top of the spectrum, against 4.5 %..14 % for the defaults) is where ADI needs many shifts:
+// about 700 here at a residual of 1e-11 (1e-12 would take over 1000), hence the raised limit.
+// The bound is checked at the same residual; its 1 % slack is still far above the ADI error.
+TEST_CASE("Sparse vs dense: lightly damped lattice n = 1000, 10 leading HSVs to 1e-8") {
+  LatticeParameters p;
+  p.nx = 25;
+  p.ny = 20;
+  p.alpha = 0.5;
+  p.beta = 5e-4;
+  p.inputs = 2;
+  p.outputs = 2;
+  const SparseStateSpace model = lattice_model(p);
+  const test::ModalReference ref = test::modal_reference(p);
+  LowRankAdiOptions adi;
+  adi.residual_tolerance = 1e-11;
+  adi.max_iterations = 2000;
+  const HsvResult sparse = sparse_hsv(model, adi);
+  check_leading_hsv(sparse.hsv, ref.hsv, 10, 1e-8);
+  check_reduced_responses(p, model, ref, 20, adi);
 }
 
 TEST_CASE("Sparse HSVs of rail_1357 match SLICOT AB13AD (when benchdata is present)") {
