@@ -1,5 +1,6 @@
 // `rtmor compare SPEC.yaml [--json FILE] [--report FILE.html] [--no-emitted]`: the regression of
-// a rig build's CI (design.md): the reduced, discretized and emitted model against the full one.
+// a rig build's CI (docs/design.md, "verify"): the reduced, discretized and emitted model against
+// the full one.
 //
 // The spec's pipeline runs in memory (pipeline/compile.hpp, the same stages as `rtmor compile`;
 // nothing is written next to the spec) and gives (a) the full model with the spec's inputs and

@@ -1,5 +1,5 @@
 // rtmor: the command line. It reads options and calls the pipeline stages in order; every
-// failure becomes one message on stderr and the exit code of design.md (0, 1, 2, 3). No
+// failure becomes one message on stderr and an exit code 0-3 (docs/design.md, "Errors"). No
 // exception leaves main: each is told as what it means for the user's input
 // (support/failure_report.hpp), a library's own text never stands alone.
 #include <fmt/core.h>

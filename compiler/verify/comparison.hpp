@@ -1,7 +1,7 @@
 // The regression of `rtmor compare`: responses of the full, reduced and discretized models to
 // the same inputs, the metrics that compare them, and the verdict of the tolerances.
 //
-// Models compared (design.md, "verify"):
+// Models compared (docs/design.md, "verify"):
 //   full      G   the continuous model as read (after selecting inputs and outputs)
 //   reduced   Gr  the continuous reduced model
 //   discrete  Gd  the discretized reduced model at the rig period T (optional)

@@ -9,10 +9,10 @@
 // How: the header and a small driver are written to a fresh temporary folder, compiled with
 //   <compiler> -std=c++17 -O2 -Wall -Wextra -Wpedantic -Wconversion -Wshadow -Wsign-conversion
 //              -Werror -fno-exceptions -fno-rtti
-// (the flags the header promises to be clean under, design.md), and run once for all signals:
-// for each it calls reset() and then step(u, y) per sample, printing y with 17 significant
-// digits, which reads back into the same double. The folder (support/scratch_folder.hpp) is
-// removed afterwards, also on an exception or a SIGINT/SIGTERM.
+// (the flags the header promises to be clean under: docs/design.md, "The generated code contract"),
+// and run once for all signals: for each it calls reset() and then step(u, y) per sample, printing
+// y with 17 significant digits, which reads back into the same double. The folder
+// (support/scratch_folder.hpp) is removed afterwards, also on an exception or a SIGINT/SIGTERM.
 #pragma once
 
 #include <optional>
