@@ -1,6 +1,6 @@
 // What an Adams Solver run-time function expression measures (the FUNCTION of a VARIABLE, an
-// SFORCE, ...): adams-formats.md §1, "an output VARIABLE is in whatever units its FUNCTION
-// expression gives", worked out for the expressions plant exports hold.
+// SFORCE, ...): an output VARIABLE measures what its FUNCTION measures, in the model's units
+// (docs/formats.md, "Units"), worked out for the expressions plant exports hold.
 //
 // The expression is parsed with Fortran precedence (`**`, then unary signs, `*` `/`, `+` `-`)
 // and each part is given a dimension (model/physical_units.hpp) and a scale:
@@ -8,7 +8,7 @@
 //   ACCX ACCY ACCZ ACCM              acceleration    FX FY FZ FM             force
 //   TX TY TZ TM                      torque          WX WY WZ WM             angular rate
 //   AX AY AZ INCANG PHI THETA PSI YAW PITCH ROLL     angle (the solver measures in radians,
-//   WDTX WDTY WDTZ WDTM              angular acc.     whatever View's angle unit: §10 Q10)
+//   WDTX WDTY WDTZ WDTM              angular acc.     whatever View's angle unit [I])
 //   TIME time; RTOD = 180/pi, DTOR = pi/180, PI and numbers are constants; `90D` is 90 degrees
 //   (pi/2, an angle: a `D` ending a number is Adams' degree mark, not a Fortran exponent);
 //   VARVAL(ref) is what the referenced variable measures; ABS(e) is e.

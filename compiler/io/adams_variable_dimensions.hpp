@@ -1,5 +1,6 @@
 // The dimension of each plant input and output variable of an Adams model, from the dataset
-// (`.adm`) or the View commands (`.cmd`) that define it (adams-formats.md §1, §6).
+// (`.adm`) or the View commands (`.cmd`) that define it (docs/formats.md, "Units" and "Adams
+// datasets and View commands").
 //
 // A plant output measures what its FUNCTION measures (io/adams_function_dimension.hpp; VARVAL
 // followed to the variable it names). A plant input has no measure of its own (its FUNCTION is

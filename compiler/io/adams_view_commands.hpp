@@ -1,6 +1,7 @@
-// Adams View command file `.cmd` (adams-formats.md §6), read for the plant's signal names and the
-// model's default units only — not a command-language interpreter. Confirmed from real Controls
-// plant exports (refs 18, 19 of the specification).
+// Adams View command file `.cmd` (docs/formats.md, "Adams datasets and View commands"), read
+// for the plant's signal names and the model's default units only — not a command-language
+// interpreter. Confirmed from real Controls plant exports in public projects and the Adams
+// command-language guide (`&` continuation, `!` comments).
 //
 // A command is a few command words followed by `parameter = value` pairs; a line ending in `&`
 // continues on the next; a `!` starts a comment (at the start of a line, or after a blank outside

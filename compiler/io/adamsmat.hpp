@@ -1,6 +1,7 @@
-// ADAMSMAT (adams-formats.md §7): Adams' own matrix file, read by MATRIX/FILE. Users and tools
-// write ADAMSMAT by hand (the documentation's example); Adams/Flex writes ADAMSMAT2 from a modal
-// neutral file (the flexible body's `.mtx`: SELNOD, SELMOD, INVAR1..9, GENSTIFF, T_MODE, ...).
+// ADAMSMAT (docs/formats.md, "ADAMSMAT and ADAMSMAT2 layouts"): Adams' own matrix file, read by
+// MATRIX/FILE. Users and tools write ADAMSMAT by hand (the documentation's example); Adams/Flex
+// writes ADAMSMAT2 from a modal neutral file (the flexible body's `.mtx`: SELNOD, SELMOD,
+// INVAR1..9, GENSTIFF, T_MODE, ...).
 //   record 1   ADAMSMAT<free title>, or ADAMSMAT2 with the units of the data
 //              (`ADAMSMAT2   KILOGRAM  MILLIMETER  SECOND  NEWTON  TTTTFTTTF [source]`,
 //              io/adamsmat_title.hpp)

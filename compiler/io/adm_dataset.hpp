@@ -1,5 +1,5 @@
-// Adams dataset `.adm` (adams-formats.md §6), read for names, ids and units only — not a full
-// ADM parser. Confirmed from a real export (ref 15 of the specification).
+// Adams dataset `.adm` (docs/formats.md, "Adams datasets and View commands"), read for names,
+// ids and units only — not a full ADM parser. Confirmed from a real export in a public project.
 //
 // Line 1 is a title. Statements are `KEYWORD/id` followed by arguments; a continuation line
 // starts with `,`; `!` starts a comment. The Adams View name of an element is in the comment
@@ -30,7 +30,7 @@
 namespace rtmor {
 
 // True when the first line after the title that is neither blank nor a `!` comment is a
-// `KEYWORD/` statement (§9.1 rule 5).
+// `KEYWORD/` statement (docs/formats.md, "Format detection").
 bool is_adm_dataset(std::string_view text);
 
 // `pinput_elements` / `poutput_elements`: element names from a Controls script (may be empty).

@@ -292,7 +292,7 @@ StateSpace merge(const Sources& sources, const std::string& source_path, const U
   if (!m[0])
     throw InputError({matrix_files[0]->path.string()}, "A is absent; a model needs A");
   const Index n = m[0]->rows();
-  // Names, per kind from the first source that has them (§9.4).
+  // Names, per kind from the first source that has them (docs/formats.md, "Bundles and names").
   std::vector<const SourceContent*> order = {matrix_content};
   for (const FileFormat names_source :
        {FileFormat::kControlsScript, FileFormat::kAdmDataset, FileFormat::kAdamsViewCommands,
@@ -338,7 +338,8 @@ StateSpace merge(const Sources& sources, const std::string& source_path, const U
       absent(2, p, "output");
     m[2] = Matrix(0, n);
   }
-  // An empty table (0 rows, unknown columns) takes its shape from the rest of the set (§3.2).
+  // An empty table (0 rows, unknown columns) takes its shape from the rest of the set
+  // (docs/formats.md, "Numeric tables").
   if (m[1]->size() == 0 && mm == 0)
     m[1] = Matrix(n, 0);
   if (m[2]->size() == 0 && p == 0)

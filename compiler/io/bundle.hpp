@@ -1,5 +1,5 @@
 // Turning one Adams / MotionSolve export — a single file or a bundle of sibling files — into a
-// validated StateSpace (adams-formats.md §9).
+// validated StateSpace (docs/formats.md, "Bundles and names").
 //
 // A path that names a file is read with the reader its content calls for (io/format_detection).
 // A numeric table holds one matrix, so its name must match one of the table patterns
@@ -13,10 +13,10 @@
 // defaults u1.., y1.., x1... A file given alone also takes names from its siblings `{stem}.m`,
 // `{stem}.adm` and `{stem}.cmd` when it has none.
 //
-// Matrices the export leaves out (§1: no plant input means no B and D, no plant output no C and
-// D) are reported as absent: an absent B (C) is only accepted when there are no inputs (outputs);
-// an absent D with B and C present is taken as zero with a warning. An empty table takes its
-// other dimension from the rest of the set. Then: names checked against the dimensions, model
+// Matrices the export leaves out ("Shape rules": no plant input means no B and D, no plant output
+// no C and D) are reported as absent: an absent B (C) is only accepted when there are no inputs
+// (outputs); an absent D with B and C present is taken as zero with a warning. An empty table takes
+// its other dimension from the rest of the set. Then: names checked against the dimensions, model
 // validation (model/state_space.hpp: shapes, finiteness with the element named), warnings above
 // 5000 states or for |value| > 1e12, and units (model/unit_scaling.hpp): the model's time, length
 // and force units are the user's options (a unit the options leave out is taken from the files;

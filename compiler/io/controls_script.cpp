@@ -52,7 +52,7 @@ SourceContent read_controls_script(std::string_view text, const std::string& fil
   };
   const auto assignments = parse_matlab_assignments(text, file, MatlabMode::kTolerant, wanted,
                                                     diagnostics, options.max_matrix_elements);
-  // The last literal value of each key wins (§2.1).
+  // The last literal value of each key wins (docs/formats.md, "Controls plant script").
   std::map<std::string, const MatlabAssignment*> last;
   for (const auto& a : assignments)
     last[ascii_lower(a.name)] = &a;

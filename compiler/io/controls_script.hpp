@@ -1,5 +1,5 @@
-// Adams/Controls plant script `<prefix>.m` (adams-formats.md §2), written by Adams View's
-// Controls > Plant Export. Confirmed from six real exports (Adams 2012.1.2 to 2020).
+// Adams/Controls plant script `<prefix>.m` (docs/formats.md, "Controls plant script"), written by
+// Adams View's Controls > Plant Export. Confirmed from six real exports (Adams 2012.1.2 to 2020).
 //
 // Line 1 is `% Adams / MATLAB Interface - Release <version>`. The rest is a small MATLAB program
 // that is never evaluated: assignments `ADAMS_<key> = <value> ;` are picked out at the top level
@@ -11,7 +11,7 @@
 // must equal the number of names. `ADAMS_pinput` / `ADAMS_poutput` name the PINPUT / POUTPUT
 // elements (several joined by `!`), which selects among several in the .adm. `ADAMS_mode` is
 // recorded but does not change the reading. Numeric matrices assigned under the names of
-// ReaderOptions (default ADAMS_a|A, ...: §2.3, a hypothesis — no linear export has been seen)
+// ReaderOptions (default ADAMS_a|A, ...: a hypothesis — no linear export has been seen)
 // are collected as A, B, C, D.
 #pragma once
 

@@ -1,6 +1,6 @@
 // Which reader a file needs, decided from its content and never from its name
-// (adams-formats.md §9.1: Adams names its ASCII MATRIXx output `*.mat`, the extension of binary
-// MATLAB MAT-files). The first rule that matches wins:
+// (docs/formats.md, "Format detection": Adams names its ASCII MATRIXx output `*.mat`, the
+// extension of binary MATLAB MAT-files). The first rule that matches wins:
 //   1. binary content or a MAT-file header          -> error (io/text_lines.hpp)
 //   2. a first record starting with `MATRIXx`        -> MATRIXx FSAVE; `MATSAVE` -> error;
 //      `ADAMSMAT2` / `ADAMSMAT`                      -> ADAMSMAT; `MATRIXX` in another case ->
@@ -11,8 +11,7 @@
 //   4. text holding `IDENT = [`                      -> MATLAB assignment script
 //   5. a title line, then `!` comments and `KEYWORD/id` statements -> Adams dataset (.adm)
 //   5b. Adams View command words (`defaults units &`, `model create`, ...) -> Adams View
-//      command file (.cmd); rtmor's addition to the specification's list, which gives the
-//      layout (§6) but no detection rule
+//      command file (.cmd); like 2b, a rule for a layout the others do not cover
 //   6. anything else                                 -> numeric table
 // A MatrixMarket file (`%%MatrixMarket`) is recognized too, since rtmor writes those.
 #pragma once

@@ -1,6 +1,6 @@
-// Fortran edit descriptors and fixed-width fields (adams-formats.md §8.2), as declared in the
-// matrix headers of MATRIXx FSAVE (`(1P3E25.17)`) and ADAMSMAT (`( 8F8.5 )`, and in the ADAMSMAT2
-// files Adams/Flex writes `( 1I8, 3E22.14 )`, `( 2I8, E22.14 )`).
+// Fortran edit descriptors and fixed-width fields (docs/formats.md, "Fortran fields"), as declared
+// in the matrix headers of MATRIXx FSAVE (`(1P3E25.17)`) and ADAMSMAT (`( 8F8.5 )`, and in the
+// ADAMSMAT2 files Adams/Flex writes `( 1I8, 3E22.14 )`, `( 2I8, E22.14 )`).
 //
 // A format is a list of descriptors separated by commas, blanks allowed anywhere inside:
 // `( item, item, ... )` with each item `[r]Xw[.d[Ee]]` (X one of E, D, F, G for reals, I for

@@ -1,6 +1,6 @@
-// The MATLAB assignment-script subset (adams-formats.md §4): what a MotionSolve "Matlab format"
-// export, an Adams Controls linear export or a hand-made file may hold. It is read, never
-// evaluated.
+// The MATLAB assignment-script subset (docs/formats.md, "MATLAB assignment script"): what a
+// MotionSolve "Matlab format" export, an Adams Controls linear export or a hand-made file may hold.
+// It is read, never evaluated.
 //
 // Statements: `NAME = [ ... ]`, `NAME = scalar`, `NAME = 'text'` (or "text"),
 // `NAME = { 'a'; 'b' }`, `NAME = zeros(p,m)`, `NAME = eye(n)`, ended by `;`, `,` or a newline.
@@ -15,8 +15,9 @@
 // their line and column (a model holds finite numbers only).
 //
 // Strict mode (a MATLAB script model) refuses any other statement. Tolerant mode (the Controls
-// script, §2) skips other statements — `if`, `global`, calls, `x = strcat(...)` — knowing where
-// strings and comments are, so that `'%%% Error'` or `'C:\dir\'` do not derail it.
+// script, docs/formats.md "Controls plant script") skips other statements — `if`, `global`, calls,
+// `x = strcat(...)` — knowing where strings and comments are, so that `'%%% Error'` or `'C:\dir\'`
+// do not derail it.
 #pragma once
 
 #include <functional>

@@ -1,9 +1,9 @@
-// MATRIXx FSAVE, ASCII (adams-formats.md §5): Adams' default LINEAR/STATEMAT output, usually
-// named `*.mat` although it is text.
+// MATRIXx FSAVE, ASCII (docs/formats.md, "MATRIXx FSAVE"): Adams' default LINEAR/STATEMAT output,
+// usually named `*.mat` although it is text.
 //
 // Confirmed: the first record begins with `MATRIXx` (case-sensitive; ReaderOptions::lenient
 // accepts another case with a warning) and the rest of it is a free title; the file holds several
-// matrices picked by name. The record layout is a hypothesis (§5.2), read as
+// matrices picked by name. The record layout is a hypothesis, read as
 //   <NAME> <ROWS> <COLS> <IMAG> [(<Fortran format>)]
 //   <ROWS*COLS values: by field width with the format (io/fortran_format.hpp), else free tokens>
 // The header is read by tokens, not by column. The value order is column-major by default

@@ -1,8 +1,8 @@
 // MotionSolve XML model (`.xml`), read for the plant's input and output names only
-// (adams-formats.md §3.3 and §9.4: "MotionSolve Control_PlantInput / Control_PlantOutput
-// variable_id_list order together with the labels in the MotionSolve XML model"). The element
-// layouts are from Altair's XML format reference (refs 9 and 13 of the specification) [C]; no
-// real MotionSolve file was available to check them against.
+// (docs/formats.md, "MotionSolve XML"): the order of Control_PlantInput / Control_PlantOutput's
+// variable_id_list, with the labels of the variables it lists. The element layouts are from
+// Altair's MotionSolve XML format reference (Param_Linear, Control_PlantInput,
+// Control_PlantOutput) [C]; no real MotionSolve file was available to check them against.
 //
 // From the elements
 //   <Reference_Variable id="301" label="strut_force" type="EXPRESSION" expr="..."/>

@@ -15,7 +15,7 @@ namespace rtmor {
 // character of the token is not part of the number, or when a finite spelling overflows.
 std::optional<double> parse_real_token(std::string_view token);
 
-// The outcome of reading one free-format number (adams-formats.md §8.1).
+// The outcome of reading one free-format number (docs/formats.md, "The number grammar").
 enum class NumberStatus {
   kFinite,     // a finite value (subnormals included)
   kNonFinite,  // a recognized spelling of NaN or +-Inf; `value` holds it, validation rejects it

@@ -1,5 +1,6 @@
-// Numeric table, one matrix per file (adams-formats.md §3): MotionSolve's `.a .b .c .d` files and,
-// presumably, Adams' `FORMAT=MATLAB` "ASCII flat file" — what MATLAB's `load -ascii` reads.
+// Numeric table, one matrix per file (docs/formats.md, "Numeric tables"): MotionSolve's
+// `.a .b .c .d` files and, presumably, Adams' `FORMAT=MATLAB` "ASCII flat file" — what MATLAB's
+// `load -ascii` reads.
 //
 // One matrix row per line, fields separated by blanks, tabs or commas, no names. The column count
 // comes from the first data row and every later row must match (the error names file:line).

@@ -1,6 +1,6 @@
 // Choosing the plant input (output, state) element whose variables give the signal names, when a
-// dataset or command file defines several (adams-formats.md §6: "for a given pinput_id, or the
-// only one present; if there are several, the Controls `.m` names the one used").
+// dataset or command file defines several: the one an option gives, else the only one, else the
+// one the Controls script names (docs/formats.md, "Adams datasets and View commands").
 //
 // Shared by the `.adm` reader (PINPUT/id statements) and the Adams View `.cmd` reader
 // (`data_element create plant input` commands), which name the same elements differently.

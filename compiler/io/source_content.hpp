@@ -17,7 +17,7 @@ namespace rtmor {
 // Units as an Adams `UNITS/` statement (FORCE=NEWTON, LENGTH=MILLIMETER, ...) or an Adams View
 // `defaults units` command (length = mm, time = sec, angle = deg, ...) writes them. The angle
 // unit is View's, for the values it reads and shows; the solver's functions measure angles in
-// radians whatever it is (adams-formats.md §10 Q10), so it is reported, never applied.
+// radians whatever it is (docs/formats.md, "Units"), so it is reported, never applied.
 struct AdamsUnits {
   std::string force, mass, length, time, angle;
   std::string origin;  // the statement that gave them: "adm UNITS", "cmd defaults units"
@@ -28,7 +28,7 @@ struct SourceContent {
   std::string format;  // reader name: "controls-script", "matrixx-fsave", ...
   std::string file;
   // A, B, C, D in that order; an absent matrix stays nullopt (Adams omits B and D without plant
-  // inputs, C and D without plant outputs: §1).
+  // inputs, C and D without plant outputs: docs/formats.md, "Shape rules").
   std::array<std::optional<Matrix>, 4> matrices;
   std::array<SourceLocation, 4> matrix_locations;
   // Names as the source writes them; empty when the source has none.

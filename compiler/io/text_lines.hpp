@@ -1,4 +1,4 @@
-// The byte and line layer shared by every text reader (adams-formats.md §8.3).
+// The byte and line layer shared by every text reader (docs/formats.md, "The byte and line layer").
 //
 // Bytes first: NUL bytes in the first 128 bytes mean a binary file (a MATLAB 5 / 7.3 MAT-file is
 // named as such); a UTF-8 byte-order mark is skipped; a DOS end-of-file byte 0x1A at the end is

@@ -1,4 +1,4 @@
-// The shape rules of a state-space model (adams-formats.md §9.3), on declared sizes alone.
+// The shape rules of a state-space model (docs/formats.md, "Shape rules"), on declared sizes alone.
 //
 // A is n x n with n >= 1, B is n x m, C is p x n, D is p x m: n comes from A, m from B (or D),
 // p from C (or D), and the first matrix that does not fit is named with both shapes ("B is 3x1

@@ -1,4 +1,4 @@
-// Rescaling a model from the units it was exported in to SI (adams-formats.md §1, "Units").
+// Rescaling a model from the units it was exported in to SI (docs/formats.md, "Units").
 //
 // With t = tau * t' (tau seconds per model time unit), inputs u' = u / f_u and outputs y = f_y y'
 // (f_u, f_y: SI per unit of that signal, one factor per channel), the model x' = A x + B u',

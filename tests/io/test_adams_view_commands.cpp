@@ -1,4 +1,5 @@
-// Adams View command files (adams-formats.md §6): plant names and default units from a `.cmd`.
+// Adams View command files (docs/formats.md, "Adams datasets and View commands"): plant names and
+// default units from a `.cmd`.
 #include <doctest/doctest.h>
 
 #include <filesystem>
@@ -15,9 +16,9 @@ using namespace rtmor;
 
 namespace {
 
-// Modeled on a real Controls plant export (ref 18 of the specification): banner comments, `&`
-// continuations, a negation inside parentheses that is not a comment, quoted strings, degree
-// angles, lists continued over several lines, CRLF line ends.
+// Modeled on a real Controls plant export (a public exoskeleton project's `Controls_Plant_1.cmd`):
+// banner comments, `&` continuations, a negation inside parentheses that is not a comment, quoted
+// strings, degree angles, lists continued over several lines, CRLF line ends.
 const std::string kCmd =
     "!\r\n"
     "!-------------------------- Default Units for Model ---------------------------!\r\n"

@@ -1,5 +1,5 @@
-// ADAMSMAT (adams-formats.md §7), including the documentation example's touching fields, and the
-// ADAMSMAT2 layouts Adams/Flex writes.
+// ADAMSMAT (docs/formats.md, "ADAMSMAT and ADAMSMAT2 layouts"), including the documentation
+// example's touching fields, and the ADAMSMAT2 layouts Adams/Flex writes.
 #include <doctest/doctest.h>
 
 #include <filesystem>

@@ -1,4 +1,4 @@
-// Adams datasets (adams-formats.md §6): names, ids and units.
+// Adams datasets (docs/formats.md, "Adams datasets and View commands"): names, ids and units.
 #include <doctest/doctest.h>
 
 #include <string>
@@ -11,8 +11,8 @@ using namespace rtmor;
 
 namespace {
 
-// Modeled on the real validation/Matlab.adm of the specification's ref 15 (CRLF, UNITS, view
-// names in comments, continuation lines, `90D` angles, E+006 numbers).
+// Modeled on the real `validation/Matlab.adm` of a public Adams/Simulink pendulum project (CRLF,
+// UNITS, view names in comments, continuation lines, `90D` angles, E+006 numbers).
 const std::string kAdm =
     "Adams View model name: PLANT\r\n"
     "!\r\n"

@@ -1,4 +1,5 @@
-// Adams/Controls plant scripts (adams-formats.md §2), with the hazards seen in real exports.
+// Adams/Controls plant scripts (docs/formats.md, "Controls plant script"), with the hazards seen in
+// real exports.
 #include <doctest/doctest.h>
 
 #include <string>

@@ -1,4 +1,4 @@
-// The MATLAB assignment-script subset (adams-formats.md §4) and its writer.
+// The MATLAB assignment-script subset (docs/formats.md, "MATLAB assignment script") and its writer.
 #include <doctest/doctest.h>
 
 #include <cmath>

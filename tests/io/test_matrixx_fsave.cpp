@@ -1,4 +1,4 @@
-// MATRIXx FSAVE ASCII (adams-formats.md §5), in the working model of §5.2.
+// MATRIXx FSAVE ASCII (docs/formats.md, "MATRIXx FSAVE"), in its working model of the records.
 #include <doctest/doctest.h>
 
 #include <string>

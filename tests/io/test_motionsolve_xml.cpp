@@ -1,5 +1,5 @@
-// MotionSolve XML models (adams-formats.md §3.3, §9.4): plant input and output names from the
-// Reference_Variable labels that Control_PlantInput / Control_PlantOutput list.
+// MotionSolve XML models (docs/formats.md, "MotionSolve XML"): plant input and output names from
+// the Reference_Variable labels that Control_PlantInput / Control_PlantOutput list.
 #include <doctest/doctest.h>
 
 #include <filesystem>

@@ -1,4 +1,5 @@
-// The free-format number grammar of adams-formats.md §8.1 and the Fortran fields of §8.2.
+// The free-format number grammar and the Fortran fields (docs/formats.md, "The number grammar"
+// and "Fortran fields").
 #include <doctest/doctest.h>
 
 #include <cmath>

@@ -1,4 +1,4 @@
-// Numeric tables, one matrix per file (adams-formats.md §3).
+// Numeric tables, one matrix per file (docs/formats.md, "Numeric tables").
 #include <doctest/doctest.h>
 
 #include <cmath>

@@ -1,4 +1,4 @@
-// The byte and line layer (adams-formats.md §8.3).
+// The byte and line layer (docs/formats.md, "The byte and line layer").
 #include <doctest/doctest.h>
 
 #include <string>

@@ -1,5 +1,5 @@
-// rtmor-washer-model: writes the linearized front-loader of washer_multibody_model.hpp in the layouts an
-// Adams export uses (docs/formats.md):
+// rtmor-washer-model: writes the linearized front-loader of washer_multibody_model.hpp in the
+// layouts an Adams export uses (docs/formats.md):
 //   BASE.m              Adams/Controls plant script: input and output names, VARIABLE ids
 //   BASE.a .b .c .d     numeric tables, one matrix per file (CRLF, 17 significant digits)
 //   BASE.mat            with --fsave: MATRIXx FSAVE ASCII, format (1P3E25.17), column-major
@@ -38,8 +38,8 @@ std::string joined(const std::vector<std::string>& names) {
   return out;
 }
 
-// The confirmed Controls plant-script layout (adams-formats.md §2.1): names joined by '!',
-// ids of the input VARIABLEs then of the output VARIABLEs.
+// The confirmed Controls plant-script layout (docs/formats.md, "Controls plant script"): names
+// joined by '!', ids of the input VARIABLEs then of the output VARIABLEs.
 std::string controls_script(const std::string& prefix, const washer::StateSpaceModel& model) {
   std::string s;
   s += "% Adams / MATLAB Interface - Release 2020.0.0\r\n";
@@ -70,8 +70,8 @@ std::string controls_script(const std::string& prefix, const washer::StateSpaceM
   return s;
 }
 
-// MATRIXx FSAVE in the working model of adams-formats.md §5.2: an 80-column header record,
-// then per matrix a header "NAME rows cols imag(format)" and its values by column.
+// MATRIXx FSAVE in the working model of docs/formats.md, "MATRIXx FSAVE": an 80-column header
+// record, then per matrix a header "NAME rows cols imag(format)" and its values by column.
 std::string fsave(const washer::StateSpaceModel& model) {
   std::string s = fmt::format("{:<80}\n", "MATRIXx VERSION 700  rtmor washer_multibody generator");
   const std::pair<const char*, const Eigen::MatrixXd*> matrices[] = {
