@@ -1,5 +1,5 @@
-// The generated C++17 header of a realized discrete model (design.md, "The generated code
-// contract").
+// The generated C++17 header of a realized discrete model (docs/design.md, "The generated
+// code contract").
 //
 // One self-contained header, no includes, holding one class in the configured namespace:
 //
@@ -25,7 +25,8 @@
 // No heap, exceptions, virtual calls, I/O or static objects with constructors. The arithmetic
 // is the one realize/simulate.hpp describes, operation for operation: each output as four
 // partial sums over the states, combined pairwise, then the D terms; each state update a sum
-// over the nonzero coefficients of A's row in ascending column order, then the input terms.
+// over A's row in ascending column order, then the input terms. The loops multiply every stored
+// coefficient, zeros included (realize/simulate.hpp skips the zeros, which changes no value).
 // Structure is exploited per form: dense loops over full column-major arrays; modal runs in the
 // split layout of realize/realization.hpp, one vectorizable loop over the complex pairs and one
 // over the real poles, in increment form x + ((A - I) x + B u) (σ - 1 and ω per pair, λ - 1 per

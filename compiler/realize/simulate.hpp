@@ -13,10 +13,13 @@
 //           then over the columns of B, in the product form (dense, schur) added in the same
 //           accumulator.
 //
-// Zero coefficients are skipped, as emit/ skips them; adding an exact product 0·v changes no
-// finite sum, so this is the same arithmetic as the emitted code whatever the sparsity pattern
-// (the compiled code may still differ in the last bits where a compiler contracts a·b + c into
-// an FMA).
+// Zero coefficients are skipped here, while the emitted loops multiply every coefficient they
+// store, zeros included (emit/cpp_header.hpp); the emitter leaves out only what the form's
+// structure makes zero: the rows below each column's last nonzero one (schur), the entries
+// outside the 1x1 and 2x2 blocks (modal), and D when all of it is zero. The two agree because
+// an exact product 0·v (v finite) added to a sum changes its value at most from -0 to +0, so
+// this is the same arithmetic as the emitted code whatever the sparsity pattern (the compiled
+// code may still differ in the last bits where a compiler contracts a·b + c into an FMA).
 //
 // The modal form runs the state update in increment form,
 //

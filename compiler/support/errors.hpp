@@ -2,8 +2,8 @@
 //
 // Every failure that reaches the user is one of these. An InputError names where the problem is
 // (file, and line and column when there is one) and what was expected; the CLI prints it as
-// `file:line:col: error: message` and exits with code 2. A NumericalError is a computation that
-// could not be completed to the stated accuracy (exit code 3).
+// `rtmor: error: file:line:col: message` and exits with code 2. A NumericalError is a computation
+// that could not be completed to the stated accuracy (exit code 3).
 #pragma once
 
 #include <stdexcept>
@@ -11,7 +11,7 @@
 
 namespace rtmor {
 
-// Exit codes of every rtmor subcommand (design.md, "Errors").
+// Exit codes of every rtmor subcommand (docs/design.md, "Errors").
 enum class ExitCode : int {
   kSuccess = 0,
   kCheckFailed = 1,  // a regression or a `--check` found a difference
