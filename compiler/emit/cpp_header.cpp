@@ -154,8 +154,8 @@ void loop_for_compiler(Writer& w, Index n, GccForm gcc_form, PortableForm portab
 // GCC unrolls that row loop completely (its complete-peeling limit is 16 iterations) and then
 // vectorizes over the columns with strided loads, 3-4x slower, while clang still does well; so
 // for GCC the rows come in blocks of four with one accumulator each. Both forms compute the same
-// sums in the same order, so the results are bit for bit the same (docs/performance.md, "The
-// r = 16 cliff").
+// sums in the same order, so the results are bit for bit the same (docs/performance.md,
+// "Generated model step").
 void dense_state_update(Writer& w, Index n) {
   const auto row_blocks = [&w, n] {
     if (n >= 4) {

@@ -18,7 +18,8 @@
 //     completely (a dense 5000-state structure in coordinate form) goes dense, and a sparse
 //     lattice of 6000 states goes sparse.
 // `sparse_above` replaces the estimate by a size threshold. The constants were measured on this
-// project's 2-core reference machine (docs/performance.md, "Path choice").
+// project's 2-core reference machine (docs/performance.md, "One reduction driver: what now
+// reduces, and the path choice").
 #pragma once
 
 #include <string>

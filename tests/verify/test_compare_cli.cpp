@@ -239,7 +239,7 @@ TEST_CASE("rtmor compare: a 5 000-state sparse lattice against its reduced model
   // the dense path), and the report must say the full model's responses came from its sparse
   // form: each of the 20 frequencies one LU, the time responses one LU for all 2 x 1000 steps.
   // A quarter of the benchmark's 20 000 states (23.7 s, 330 MB there; docs/performance.md,
-  // "rtmor compare on large models") keeps the test to seconds, under the sanitizers too.
+  // "`rtmor compare` on large models") keeps the test to seconds, under the sanitizers too.
   const TempDir dir;
   const auto model = dir / "lattice";
   rtmor::LatticeParameters p;

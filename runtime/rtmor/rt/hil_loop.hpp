@@ -61,7 +61,7 @@ struct HilLoopConfig {
   bool feedforward_preview = true;
   // Weight of the measured strut force in the feedforward (1: cancel it fully). The force is a
   // period old; against a strut with steep friction a weight below 1 can help at low loop rates
-  // (docs/paper-validation.md, "Why 1 kHz stays at 1e-5 m").
+  // (docs/paper-validation.md, "Why 1 kHz stays at 10⁻⁵ m").
   double force_feedforward_gain = 1.0;
   PidGains pid;
   ShakerParameters shaker;  // the shaker model used by the inverse gain and the feedforward
