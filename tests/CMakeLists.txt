@@ -31,3 +31,7 @@ if(RTMOR_BUILD_BENCHMARKS)
 endif()
 
 doctest_discover_tests(rtmor_tests WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+# A case name with ';' or unbalanced square brackets is split or merged by the discovery into
+# ctest entries whose filter matches no case, which then pass without running anything.
+add_test(NAME test_case_names_are_ctest_safe
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_test_names.sh $<TARGET_FILE:rtmor_tests>)

@@ -132,7 +132,7 @@ TEST_CASE("H-infinity norm of discrete models: z = 1 or z = -1, and a band in ra
   }
 }
 
-TEST_CASE("H2 norm: closed forms, continuous and discrete; infinite where it does not exist") {
+TEST_CASE("H2 norm: closed forms, continuous and discrete, infinite where it does not exist") {
   // b/(s + a): ‖G‖₂² = b²/(2a).
   StateSpace first = make_model(Matrix::Constant(1, 1, -4.0), Matrix::Constant(1, 1, 2.0),
                                 Matrix::Constant(1, 1, 3.0));

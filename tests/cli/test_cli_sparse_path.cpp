@@ -301,7 +301,7 @@ TEST_CASE("rtmor hsv: a leading HSV the sparse path cannot resolve is a warning 
   CHECK(r.err.find("--dense") != std::string::npos);  // ADI went as far as it goes
 }
 
-TEST_CASE("rtmor hsv: an --adi-tol given is kept; unresolved sigma are a warning, not a rerun") {
+TEST_CASE("rtmor hsv: an --adi-tol given is kept, unresolved sigma are a warning, not a rerun") {
   // The far-apart heat lattice of tests/sparse/test_hsv_accuracy.cpp: σ₁ 1e-4 low at 1e-10.
   rtmor::test::TempDir dir;
   const std::string folder =

@@ -21,7 +21,7 @@ Outcome check(const CLI::Validator& validator, std::string text) {
 
 }  // namespace
 
-TEST_CASE("finite_positive: (0, max], NaN and Inf refused, bounds in shortest form") {
+TEST_CASE("finite_positive: above 0 up to max, NaN and Inf refused, bounds in shortest form") {
   const CLI::Validator v = finite_positive(1e6);
   for (const char* good : {"1e-3", "0.5", "1000000", "+2", "1e6"})
     CHECK_MESSAGE(check(v, good).message.empty(), good);
@@ -40,7 +40,7 @@ TEST_CASE("finite_positive: (0, max], NaN and Inf refused, bounds in shortest fo
   CHECK(check(finite_positive(), "0").message == "0 is out of range; expected a finite number > 0");
 }
 
-TEST_CASE("finite_non_negative: [0, max] or [0, max), zero accepted") {
+TEST_CASE("finite_non_negative: 0 up to max, max included or not, zero accepted") {
   const CLI::Validator margin = finite_non_negative(1.0, UpperLimit::kExcluded);
   CHECK(check(margin, "0").message.empty());
   CHECK(check(margin, "0.999").message.empty());

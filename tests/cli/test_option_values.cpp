@@ -135,7 +135,7 @@ TEST_CASE("rtmor: NaN, Inf, negative, empty and absurd option values are exit 2,
       });
 }
 
-TEST_CASE("rtmor-rig-demo: bad option values are exit 2 at once; --duration nan does not run") {
+TEST_CASE("rtmor-rig-demo: bad option values are exit 2 at once, --duration nan does not run") {
   TempDir dir;
   const std::string summary = "'" + (dir / "s.json").string() + "'";
   check_refused(

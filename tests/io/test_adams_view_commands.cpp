@@ -80,7 +80,7 @@ void write(const std::filesystem::path& path, const std::string& bytes) {
 
 }  // namespace
 
-TEST_CASE("cmd: detected from content; plant lists give the names in order; units kept") {
+TEST_CASE("cmd: detected from content, plant lists give the names in order, units kept") {
   CHECK(detect_format(kCmd, "plant.cmd", {}) == FileFormat::kAdamsViewCommands);
   const SourceContent s = read(kCmd);
   // The plant input lists front before rear: the list order, not the creation order, is the
@@ -215,7 +215,7 @@ TEST_CASE("cmd: every error names the line and, where there is one, the column")
       {1, 56, "an empty variable name in the list"});
 }
 
-TEST_CASE("cmd bundle: FSAVE matrices, .cmd names and units; the .adm wins when present") {
+TEST_CASE("cmd bundle: FSAVE matrices, .cmd names and units, the .adm wins when present") {
   test::TempDir dir;
   write(dir / "plant.mat",
         "MATRIXx\nA 2 2 0\n0 -2 1 -3\nB 2 2 0\n0 1 0 2\nC 1 2 0\n1 0\nD 1 2 0\n0 0\n");

@@ -49,7 +49,7 @@ SourceContent read(const std::string& text, const ReaderOptions& options = {},
 
 }  // namespace
 
-TEST_CASE("adm: detected from content; PINPUT/POUTPUT order gives the names; UNITS kept") {
+TEST_CASE("adm: detected from content, PINPUT/POUTPUT order gives the names, UNITS kept") {
   CHECK(detect_format(kAdm, "plant.adm", {}) == FileFormat::kAdmDataset);
   const SourceContent s = read(kAdm);
   CHECK(s.input_names == std::vector<std::string>{"Force_of_carry"});

@@ -144,7 +144,7 @@ TEST_CASE("bundle: no matrices, two matrix sources, names that do not fit") {
   CHECK_THROWS_WITH_AS(load_model(dir / "t.a"), doctest::Contains("B is absent"), InputError);
 }
 
-TEST_CASE("rtmor convert: matlab and mtx round trips are exact; bad input writes nothing") {
+TEST_CASE("rtmor convert: matlab and mtx round trips are exact, bad input writes nothing") {
   test::TempDir dir;
   write(dir / "plant.mat", kFsave);
   write(dir / "plant.m", kScript);

@@ -54,7 +54,7 @@ SourceContent read(const std::string& text) {
 
 }  // namespace
 
-TEST_CASE("Controls script: detected from line 1; names, ids, elements; no matrices") {
+TEST_CASE("Controls script: detected from line 1, names, ids, elements, no matrices") {
   CHECK(detect_format(kScript, "plant.m", {}) == FileFormat::kControlsScript);
   const SourceContent s = read(kScript);
   CHECK(s.input_names == std::vector<std::string>{"strut_force", "motor_torque"});

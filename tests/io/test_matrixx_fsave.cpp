@@ -34,7 +34,7 @@ const std::string kFsave =
 
 }  // namespace
 
-TEST_CASE("FSAVE: detected from the magic; column-major values by field width, free values") {
+TEST_CASE("FSAVE: detected from the magic, column-major values by field width, free values") {
   CHECK(detect_format(kFsave, "plant.mat", {}) == FileFormat::kMatrixxFsave);
   Diagnostics diagnostics;
   const SourceContent s = read(kFsave, {}, &diagnostics);

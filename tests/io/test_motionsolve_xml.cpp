@@ -50,7 +50,7 @@ std::string model_with(const std::string& elements) {
 
 }  // namespace
 
-TEST_CASE("motionsolve xml: detected from content; labels in variable_id_list order") {
+TEST_CASE("motionsolve xml: detected from content, labels in variable_id_list order") {
   CHECK(detect_format(kXml, "model.xml", {}) == FileFormat::kMotionSolveXml);
   CHECK(detect_format("\n  <MotionSolve/>", "f", {}) == FileFormat::kMotionSolveXml);
   const SourceContent s = read(kXml);

@@ -52,7 +52,7 @@ TEST_CASE("free-format numbers: non-finite spellings are recognized, the rest is
   }
 }
 
-TEST_CASE("Fortran formats: descriptors, repeat, scale factor, blanks; others unsupported") {
+TEST_CASE("Fortran formats: descriptors, repeat, scale factor, blanks, others unsupported") {
   const SourceLocation at{"f.mat", 2, 9};
   const FortranFormat e = parse_fortran_format("(1P3E25.17)", at);
   REQUIRE(e.fields.size() == 3);

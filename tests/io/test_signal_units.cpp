@@ -243,7 +243,7 @@ TEST_CASE("signal units: rtmor convert writes them to signals.yaml, and they rea
   CHECK((*gain)(2, 1) == expected_gain(2, 1));
 }
 
-TEST_CASE("signal units: signals.yaml in both forms; a folder in mm is read in m") {
+TEST_CASE("signal units: signals.yaml in both forms, a folder in mm is read in m") {
   test::TempDir dir;
   const fs::path folder = dir / "m";
   fs::create_directories(folder);

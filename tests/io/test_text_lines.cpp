@@ -8,7 +8,7 @@
 
 using namespace rtmor;
 
-TEST_CASE("lines end at LF, CRLF and lone CR; the last line needs no line end") {
+TEST_CASE("lines end at LF, CRLF and lone CR, the last line needs no line end") {
   const std::string text = "a\nb\r\nc\rd";
   LineReader reader(text, "t");
   std::vector<std::string> lines;

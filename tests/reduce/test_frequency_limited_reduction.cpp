@@ -54,7 +54,9 @@ double sampled_band_gain(const StateSpace& g, double low, double high, int point
 
 }  // namespace
 
-TEST_CASE("fl-bfsr: the band [0, inf) gives plain balanced truncation's Hankel singular values") {
+TEST_CASE(
+    "fl-bfsr: the band from 0 to infinity gives plain balanced truncation's Hankel singular "
+    "values") {
   const StateSpace g = random_structure(8, 2, 3, 11u);
   ReductionOptions plain;
   plain.order = 6;

@@ -10,7 +10,7 @@
 using namespace rtmor;
 using namespace rtmor::test;
 
-TEST_CASE("H-infinity norm of k/(s+a) is k/a at w = 0; with D it is |D| + k/a or |D| at infinity") {
+TEST_CASE("H-infinity norm of k/(s+a) is k/a at w = 0, with D it is |D| + k/a or |D| at infinity") {
   StateSpace g = make_model(Matrix::Constant(1, 1, -4.0), Matrix::Constant(1, 1, 2.0),
                             Matrix::Constant(1, 1, 3.0));
   HinfNorm h = hinf_norm(g);

@@ -15,7 +15,7 @@ DeadlineVerdict cycle(DeadlineMonitor& m, std::int64_t k, Nanoseconds work) {
 }  // namespace
 
 TEST_CASE(
-    "deadline monitor: latency and execution time statistics; overrun when work ends after the "
+    "deadline monitor: latency and execution time statistics, overrun when work ends after the "
     "deadline") {
   OverrunPolicy policy;
   policy.grace = 0;

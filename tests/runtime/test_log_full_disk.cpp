@@ -270,7 +270,7 @@ class UnconfirmedSink final : public LogSink {
 
 }  // namespace
 
-TEST_CASE("log full disk: the writer keeps draining after a failure; the counts stay exact") {
+TEST_CASE("log full disk: the writer keeps draining after a failure, the counts stay exact") {
   SpscRing<CycleRecord> ring(256);
   FillingSink sink(1000);
   LogWriter writer(ring, sink, std::chrono::microseconds(100));

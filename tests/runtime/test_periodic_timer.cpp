@@ -5,7 +5,7 @@
 
 using rtmor::rt::PeriodicTimer;
 
-TEST_CASE("periodic timer: on time no skip; after an overrun it skips to the next future release") {
+TEST_CASE("periodic timer: on time no skip, after an overrun it skips to the next future release") {
   const rtmor::rt::Nanoseconds T = 200'000, t0 = 1'000'000;
   PeriodicTimer timer(T);
   timer.start(t0);

@@ -49,7 +49,7 @@ TEST_CASE("safety: a NaN force trips and the command ramps linearly to zero over
 }
 
 TEST_CASE(
-    "safety: displacement, force, command and rate limits, watchdog; each cause recorded once") {
+    "safety: displacement, force, command and rate limits, watchdog, each cause recorded once") {
   struct Case {
     TripCause cause;
     double force, displacement, command;

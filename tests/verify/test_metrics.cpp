@@ -56,7 +56,7 @@ TEST_CASE("frequency errors: below the magnitude floor the error is relative to 
   CHECK(e.magnitude_relative == doctest::Approx(1e-6 / rtmor::kMagnitudeFloor));
 }
 
-TEST_CASE("tolerances: a limit applies to every metric of its name; NaN never passes") {
+TEST_CASE("tolerances: a limit applies to every metric of its name, NaN never passes") {
   std::vector<rtmor::Metric> metrics = {
       {"y1", "step(u)", "time_peak_relative", "reduced", 0.5e-2, {}, true, ""},
       {"y2", "step(u)", "time_peak_relative", "reduced", 2e-2, {}, true, ""},
