@@ -50,6 +50,18 @@ struct PathFacts {
   bool is_discrete() const { return sample_time > 0.0; }
 };
 
+// The facts either form of a model states the same way (sizes, sample time, where it was read).
+template <class Model>
+PathFacts shared_facts(const Model& model) {
+  PathFacts facts;
+  facts.states = model.states();
+  facts.inputs = model.inputs();
+  facts.outputs = model.outputs();
+  facts.sample_time = model.sample_time;
+  facts.where = &model.provenance.source_path;
+  return facts;
+}
+
 PathChoice choose(const PathFacts& model, const ReductionOptions& options) {
   const Index n = model.states;
   const std::string& where = *model.where;
@@ -146,12 +158,7 @@ PathChoice choose(const PathFacts& model, const ReductionOptions& options) {
 }  // namespace
 
 PathChoice choose_reduction_path(const SparseStateSpace& model, const ReductionOptions& options) {
-  PathFacts facts;
-  facts.states = model.states();
-  facts.inputs = model.inputs();
-  facts.outputs = model.outputs();
-  facts.sample_time = model.sample_time;
-  facts.where = &model.provenance.source_path;
+  PathFacts facts = shared_facts(model);
   facts.sparse_capable_E = [&model] {
     return !has_singular_E(model) || consistent_index_one_form(model);
   };
@@ -163,12 +170,7 @@ PathChoice choose_reduction_path(const SparseStateSpace& model, const ReductionO
 }
 
 PathChoice choose_reduction_path(const StateSpace& model, const ReductionOptions& options) {
-  PathFacts facts;
-  facts.states = model.states();
-  facts.inputs = model.inputs();
-  facts.outputs = model.outputs();
-  facts.sample_time = model.sample_time;
-  facts.where = &model.provenance.source_path;
+  PathFacts facts = shared_facts(model);
   facts.sparse_capable_E = [] { return true; };  // E = I
   facts.sparse_cost = [&model] {
     // The pattern the sparse path would factor: A's nonzero entries, E = I.
