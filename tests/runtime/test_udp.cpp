@@ -6,6 +6,10 @@
 #include "rtmor/rt/udp_datagram.hpp"
 #include "rtmor/rt/udp_rig_io.hpp"
 
+#include <chrono>
+#include <cstdint>
+#include <thread>
+
 using namespace rtmor::rt;
 
 TEST_CASE("udp datagram: the documented little-endian layout, byte by byte") {
@@ -86,15 +90,29 @@ TEST_CASE("udp backend: a silent target times out after the receive timeout, rea
   settings.receive_timeout = 2'000'000;  // 2 ms
   UdpRigIo io(settings);
   double force = 0;
-  REQUIRE(exchange(io, 0.5, force) == ReadStatus::fresh);
+  // A loaded machine can delay the fake target's thread past 2 ms, so the first reply may
+  // come a few exchanges late (CI saw this once); what is tested is the silent phase below.
+  bool answered = false;
+  for (int k = 0; k < 1000 && !answered; ++k)
+    answered = exchange(io, 0.5, force) == ReadStatus::fresh;
+  REQUIRE(answered);
   target.set_silent(true);
+  // Replies to commands the target took before it went silent may still be on their way:
+  // wait until it has taken every command sent, let the last reply land, and read it away.
+  for (int k = 0; k < 2000 && target.commands_received() < io.statistics().sent; ++k)
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  REQUIRE(target.commands_received() == io.statistics().sent);
+  std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  (void)io.read_force(force);
+  const std::uint64_t stale_before = io.statistics().stale;
+
   const Nanoseconds start = monotonic_now();
   for (int k = 0; k < 5; ++k)
     CHECK(exchange(io, 0.5, force) == ReadStatus::stale);
   const Nanoseconds elapsed = monotonic_now() - start;
   CHECK(elapsed >= 5 * settings.receive_timeout);  // each read waited its full timeout
   CHECK(force == doctest::Approx(0.5));            // the previous value is held
-  CHECK(io.statistics().stale == 5);
+  CHECK(io.statistics().stale - stale_before == 5);
 }
 
 #include "rig_fixture.hpp"
