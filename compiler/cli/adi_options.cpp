@@ -27,7 +27,7 @@ void add_adi_options(CLI::App* app, AdiCliOptions& options) {
   options.tolerance_option =
       app->add_option("--adi-tol", options.tolerance,
                       "Sparse path: stop ADI at this relative Lyapunov residual (without it, "
-                      "ADI is rerun at smaller ones until the leading HSVs are resolved)")
+                      "ADI is continued to smaller ones until the leading HSVs are resolved)")
           ->capture_default_str()
           ->check(finite_positive(1.0, UpperLimit::kExcluded));
   app->add_option("--adi-max-iterations", options.max_iterations,

@@ -1,6 +1,6 @@
 # Sources of this stage are listed here as they are written (see docs/architecture.md).
 target_sources(rtmor_compiler PRIVATE balanced_truncation.cpp reduction_options.cpp reduction_notes.cpp
-               order_selection.cpp reduction_path.cpp dense_balancing.cpp sparse_balancing.cpp shifted_solver.cpp adi_shifts.cpp adi_shift_source.cpp residual_shifts.cpp
+               order_selection.cpp reduction_path.cpp dense_balancing.cpp sparse_balancing.cpp shifted_solver.cpp second_order_pencil.cpp adi_shifts.cpp adi_shift_source.cpp residual_shifts.cpp
                low_rank_adi.cpp hsv_accuracy.cpp tall_matrices.cpp arnoldi.cpp marginal_subspaces.cpp
                in_band_order.cpp)
 target_link_libraries(rtmor_compiler PRIVATE SuiteSparse::cholmod SuiteSparse::umfpack)

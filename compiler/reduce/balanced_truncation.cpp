@@ -48,9 +48,10 @@ std::unique_ptr<BalancingPath> balancing_for(ModelForms& forms, const PathChoice
 
 // Steps 3-4 of the sparse path with its accuracy check (reduce/hsv_accuracy.hpp): while some
 // of the σ that matter (`checked` of them: those the order rule keeps, or the leading ones)
-// are not resolved to kHsvResolution, the factors are recomputed at a hundred times smaller
-// ADI tolerance, down to kTightestAdiTolerance (ADI restarts: its factors are not kept between
-// runs, so this costs a run at each tolerance, and is done only when needed). Only when the
+// are not resolved to kHsvResolution, ADI is continued to a hundred times smaller tolerance,
+// down to kTightestAdiTolerance (from its last iterate: the factors, residual factors and shift
+// source are kept, so each tightening costs only the further steps; reduce/low_rank_adi.hpp,
+// LowRankAdi). Only when the
 // tolerance is the default: one the user gave (options.adi_tolerance_given) is used as given,
 // since silently running past it would override a choice of time against accuracy. What
 // remains unresolved is a warning note naming the σ and the option that resolves them.
@@ -75,7 +76,8 @@ std::unique_ptr<BalancingPath> resolved_balancing(
     tighter.adi.residual_tolerance =
         std::max(kTightestAdiTolerance, adi_tolerance * kTighteningFactor);
     try {
-      path = balancing_for(forms, choice, tighter, use);
+      if (!path->continue_to_tolerance(tighter.adi.residual_tolerance))
+        path = balancing_for(forms, choice, tighter, use);
     } catch (const NumericalError& e) {
       stopped = fmt::format("; at {:g} it stopped ({}), so the factors of {:g} are used",
                             tighter.adi.residual_tolerance, e.what(), adi_tolerance);
@@ -83,11 +85,12 @@ std::unique_ptr<BalancingPath> resolved_balancing(
     }
     adi_tolerance = tighter.adi.residual_tolerance;
   }
+  path->end_refinement();
   if (adi_tolerance != options.adi.residual_tolerance || !stopped.empty()) {
     notes.push_back(
         {NoteCode::kAdiToleranceTightened,
          fmt::format("sparse path: the {} Hankel singular values were not resolved to {:g} "
-                     "relative at the default --adi-tol {:g}; ADI was rerun at {:g}{}",
+                     "relative at the default --adi-tol {:g}; ADI was continued to {:g}{}",
                      what, kHsvResolution, options.adi.residual_tolerance, adi_tolerance,
                      stopped)});
   }

@@ -56,6 +56,13 @@ class BalancingPath {
   virtual std::optional<StateSpace> dense_stable_part() const = 0;
   // The low-rank ADI run behind the factors (sparse path), for the report; null otherwise.
   virtual const LowRankGramians* low_rank_run() const { return nullptr; }
+  // Continues the iteration behind the factors to a smaller ADI tolerance and recomputes the σ
+  // and their accuracy (sparse path: LowRankAdi from its last iterate); false when the path has
+  // no such iteration (dense). On NumericalError the factors are those before the call (see
+  // LowRankAdi for the one exception).
+  virtual bool continue_to_tolerance(double /*adi_tolerance*/) { return false; }
+  // No continue_to_tolerance follows: what it would need (the solver's factorizations) is freed.
+  virtual void end_refinement() {}
 };
 
 }  // namespace rtmor

@@ -46,6 +46,8 @@ struct Equation {
   double rhs_norm = 0.0;  // ||B^T B||
   bool done = false;
   Index fresh_from = 0;  // first column since the shifts were last computed
+  Index capacity = 0;    // columns of `store` while iterating (kept between runs)
+  Index compressions = 0;
   LowRankFactor result;
 
   double relative_residual() const { return squared_norm2(W) / rhs_norm; }
@@ -64,7 +66,9 @@ struct Equation {
     columns = z.cols();
     if (2 * (columns + incoming) > store.cols()) {
       store = Matrix(store.rows(), 2 * (columns + incoming));
+      capacity = store.cols();
     }
+    ++compressions;
     store.leftCols(columns) = z;
     fresh_from = columns;  // the compressed columns mix old and new ones: do not project on them
     std::fill(result.column_history.begin(), result.column_history.end(), Index{0});
@@ -77,9 +81,47 @@ struct Equation {
     return store.middleCols(first, columns - first);
   }
 
-  Matrix take_factor() {
-    store.conservativeResize(Eigen::NoChange, columns);  // same rows: shrinks in place
-    return std::move(store);
+  // Between runs the factor is result.Z, exactly n x columns; a continued run takes it back.
+  void put_back_factor() {
+    result.Z = std::move(store);
+    result.Z.conservativeResize(Eigen::NoChange, columns);  // same rows: shrinks in place
+    result.residual_factor = W;
+  }
+  void take_back_factor() {
+    store = std::move(result.Z);
+    store.conservativeResize(Eigen::NoChange, capacity);  // a realloc: grows in place
+  }
+
+  // What a continued run that fails restores (reduce/low_rank_adi.hpp, LowRankAdi).
+  struct Checkpoint {
+    Matrix W;
+    Index columns = 0, fresh_from = 0, history = 0, compressions = 0, iterations = 0;
+    bool done = false;
+    double relative_residual = 0.0;
+  };
+  Checkpoint checkpoint() const {
+    return {W,
+            columns,
+            fresh_from,
+            static_cast<Index>(result.residual_history.size()),
+            compressions,
+            result.iterations,
+            done,
+            result.relative_residual};
+  }
+  // False when a compression since the checkpoint has overwritten its columns.
+  bool restore(const Checkpoint& c) {
+    if (compressions != c.compressions)
+      return false;
+    W = c.W;
+    columns = c.columns;
+    fresh_from = c.fresh_from;
+    result.residual_history.resize(static_cast<std::size_t>(c.history));
+    result.column_history.resize(static_cast<std::size_t>(c.history));
+    result.iterations = c.iterations;
+    result.relative_residual = c.relative_residual;
+    done = c.done;
+    return true;
   }
 };
 
@@ -135,7 +177,7 @@ void adi_step(ShiftedSolver& solver, Complex p, const std::vector<Equation*>& ac
 }
 
 [[noreturn]] void throw_not_converging(const std::vector<Equation*>& active, Index iteration,
-                                       const LowRankAdiOptions& options, const char* what) {
+                                       double tolerance, const char* what) {
   std::string reached;
   for (const Equation* eq : active) {
     const std::vector<double>& h = eq->result.residual_history;
@@ -147,7 +189,7 @@ void adi_step(ShiftedSolver& solver, Complex p, const std::vector<Equation*>& ac
       "low-rank ADI {}: relative residual {} after {} iterations, tolerance {:.3g} (a "
       "marginal or unstable pole the sparse path did not split off, or a lightly damped model "
       "that needs more iterations or the dense path, --dense)",
-      what, reached, iteration, options.residual_tolerance));
+      what, reached, iteration, tolerance));
 }
 
 // Diverging: the residual far above the smallest one reached. Stagnating: the smallest one not
@@ -167,17 +209,47 @@ const char* lack_of_progress(const std::vector<double>& history) {
   return nullptr;
 }
 
-AdiShiftStrategy run_adi(std::vector<Equation>& equations, bool shared_solver,
-                         const SparseMatrix& A, const SparseMatrix& E,
-                         const LowRankAdiOptions& options, std::vector<Complex>& used_shifts,
-                         const SolveProjection& projection) {
-  const auto start = std::chrono::steady_clock::now();
-  const double nan = std::numeric_limits<double>::quiet_NaN();
+}  // namespace
 
-  const std::unique_ptr<AdiShiftSource> source =
-      make_shift_source(*equations.front().solver, A, E, options, shared_solver);
+// The iteration's state between runs: the equations (factors, residual factors, histories),
+// the solver with its symbolic analyses and last factorization, the shift source and the
+// shifts it gave that are not used yet.
+struct LowRankAdi::State {
+  std::unique_ptr<ShiftedSolver> solver;
+  std::vector<Equation> equations;
+  bool shared_solver = false;
+  LowRankAdiOptions options;
+  SolveProjection projection;
+  std::unique_ptr<AdiShiftSource> source;
   std::deque<Complex> queue;
-  const auto refill = [&](bool initial) {
+  Index iteration = 0;
+  bool initial = true;
+  std::vector<Complex> used_shifts;
+  double seconds = 0.0;
+
+  State(std::unique_ptr<ShiftedSolver> s, std::vector<Equation> eqs, bool shared,
+        const SparseMatrix& A, const SparseMatrix& E, const LowRankAdiOptions& o, SolveProjection p)
+      : solver(std::move(s)),
+        equations(std::move(eqs)),
+        shared_solver(shared),
+        options(o),
+        projection(std::move(p)) {
+    const auto start = std::chrono::steady_clock::now();
+    source = make_shift_source(*solver, A, E, options, shared_solver);
+    for (Equation& eq : equations) {
+      eq.rhs_norm = squared_norm2(eq.W);
+      eq.capacity = options.factor_column_budget > 0
+                        ? std::max(options.factor_column_budget, 2 * eq.W.cols())
+                        : column_budget(eq.W.rows());
+      eq.result.Z = Matrix(eq.W.rows(), 0);
+      eq.result.residual_factor = eq.W;
+      if (eq.rhs_norm == 0.0)  // B = 0: X = 0 solves the equation
+        eq.result.relative_residual = 0.0;
+    }
+    seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  }
+
+  void refill() {
     std::vector<AdiIterate> view;
     for (const Equation& eq : equations) {
       if (eq.done)
@@ -193,89 +265,106 @@ AdiShiftStrategy run_adi(std::vector<Equation>& equations, bool shared_solver,
     for (Equation& eq : equations)
       eq.fresh_from = eq.columns;
     queue.assign(shifts.begin(), shifts.end());
-  };
-
-  for (Equation& eq : equations) {
-    eq.rhs_norm = squared_norm2(eq.W);
-    eq.store = Matrix(eq.W.rows(), options.factor_column_budget > 0
-                                       ? std::max(options.factor_column_budget, 2 * eq.W.cols())
-                                       : column_budget(eq.W.rows()));
-    if (eq.rhs_norm == 0.0) {  // B = 0: X = 0 solves the equation
-      eq.done = true;
-      eq.result.relative_residual = 0.0;
-    }
+    initial = false;
   }
 
-  Index iteration = 0;
-  bool initial = true;
-  while (true) {
-    std::vector<Equation*> active;
-    for (Equation& eq : equations)
-      if (!eq.done)
-        active.push_back(&eq);
-    if (active.empty())
-      break;
-    if (queue.empty()) {
-      refill(initial);
-      initial = false;
+  // Iterates until every equation's relative residual is at most `tolerance`.
+  void run(double tolerance) {
+    const auto start = std::chrono::steady_clock::now();
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    for (Equation& eq : equations) {
+      eq.take_back_factor();
+      const std::vector<double>& h = eq.result.residual_history;
+      eq.done = eq.rhs_norm == 0.0 || (!h.empty() && h.back() <= tolerance);
     }
-    const Complex p = queue.front();
-    queue.pop_front();
-    const Index steps = p.imag() == 0.0 ? 1 : 2;
-    if (iteration + steps > options.max_iterations)
-      throw_not_converging(active, iteration, options, "did not converge");
-    if (shared_solver) {  // a symmetric pencil: one solve for both right-hand sides
-      adi_step(*active.front()->solver, p, active, false, options.compression_tolerance,
-               projection);
-    } else {  // the same factorization, solved with and transposed
-      for (Equation* eq : active)
-        adi_step(*eq->solver, p, {eq}, eq->transposed, options.compression_tolerance, projection);
-    }
-    iteration += steps;
-    used_shifts.push_back(p);
+    while (true) {
+      std::vector<Equation*> active;
+      for (Equation& eq : equations)
+        if (!eq.done)
+          active.push_back(&eq);
+      if (active.empty())
+        break;
+      if (queue.empty())
+        refill();
+      const Complex p = queue.front();
+      const Index steps = p.imag() == 0.0 ? 1 : 2;
+      if (iteration + steps > options.max_iterations)
+        throw_not_converging(active, iteration, tolerance, "did not converge");
+      queue.pop_front();
+      if (shared_solver) {  // a symmetric pencil: one solve for both right-hand sides
+        adi_step(*solver, p, active, false, options.compression_tolerance, projection);
+      } else {  // the same factorization, solved with and transposed
+        for (Equation* eq : active)
+          adi_step(*solver, p, {eq}, eq->transposed, options.compression_tolerance, projection);
+      }
+      iteration += steps;
+      used_shifts.push_back(p);
 
-    for (Equation* eq : active) {
-      const double residual = eq->relative_residual();
-      eq->result.residual_history.push_back(residual);
-      eq->result.column_history.push_back(eq->columns);
-      if (residual <= options.residual_tolerance) {
-        eq->done = true;
-        eq->result.iterations = iteration;
-        eq->result.relative_residual = residual;
+      for (Equation* eq : active) {
+        const double residual = eq->relative_residual();
+        eq->result.residual_history.push_back(residual);
+        eq->result.column_history.push_back(eq->columns);
+        if (residual <= tolerance) {
+          eq->done = true;
+          eq->result.iterations = iteration;
+          eq->result.relative_residual = residual;
+        }
+      }
+      for (const Equation* eq : active) {
+        if (const char* what = eq->done ? nullptr : lack_of_progress(eq->result.residual_history))
+          throw_not_converging(active, iteration, tolerance, what);
+      }
+      if (options.progress) {
+        AdiProgress progress;
+        progress.iteration = iteration;
+        progress.shift = p;
+        progress.controllability_residual =
+            equations.size() > 0 && !equations[0].result.residual_history.empty()
+                ? equations[0].result.residual_history.back()
+                : nan;
+        progress.observability_residual =
+            equations.size() > 1 && !equations[1].result.residual_history.empty()
+                ? equations[1].result.residual_history.back()
+                : nan;
+        progress.elapsed_seconds =
+            seconds +
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        options.progress(progress);
       }
     }
-    for (const Equation* eq : active) {
-      if (const char* what = eq->done ? nullptr : lack_of_progress(eq->result.residual_history))
-        throw_not_converging(active, iteration, options, what);
-    }
-    if (options.progress) {
-      AdiProgress progress;
-      progress.iteration = iteration;
-      progress.shift = p;
-      progress.controllability_residual =
-          equations.size() > 0 && !equations[0].result.residual_history.empty()
-              ? equations[0].result.residual_history.back()
-              : nan;
-      progress.observability_residual =
-          equations.size() > 1 && !equations[1].result.residual_history.empty()
-              ? equations[1].result.residual_history.back()
-              : nan;
-      progress.elapsed_seconds =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      options.progress(progress);
-    }
-  }
-  for (Equation& eq : equations) {
+    seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     // Not compressed again at the end: the SVD of Zo^T E Zc that follows copes with dependent
     // columns at no loss of accuracy, where a compression would cost as much as the SVD and
     // drop the directions that resolve the smallest HSVs.
-    eq.result.Z = eq.take_factor();
-    eq.result.residual_factor = eq.W;
+    for (Equation& eq : equations)
+      eq.put_back_factor();
   }
-  return source->strategy();
-}
 
-}  // namespace
+  // run(), restoring the iterate it started from when it throws (see LowRankAdi).
+  void run_or_restore(double tolerance) {
+    std::vector<Equation::Checkpoint> saved;
+    for (const Equation& eq : equations)
+      saved.push_back(eq.checkpoint());
+    const Index saved_iteration = iteration;
+    const std::deque<Complex> saved_queue = queue;
+    const std::size_t saved_shifts = used_shifts.size();
+    try {
+      run(tolerance);
+    } catch (const NumericalError&) {
+      bool restored = true;
+      for (std::size_t k = 0; k < equations.size(); ++k)
+        restored = equations[k].restore(saved[k]) && restored;
+      if (restored) {
+        iteration = saved_iteration;
+        queue = saved_queue;
+        used_shifts.resize(saved_shifts);
+      }
+      for (Equation& eq : equations)
+        eq.put_back_factor();
+      throw;
+    }
+  }
+};
 
 Matrix compress_columns(Eigen::Ref<const Matrix> Z, double tolerance) {
   if (Z.cols() == 0)
@@ -283,38 +372,61 @@ Matrix compress_columns(Eigen::Ref<const Matrix> Z, double tolerance) {
   return tall_product(Z, gram_range(Z, tolerance * tolerance).V);
 }
 
-LowRankGramians low_rank_gramians(const SparseStateSpace& model, const LowRankAdiOptions& options,
-                                  const SolveProjection& projection) {
-  const auto start = std::chrono::steady_clock::now();
+LowRankAdi::LowRankAdi(const SparseStateSpace& model, const LowRankAdiOptions& options,
+                       const SolveProjection& projection) {
   // One solver for both equations: the dual one uses the transposed solves of the same
   // factorizations (every shift is factored once).
-  ShiftedSolver solver(model.A, model.E, false);
+  auto solver = std::make_unique<ShiftedSolver>(
+      model.A, model.E, false,
+      options.second_order_solves ? PencilStructure::kDetect : PencilStructure::kGeneral);
   std::vector<Equation> equations(2);
-  equations[0].solver = &solver;
+  equations[0].solver = solver.get();
   equations[0].W = model.B;
-  equations[1].solver = &solver;
-  equations[1].transposed = !solver.symmetric();
+  equations[1].solver = solver.get();
+  equations[1].transposed = !solver->symmetric();
   equations[1].W = model.C.transpose();
-
-  LowRankGramians result;
-  result.strategy =
-      run_adi(equations, solver.symmetric(), model.A, model.E, options, result.shifts, projection);
-  result.controllability = std::move(equations[0].result);
-  result.observability = std::move(equations[1].result);
-  result.factorizations = solver.statistics();
-  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  return result;
+  const bool shared = solver->symmetric();
+  state_ = std::make_unique<State>(std::move(solver), std::move(equations), shared, model.A,
+                                   model.E, options, projection);
+  publish();
 }
 
-LowRankFactor low_rank_lyapunov(const SparseMatrix& A, const SparseMatrix& E, const Matrix& B,
-                                bool transposed, const LowRankAdiOptions& options) {
-  ShiftedSolver solver(A, E, transposed);
-  std::vector<Equation> equations(1);
-  equations[0].solver = &solver;
-  equations[0].W = B;
-  std::vector<Complex> shifts;
-  (void)run_adi(equations, true, A, E, options, shifts, {});
-  return std::move(equations[0].result);
+LowRankAdi::~LowRankAdi() = default;
+
+void LowRankAdi::iterate_to(double tolerance) {
+  if (!state_)
+    throw NumericalError("internal: low-rank ADI continued after release()");
+  // Between runs the factors are the published result's; the run takes them back.
+  state_->equations[0].result = std::move(result_.controllability);
+  state_->equations[1].result = std::move(result_.observability);
+  try {
+    state_->run_or_restore(tolerance);
+  } catch (const NumericalError&) {
+    publish();
+    throw;
+  }
+  publish();
+}
+
+void LowRankAdi::publish() {
+  State& s = *state_;
+  result_.controllability = std::move(s.equations[0].result);
+  result_.observability = std::move(s.equations[1].result);
+  result_.shifts = s.used_shifts;
+  result_.strategy = s.source->strategy();
+  result_.factorizations = s.solver->statistics();
+  result_.seconds = s.seconds;
+}
+
+void LowRankAdi::release() {
+  state_.reset();
+}
+
+LowRankGramians low_rank_gramians(const SparseStateSpace& model, const LowRankAdiOptions& options,
+                                  const SolveProjection& projection) {
+  LowRankAdi run(model, options, projection);
+  run.iterate_to(options.residual_tolerance);
+  return run.take_gramians();
 }
 
 }  // namespace rtmor

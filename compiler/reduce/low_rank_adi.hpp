@@ -51,6 +51,7 @@
 #pragma once
 
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -85,6 +86,9 @@ struct LowRankAdiOptions {
   // (never fewer than 128 columns).
   Index factor_column_budget = 0;
   double compression_tolerance = 1e-7;               // relative to the largest singular value of Z
+  // Solve a second-order pencil through its N x N matrix (reduce/second_order_pencil.hpp);
+  // false: as the 2N pencil (tests and benchmarks of the structured solve).
+  bool second_order_solves = true;
   std::function<void(const AdiProgress&)> progress;  // called after every step when set
 };
 
@@ -114,13 +118,51 @@ struct LowRankGramians {
 // `transposed` for the dual equation's solves. Empty: none.
 using SolveProjection = std::function<Matrix(const Matrix& solution, bool transposed)>;
 
-// Both Gramian factors of `model` (E empty = identity); throws NumericalError on no convergence.
+// A low-rank ADI run of both equations that can be continued to a smaller tolerance from where
+// it stopped, as the driver's accuracy check needs (reduce/balanced_truncation.cpp): the factors
+// Z, the residual factors W and their histories, the shift source with the shifts it gave that
+// are not used yet, and the solver's symbolic analyses are kept between calls, so
+// iterate_to(t₂) after iterate_to(t₁) costs the steps from t₁ to t₂ only. The iterates are
+// those of one run straight to t₂ as long as both equations are still active: an equation that
+// reached t₁ first resumes where it stopped, while the uninterrupted run would have gone on
+// with it. The shifts are those the source planned (Wachspress: the cycle for the first
+// tolerance, cycled further), so the factors differ from a run straight to t₂ by round-off and
+// by the shift order, and the HSVs by about the ADI accuracy (tests/sparse/test_low_rank_adi.cpp
+// compares the two).
+//
+// A continued run that throws NumericalError (divergence, stagnation, max_iterations, counted
+// over all calls together) restores the iterate it started from, so gramians() are then those
+// of the last tolerance reached; when a column compression happened during it (factors over the
+// memory budget), whose columns it overwrote, the latest iterate is kept instead (still
+// consistent: its residual is exactly W Wᵀ).
+class LowRankAdi {
+ public:
+  LowRankAdi(const SparseStateSpace& model, const LowRankAdiOptions& options,
+             const SolveProjection& projection = {});
+  ~LowRankAdi();
+  LowRankAdi(const LowRankAdi&) = delete;
+  LowRankAdi& operator=(const LowRankAdi&) = delete;
+
+  // Iterates until both relative residuals are at most `tolerance` (options.residual_tolerance
+  // only sets the Wachspress shifts' target); throws NumericalError as described above.
+  void iterate_to(double tolerance);
+  // The factors of the last tolerance reached (empty before the first call).
+  const LowRankGramians& gramians() const { return result_; }
+  LowRankGramians take_gramians() { return std::move(result_); }
+  // Frees the solver's factorizations and the shift source; iterate_to fails after this.
+  void release();
+
+ private:
+  struct State;
+  void publish();
+  std::unique_ptr<State> state_;
+  LowRankGramians result_;
+};
+
+// Both Gramian factors of `model` (E empty = identity) at options.residual_tolerance, by one
+// LowRankAdi run; throws NumericalError on no convergence.
 LowRankGramians low_rank_gramians(const SparseStateSpace& model, const LowRankAdiOptions& options,
                                   const SolveProjection& projection = {});
-
-// One equation: A X E^T + E X A^T + B B^T = 0, or with `transposed` A^T X E + E^T X A + B B^T = 0.
-LowRankFactor low_rank_lyapunov(const SparseMatrix& A, const SparseMatrix& E, const Matrix& B,
-                                bool transposed, const LowRankAdiOptions& options);
 
 // Z ← Z V_r with Z^T Z = V Λ V^T, keeping λ_i > max(tolerance², 1e-14)·λ_1: Z Z^T is preserved
 // up to that fraction of its norm. Memory: one extra n x rank matrix.

@@ -14,7 +14,13 @@
 //     (over 200 flops per nonzero) for supernodal BLAS blocks to pay.
 //   - UMFPACK LU otherwise, in real arithmetic for real p and complex arithmetic (umfpack_zi_*
 //     through Eigen's UmfPackSupport) for complex p.
-//   A and E are first brought onto the union of their sparsity patterns, so every shifted
+//   - A second-order pencil E = diag(I, M), A = [0 I; −K −D] (reduce/second_order_pencil.hpp)
+//     is solved through the N x N matrix Q(p) = K − p D + p² M instead (Benner, Köhler, Saak
+//     2013): Cholesky for real p <= 0 when K, D, M are symmetric (Q is then SPD), UMFPACK
+//     otherwise; the 2N solution follows from one solve with Q (or Qᵀ) and products with M, D.
+//     Q has the pattern of K + D + M, and its LU costs a fraction of the pencil's: the
+//     pencil's matrix has twice the rows and its LU must pivot across the identity blocks.
+//   A and E (or K, D, M) are first brought onto the union of their sparsity patterns, so every shifted
 //   matrix has the same pattern; each backend runs its symbolic analysis (fill-reducing
 //   ordering, elimination tree) once, on the first shift it sees, and only the numeric
 //   factorization is repeated for later shifts. The last factorization is kept, so repeated
@@ -41,11 +47,17 @@ namespace rtmor {
 using Complex = std::complex<double>;
 using ComplexMatrix = Eigen::MatrixXcd;
 
+// Whether a second-order pencil is solved through its N x N matrix (kDetect, the default) or
+// as the 2N pencil like any other (kGeneral: tests and benchmarks of the structured solve).
+enum class PencilStructure { kDetect, kGeneral };
+
 class ShiftedSolver {
  public:
   // `E` empty (0 x 0) stands for the identity. With `transposed`, every operation uses the
-  // transposed pencil (A^T, E^T), as the dual (observability) Lyapunov equation needs.
-  ShiftedSolver(const SparseMatrix& A, const SparseMatrix& E, bool transposed);
+  // transposed pencil (A^T, E^T), as the dual (observability) Lyapunov equation needs (the
+  // second-order structure is recognized in the pencil as constructed).
+  ShiftedSolver(const SparseMatrix& A, const SparseMatrix& E, bool transposed,
+                PencilStructure structure = PencilStructure::kDetect);
   ~ShiftedSolver();
   ShiftedSolver(const ShiftedSolver&) = delete;
   ShiftedSolver& operator=(const ShiftedSolver&) = delete;
@@ -53,6 +65,8 @@ class ShiftedSolver {
   Index size() const { return A_.rows(); }
   // True when A = A^T and E = E^T exactly (then the transposed pencil is the pencil itself).
   bool symmetric() const { return symmetric_; }
+  // True when the solves run through the second-order N x N matrix Q(p).
+  bool second_order() const { return second_order_; }
 
   // (A + p E)^{-1} rhs for a real shift p; with `transposed`, (A + p E)^{-T} rhs from the same
   // factorization (so both Lyapunov equations of a non-symmetric pencil share every one).
@@ -80,9 +94,17 @@ class ShiftedSolver {
 
  private:
   struct Backends;
+  // The 2N solve from one solve with Q(p) (or Q(p)ᵀ) by `solve_q`.
+  template <typename Scalar, typename Solve>
+  Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic> second_order_solve(
+      Scalar p, const Matrix& rhs, bool transposed, const Solve& solve_q) const;
+  const char* matrix_name() const;  // of the matrix factored, for the messages
+
   SparseMatrix A_, E_;  // on the union pattern (E_ = I's pattern merged when E is the identity)
   bool identity_E_ = false;
   bool symmetric_ = false;
+  bool second_order_ = false;
+  SparseMatrix K_, D_, M_;  // second-order blocks on their union pattern (when second_order_)
   std::unique_ptr<Backends> backends_;
   Index cholmod_count_ = 0, lu_real_count_ = 0, lu_complex_count_ = 0;
 };

@@ -20,19 +20,13 @@ class SparseBalancing final : public BalancingPath {
   SparseBalancing(const SparseStateSpace& model, const LowRankAdiOptions& adi, double margin,
                   BalancingUse use)
       : stable_(stable_part(model, margin)),
-        run_(low_rank_gramians(stable_, adi, [this](const Matrix& v, bool transposed) {
+        use_(use),
+        adi_(stable_, adi, [this](const Matrix& v, bool transposed) {
           return transposed ? marginal_.project_left(v, stable_.E)
                             : marginal_.project_right(v, stable_.E);
-        })) {
-    const Matrix& zc = run_.controllability.Z;
-    const Matrix& zo = run_.observability.Z;
-    const Matrix product = transposed_product(zo, times_E(zc));
-    svd_ = dense_svd(product, use == BalancingUse::kReduction);
-    Index nonzero = 0;
-    while (nonzero < svd_.sigma.size() && svd_.sigma(nonzero) > 0.0)
-      ++nonzero;
-    hsv_.sigma = svd_.sigma.head(nonzero);
-    hsv_.relative_error = estimate_hsv_accuracy(product, hsv_.sigma, run_).relative_error;
+        }) {
+    adi_.iterate_to(adi.residual_tolerance);
+    balance();
     hsv_.stable_states = model.states() - marginal_.size();
     hsv_.all_resolved = false;
     kept_ = marginal_.kept;
@@ -43,10 +37,25 @@ class SparseBalancing final : public BalancingPath {
     separation_.distance = marginal_.distance;
   }
 
+  // ADI continued from its last iterate (reduce/low_rank_adi.hpp, LowRankAdi), then the SVD
+  // and the accuracy estimate of the longer factors.
+  bool continue_to_tolerance(double adi_tolerance) override {
+    try {
+      adi_.iterate_to(adi_tolerance);
+    } catch (const NumericalError&) {
+      balance();  // the factors are those restored (or, after a compression, the latest)
+      throw;
+    }
+    balance();
+    return true;
+  }
+
+  void end_refinement() override { adi_.release(); }
+
   const HsvSet& hsv() const override { return hsv_; }
   const StateSpace& kept_part() const override { return kept_; }
   const SeparationReport& separation() const override { return separation_; }
-  const LowRankGramians* low_rank_run() const override { return &run_; }
+  const LowRankGramians* low_rank_run() const override { return &run(); }
 
   ReductionNotes notes() const override {
     ReductionNotes notes;
@@ -64,9 +73,9 @@ class SparseBalancing final : public BalancingPath {
          fmt::format("sparse low-rank path: ADI {} / {} iterations (residual {:.2e} / "
                      "{:.2e}), factor ranks {} / {}; the error bound sums the {} resolved "
                      "Hankel singular values only",
-                     run_.controllability.iterations, run_.observability.iterations,
-                     run_.controllability.relative_residual, run_.observability.relative_residual,
-                     run_.controllability.Z.cols(), run_.observability.Z.cols(),
+                     run().controllability.iterations, run().observability.iterations,
+                     run().controllability.relative_residual, run().observability.relative_residual,
+                     run().controllability.Z.cols(), run().observability.Z.cols(),
                      hsv_.sigma.size())});
     return notes;
   }
@@ -76,8 +85,8 @@ class SparseBalancing final : public BalancingPath {
   }
 
   StateSpace reduce_stable_part(Index r, TruncationMethod method) const override {
-    const Matrix& zc = run_.controllability.Z;
-    const Matrix& zo = run_.observability.Z;
+    const Matrix& zc = run().controllability.Z;
+    const Matrix& zo = run().observability.Z;
     Matrix right, left;  // T_R, T_L (n x r)
     if (method == TruncationMethod::kSquareRoot) {
       const Vector scale = hsv_.sigma.head(r).cwiseSqrt().cwiseInverse();
@@ -100,6 +109,21 @@ class SparseBalancing final : public BalancingPath {
   std::optional<StateSpace> dense_stable_part() const override { return std::nullopt; }
 
  private:
+  const LowRankGramians& run() const { return adi_.gramians(); }
+
+  // Step 2 and the accuracy of the σ (reduce/hsv_accuracy.hpp), from the current factors.
+  void balance() {
+    const Matrix& zc = run().controllability.Z;
+    const Matrix& zo = run().observability.Z;
+    const Matrix product = transposed_product(zo, times_E(zc));
+    svd_ = dense_svd(product, use_ == BalancingUse::kReduction);
+    Index nonzero = 0;
+    while (nonzero < svd_.sigma.size() && svd_.sigma(nonzero) > 0.0)
+      ++nonzero;
+    hsv_.sigma = svd_.sigma.head(nonzero);
+    hsv_.relative_error = estimate_hsv_accuracy(product, hsv_.sigma, run()).relative_error;
+  }
+
   Matrix times_E(const Matrix& x) const {
     return stable_.has_identity_E() ? x : Matrix(stable_.E * x);
   }
@@ -119,7 +143,8 @@ class SparseBalancing final : public BalancingPath {
 
   MarginalSubspaces marginal_;
   SparseStateSpace stable_;
-  LowRankGramians run_;
+  BalancingUse use_;
+  LowRankAdi adi_;
   DenseSvd svd_;
   HsvSet hsv_;
   StateSpace kept_;

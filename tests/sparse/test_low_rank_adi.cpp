@@ -4,7 +4,10 @@
 #include <doctest/doctest.h>
 
 #include <Eigen/Eigenvalues>
+#include <Eigen/SVD>
+#include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "model/lattice_model.hpp"
 #include "reduce/adi_shifts.hpp"
@@ -312,4 +315,90 @@ TEST_CASE("Wachspress shift count meets the contraction target, close to the asy
   const double asymptotic = 2.0 * std::log(4.0 * b / a) * std::log(4.0 / target) / (M_PI * M_PI);
   CHECK(static_cast<double>(shifts.size()) == doctest::Approx(asymptotic).epsilon(0.1));
   CHECK_THROWS_AS(wachspress_shifts(0.0, 1.0, 1e-3), NumericalError);
+}
+
+namespace {
+
+Vector hsv_of(const SparseStateSpace& model, const LowRankGramians& g) {
+  const Matrix ez = model.E.rows() == 0 ? g.controllability.Z
+                                        : Matrix(model.E * g.controllability.Z);
+  Eigen::JacobiSVD<Matrix> svd(g.observability.Z.transpose() * ez);
+  return svd.singularValues();
+}
+
+}  // namespace
+
+TEST_CASE("LowRankAdi continued to a smaller tolerance: the HSVs of a run straight there") {
+  // The continuation keeps Z, W, the histories and the shift source, so it costs only the
+  // further steps (fewer than a rerun from the start) and its iterates up to the first tolerance
+  // are those of the first run; its leading HSVs equal a cold run's at the smaller tolerance to
+  // the 1e-6 the driver's accuracy check asks (reduce/hsv_accuracy.hpp).
+  LatticeParameters heat;
+  heat.kind = LatticeKind::kHeat;
+  heat.nx = 18;
+  heat.ny = 12;
+  heat.inputs = 2;
+  heat.outputs = 2;
+  LatticeParameters structural;
+  structural.nx = 12;
+  structural.ny = 8;
+  structural.inputs = 2;
+  structural.outputs = 2;
+  for (const LatticeParameters& p : {heat, structural}) {
+    CAPTURE(p.kind == LatticeKind::kHeat);
+    const SparseStateSpace model = lattice_model(p);
+    LowRankAdiOptions options;
+    options.residual_tolerance = 1e-7;
+    LowRankAdi warm(model, options);
+    warm.iterate_to(1e-7);
+    const LowRankGramians first = warm.gramians();
+    warm.iterate_to(1e-12);
+    const LowRankGramians& continued = warm.gramians();
+    LowRankAdiOptions tight = options;
+    tight.residual_tolerance = 1e-12;
+    const LowRankGramians cold = low_rank_gramians(model, tight);
+
+    check_factor(model, continued.controllability, model.B, false, 1e-12);
+    check_factor(model, continued.observability, model.C.transpose(), true, 1e-12);
+    // A continuation: the first run's factor is a column prefix, its history a prefix.
+    for (const auto& [a, b] : {std::pair{&first.controllability, &continued.controllability},
+                               std::pair{&first.observability, &continued.observability}}) {
+      REQUIRE(b->Z.cols() > a->Z.cols());
+      CHECK(b->Z.leftCols(a->Z.cols()) == a->Z);
+      REQUIRE(b->residual_history.size() > a->residual_history.size());
+      CHECK(std::equal(a->residual_history.begin(), a->residual_history.end(),
+                       b->residual_history.begin()));
+    }
+    // Cheaper than a rerun: the shifts of the first run are not repeated.
+    CHECK(continued.shifts.size() < first.shifts.size() + cold.shifts.size());
+    const Vector s_warm = hsv_of(model, continued), s_cold = hsv_of(model, cold);
+    Index leading = 0;
+    while (leading < s_cold.size() && s_cold(leading) >= 1e-3 * s_cold(0))
+      ++leading;
+    REQUIRE(leading >= 2);
+    for (Index i = 0; i < leading; ++i)
+      CHECK(s_warm(i) == doctest::Approx(s_cold(i)).epsilon(1e-6));
+  }
+}
+
+TEST_CASE("LowRankAdi: a continuation that fails leaves the factors of the last tolerance") {
+  LatticeParameters p;
+  p.nx = 12;
+  p.ny = 8;
+  LowRankAdiOptions options;
+  options.residual_tolerance = 1e-5;
+  const SparseStateSpace model = lattice_model(p);
+  LowRankAdi run(model, options);
+  run.iterate_to(1e-5);
+  const LowRankGramians before = run.gramians();
+  CHECK_THROWS_AS(run.iterate_to(1e-30), NumericalError);
+  const LowRankGramians& after = run.gramians();
+  CHECK(after.controllability.Z == before.controllability.Z);
+  CHECK(after.observability.Z == before.observability.Z);
+  CHECK(after.controllability.residual_factor == before.controllability.residual_factor);
+  CHECK(after.controllability.residual_history == before.controllability.residual_history);
+  CHECK(after.shifts == before.shifts);
+  // ... and it can be continued from there.
+  run.iterate_to(1e-7);
+  check_factor(model, run.gramians().controllability, model.B, false, 1e-7);
 }
