@@ -320,8 +320,8 @@ TEST_CASE("Wachspress shift count meets the contraction target, close to the asy
 namespace {
 
 Vector hsv_of(const SparseStateSpace& model, const LowRankGramians& g) {
-  const Matrix ez = model.E.rows() == 0 ? g.controllability.Z
-                                        : Matrix(model.E * g.controllability.Z);
+  const Matrix ez =
+      model.E.rows() == 0 ? g.controllability.Z : Matrix(model.E * g.controllability.Z);
   Eigen::JacobiSVD<Matrix> svd(g.observability.Z.transpose() * ez);
   return svd.singularValues();
 }

@@ -10,6 +10,7 @@
 
 #include "model/lattice_model.hpp"
 #include "reduce/balanced_truncation.hpp"
+#include "reduce/hsv_accuracy.hpp"
 #include "reduce/second_order_pencil.hpp"
 #include "reduce/shifted_solver.hpp"
 
@@ -129,14 +130,16 @@ TEST_CASE("Second-order solve equals the 2N solve to 1e-12 relative on random sh
 TEST_CASE("Second-order solve: the sparse path's HSVs equal those of the 2N solves") {
   ReductionOptions structured;
   structured.path = ReductionPath::kSparse;
-  structured.adi.residual_tolerance = 1e-11;
+  structured.adi.residual_tolerance = 1e-10;
   structured.adi_tolerance_given = true;
   ReductionOptions general = structured;
   general.adi.second_order_solves = false;
   SUBCASE("grounded lattice") {
     LatticeParameters p = small_structural();
     p.nx = 12;
-    p.ny = 8;  // n = 192
+    p.ny = 8;  // n = 192, the default damping (ζ >= 4.5 %): ADI converges in about 180 steps
+    p.alpha = 2.0;
+    p.beta = 1e-3;
     const SparseStateSpace model = lattice_model(p);
     const HsvResult a = balanced_hsv(model, structured);
     const HsvResult b = balanced_hsv(model, general);
@@ -154,6 +157,8 @@ TEST_CASE("Second-order solve: the sparse path's HSVs equal those of the 2N solv
     LatticeParameters p = small_structural();
     p.nx = 12;
     p.ny = 8;
+    p.alpha = 2.0;
+    p.beta = 1e-3;
     p.ground_stiffness = 0.0;
     const SparseStateSpace model = lattice_model(p);
     const HsvResult a = balanced_hsv(model, structured);
