@@ -85,7 +85,7 @@ struct LowRankAdiOptions {
   // Columns of Z kept before it is compressed during the iteration; 0: about 1 GiB per factor
   // (never fewer than 128 columns).
   Index factor_column_budget = 0;
-  double compression_tolerance = 1e-7;               // relative to the largest singular value of Z
+  double compression_tolerance = 1e-7;  // relative to the largest singular value of Z
   // Solve a second-order pencil through its N x N matrix (reduce/second_order_pencil.hpp);
   // false: as the 2N pencil (tests and benchmarks of the structured solve).
   bool second_order_solves = true;

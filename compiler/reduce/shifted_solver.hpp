@@ -20,8 +20,8 @@
 //     otherwise; the 2N solution follows from one solve with Q (or Qᵀ) and products with M, D.
 //     Q has the pattern of K + D + M, and its LU costs a fraction of the pencil's: the
 //     pencil's matrix has twice the rows and its LU must pivot across the identity blocks.
-//   A and E (or K, D, M) are first brought onto the union of their sparsity patterns, so every shifted
-//   matrix has the same pattern; each backend runs its symbolic analysis (fill-reducing
+//   A and E (or K, D, M) are first brought onto the union of their sparsity patterns, so every
+//   shifted matrix has the same pattern; each backend runs its symbolic analysis (fill-reducing
 //   ordering, elimination tree) once, on the first shift it sees, and only the numeric
 //   factorization is repeated for later shifts. The last factorization is kept, so repeated
 //   solves with the same shift factor once: both Lyapunov equations of a model, the dual one
