@@ -93,7 +93,7 @@ struct Outcome {
 };
 
 struct Settings {
-  bool pole_placement = true;  // else the demo's fixed gains
+  bool pole_placement = true;  // else fixed gains (kp 0.5, ki 50)
   double fraction = 0.2;       // w T of the pole placement
   bool preview = true;
   double force_gain = 1.0;
@@ -116,9 +116,17 @@ Outcome run_once(rt::ControllerMode controller, rt::Excitation excitation, const
   config.duration_s = seconds;
   config.controller = controller;
   if (settings.pole_placement) {
-    config.pid = rt::pid_gains_by_pole_placement(
-        config.simulated.shaker, rt::bandwidth_for_period(Model::kSamplePeriod, settings.fraction),
-        Model::kSamplePeriod, settings.pid_limit_a);
+    config.tuning = examples::PidTuning::pole_placement;
+    config.bandwidth_fraction = settings.fraction;
+    config.output_limit_a = settings.pid_limit_a;
+  } else {
+    // The fixed gains the demo's rig file defaulted to before pole placement became the
+    // default (docs/paper-validation.md's "fixed gains" rows were measured with them).
+    config.tuning = examples::PidTuning::manual;
+    config.kp = 0.5;
+    config.ki = 50.0;
+    config.derivative_filter_s = 0.0005;
+    config.output_limit_a = 0.05;
   }
   Model model;
   model.reset();

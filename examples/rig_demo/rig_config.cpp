@@ -155,6 +155,7 @@ RigConfig parse_rig_config(const std::string& text, const std::string& file) {
           [&](V v, K k) { c.realtime.timer_slack_ns = r.integer(v, k, 0, 1000000); });
 
   std::optional<SourceLocation> manual_gain_at;  // where kp, ki or kd was first given
+  std::optional<SourceLocation> tuning_at;       // where `tuning` was given
   Section controller(file, "controller");
   controller
       .on("mode",
@@ -168,29 +169,26 @@ RigConfig parse_rig_config(const std::string& text, const std::string& file) {
             c.tuning = r.choice<PidTuning>(
                 v, k,
                 {{"manual", PidTuning::manual}, {"pole_placement", PidTuning::pole_placement}});
+            tuning_at = at(file, v.Mark());
           })
       .on("bandwidth_fraction", [&](V v, K k) { c.bandwidth_fraction = r.number(v, k, 1e-3, 1.0); })
       .on("kp",
           [&](V v, K k) {
-            c.pid.kp = r.number(v, k, 0, kBig);
+            c.kp = r.number(v, k, 0, kBig);
             manual_gain_at = manual_gain_at.value_or(at(file, v.Mark()));
           })
       .on("ki",
           [&](V v, K k) {
-            c.pid.ki = r.number(v, k, 0, kBig);
+            c.ki = r.number(v, k, 0, kBig);
             manual_gain_at = manual_gain_at.value_or(at(file, v.Mark()));
           })
       .on("kd",
           [&](V v, K k) {
-            c.pid.kd = r.number(v, k, 0, kBig);
+            c.kd = r.number(v, k, 0, kBig);
             manual_gain_at = manual_gain_at.value_or(at(file, v.Mark()));
           })
-      .on("derivative_filter_s",
-          [&](V v, K k) { c.pid.derivative_filter_s = r.number(v, k, 0, 10); })
-      .on("output_limit_a", [&](V v, K k) {
-        c.pid.output_max = r.number(v, k, 0, kBig);
-        c.pid.output_min = -c.pid.output_max;
-      });
+      .on("derivative_filter_s", [&](V v, K k) { c.derivative_filter_s = r.number(v, k, 0, 10); })
+      .on("output_limit_a", [&](V v, K k) { c.output_limit_a = r.number(v, k, 0, kBig); });
 
   Section limits(file, "limits");
   limits
@@ -300,11 +298,18 @@ RigConfig parse_rig_config(const std::string& text, const std::string& file) {
       .on("excitation", [&](V v, K) { excitation.read(v); })
       .on("log", [&](V v, K) { log.read(v); });
   top.read(root);
-  if (c.tuning == PidTuning::pole_placement && manual_gain_at) {
+  if (tuning_at && c.tuning == PidTuning::pole_placement && manual_gain_at) {
     throw InputError(*manual_gain_at,
                      "kp, ki and kd are computed with 'tuning: pole_placement'; remove them, or "
                      "use 'tuning: manual'");
   }
+  if (tuning_at && c.tuning == PidTuning::manual && !manual_gain_at) {
+    throw InputError(*tuning_at,
+                     "'tuning: manual' needs the gains: give kp, ki and/or kd (an omitted one "
+                     "is 0), or remove 'tuning' for pole placement");
+  }
+  if (manual_gain_at)
+    c.tuning = PidTuning::manual;  // gains written without `tuning` are meant as written
   return c;
 }
 
@@ -314,12 +319,16 @@ rt::HilLoopConfig make_loop_config(const RigConfig& config, double period_s) {
   loop.releases = static_cast<std::uint64_t>(std::llround(config.duration_s / period_s));
   loop.controller = config.controller;
   loop.feedforward = config.feedforward;
-  loop.pid = config.pid;
-  if (config.tuning == PidTuning::pole_placement) {
+  const double tf = config.derivative_filter_s.value_or(period_s);
+  const double limit = config.output_limit_a.value_or(config.limits.max_command_a);
+  if (config.tuning == PidTuning::manual) {
+    loop.pid = rt::PidGains{config.kp, config.ki, config.kd, tf, -limit, limit};
+  } else if (config.bandwidth_fraction != RigConfig{}.bandwidth_fraction ||
+             config.derivative_filter_s || config.output_limit_a) {
     loop.pid = rt::pid_gains_by_pole_placement(
-        config.simulated.shaker, rt::bandwidth_for_period(period_s, config.bandwidth_fraction),
-        period_s, config.pid.output_max);
-  }
+        config.simulated.shaker, rt::bandwidth_for_period(period_s, config.bandwidth_fraction), tf,
+        limit);
+  }  // else unset: the runtime's default_pid_gains for this period
   loop.shaker = config.simulated.shaker;
   loop.limits = config.limits;
   loop.overrun = config.overrun;

@@ -10,6 +10,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 
 #include "rtmor/rt/deadline_monitor.hpp"
@@ -23,7 +24,8 @@ namespace rtmor::examples {
 
 enum class Backend { simulated, udp };
 // How the PID gains are chosen: as written (kp, ki, kd), or by pole placement at
-// w = bandwidth_fraction / T from the shaker's values (rt/pid_tuning.hpp).
+// w = bandwidth_fraction / T from the shaker's values (rt/pid_tuning.hpp). A file that writes
+// no gains gets pole placement, the runtime's own default (HilLoopConfig::pid unset).
 enum class PidTuning { manual, pole_placement };
 enum class LogFormat { csv, binary };
 
@@ -34,11 +36,14 @@ struct RigConfig {
   rt::RealtimeSettings realtime;
   rt::ControllerMode controller = rt::ControllerMode::pid;
   bool feedforward = true;
-  rt::PidGains pid{/*kp=*/0.5,           /*ki=*/50.0,
-                   /*kd=*/0.0,           /*derivative_filter_s=*/0.0005,
-                   /*output_min=*/-0.05, /*output_max=*/0.05};
-  PidTuning tuning = PidTuning::manual;
+  // The defaults are the runtime's: pole placement at 0.2 / T, Tf = T, the PID's output
+  // limited to limits.max_command_a (rt::default_pid_gains). kp, ki, kd are used with
+  // PidTuning::manual only (which writing any of them selects).
+  PidTuning tuning = PidTuning::pole_placement;
   double bandwidth_fraction = 0.2;
+  double kp = 0.0, ki = 0.0, kd = 0.0;
+  std::optional<double> derivative_filter_s;  // unset: T
+  std::optional<double> output_limit_a;       // unset: limits.max_command_a
   rt::SafetyLimits limits;
   rt::OverrunPolicy overrun;
   Backend backend = Backend::simulated;
@@ -52,8 +57,9 @@ struct RigConfig {
 };
 
 // The loop configuration for `config` at the model's sample period (the excitation and the
-// faults are left for the caller to set). With PidTuning::pole_placement the gains are computed
-// here, for this period, with the derivative filter Tf = T and the configured output limit.
+// faults are left for the caller to set). With PidTuning::pole_placement and every tuning key
+// at its default the gains are left to the runtime (HilLoopConfig::pid unset); otherwise they
+// are computed here, for this period.
 rt::HilLoopConfig make_loop_config(const RigConfig& config, double period_s);
 
 // Reads the rig YAML at `path` over the defaults above; throws rtmor::InputError.

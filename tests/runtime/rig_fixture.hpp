@@ -1,6 +1,6 @@
 // A HIL setup for the loop tests: the demo's generated 1-DOF washer (rig_demo/
-// demo_washer_model.hpp) in the simulated rig, with the demo's default gains and a sinusoidal
-// excitation force on the washer.
+// demo_washer_model.hpp) in the simulated rig, with the rig file's defaults (the runtime's PID
+// tuning) and a sinusoidal excitation force on the washer.
 #pragma once
 
 #include <cmath>

@@ -85,6 +85,36 @@ TEST_CASE(
   CHECK(b.tracking().rms() * 10 < a.tracking().rms());
 }
 
+TEST_CASE("hil loop: a PID given no gains runs the pole-placement defaults for its period") {
+  // Before, HilLoopConfig{} with controller = pid had all-zero gains: the loop silently ran
+  // the feedforward alone.
+  rtmor::test::RigFixture<2000> unset, zero;
+  unset.config.pid.reset();
+  zero.config.pid = PidGains{};  // explicit zero gains are still honoured
+  for (auto* f : {&unset.config, &zero.config}) {
+    f->controller = ControllerMode::pid;
+    f->overrun.max_consecutive = 0;  // not a latency test
+    f->overrun.max_in_window = 0;
+  }
+  HilLoop<decltype(unset.model)> a(unset.model, unset.rig, &unset.rig, unset.rig, unset.config,
+                                   nullptr);
+  HilLoop<decltype(zero.model)> b(zero.model, zero.rig, &zero.rig, zero.rig, zero.config, nullptr);
+  const double period = to_seconds(unset.config.period);
+  const PidGains expected = pid_gains_by_pole_placement(
+      unset.config.shaker, bandwidth_for_period(period), period, unset.config.limits.max_command_a);
+  CHECK(a.pid_gains().kp == expected.kp);
+  CHECK(a.pid_gains().ki == expected.ki);
+  CHECK(a.pid_gains().kd == expected.kd);
+  CHECK(a.pid_gains().derivative_filter_s == period);
+  CHECK(a.pid_gains().output_max == unset.config.limits.max_command_a);
+  CHECK(a.pid_gains().kp > 0);
+  CHECK(b.pid_gains().kp == 0);
+  a.run();
+  b.run();
+  // Feedforward alone leaves the shaker's residual error; the tuned PID removes most of it.
+  CHECK(a.tracking().rms() < b.tracking().rms());
+}
+
 TEST_CASE("hil loop: an injected 5 ms overrun is detected, the missed periods skipped") {
   rtmor::test::RigFixture<1000> f;
   f.config.releases = 500;

@@ -42,8 +42,10 @@ log:
   CHECK(c.realtime.fifo_priority == 70);
   CHECK(c.realtime.cpu == 1);
   CHECK(c.controller == rtmor::rt::ControllerMode::none);
-  CHECK(c.pid.kp == 1.5);
-  CHECK(c.pid.output_min == -0.02);
+  CHECK(c.kp == 1.5);
+  CHECK(c.tuning == rtmor::examples::PidTuning::manual);  // a gain written selects manual
+  REQUIRE(c.output_limit_a.has_value());
+  CHECK(*c.output_limit_a == 0.02);
   CHECK(c.limits.max_force_n == 250);
   CHECK(c.limits.ramp_time_s == 0.1);
   CHECK(c.overrun.max_consecutive == 4);
@@ -124,15 +126,22 @@ TEST_CASE("rig yaml: tuning: pole_placement computes the gains for the loop's pe
   const double period = 2e-4, w = 0.25 / period;  // 1250 rad/s
   const auto loop = rtmor::examples::make_loop_config(c, period);
   // Table 1: m_a = 0.45 kg, C_1 = 110 N s/m, K_1 = 35000 N/m, K_f = 10000 N/A.
-  CHECK(loop.pid.kp == doctest::Approx((3 * 0.45 * w * w - 35000) / 10000));
-  CHECK(loop.pid.ki == doctest::Approx(0.45 * w * w * w / 10000));
-  CHECK(loop.pid.kd == doctest::Approx((3 * 0.45 * w - 110) / 10000));
-  CHECK(loop.pid.derivative_filter_s == period);
-  CHECK(loop.pid.output_max == 0.01);
-  CHECK(loop.pid.output_min == -0.01);
-  // Manual gains keep what the file says.
-  const auto manual = rtmor::examples::make_loop_config(parse_rig_config("{}", "rig.yaml"), period);
-  CHECK(manual.pid.kp == 0.5);
+  REQUIRE(loop.pid.has_value());
+  CHECK(loop.pid->kp == doctest::Approx((3 * 0.45 * w * w - 35000) / 10000));
+  CHECK(loop.pid->ki == doctest::Approx(0.45 * w * w * w / 10000));
+  CHECK(loop.pid->kd == doctest::Approx((3 * 0.45 * w - 110) / 10000));
+  CHECK(loop.pid->derivative_filter_s == period);
+  CHECK(loop.pid->output_max == 0.01);
+  CHECK(loop.pid->output_min == -0.01);
+  // Manual gains keep what the file says; Tf and the output limit default as the runtime's.
+  const auto manual = rtmor::examples::make_loop_config(
+      parse_rig_config("controller: {kp: 0.5, ki: 50}\n", "rig.yaml"), period);
+  REQUIRE(manual.pid.has_value());
+  CHECK(manual.pid->kp == 0.5);
+  CHECK(manual.pid->ki == 50);
+  CHECK(manual.pid->kd == 0);
+  CHECK(manual.pid->derivative_filter_s == period);
+  CHECK(manual.pid->output_max == rtmor::rt::SafetyLimits{}.max_command_a);
 
   // Gains written beside pole placement are a contradiction: refused at the first of them.
   bool thrown = false;
@@ -146,4 +155,31 @@ TEST_CASE("rig yaml: tuning: pole_placement computes the gains for the loop's pe
   }
   CHECK(thrown);
   CHECK_THROWS_AS(parse_rig_config("controller: {tuning: auto}\n", "rig.yaml"), InputError);
+  // Manual tuning with no gain written would run the PID at zero gains: refused.
+  try {
+    parse_rig_config("controller:\n  mode: pid\n  tuning: manual\n", "rig.yaml");
+    FAIL("expected an InputError");
+  } catch (const InputError& e) {
+    CHECK(e.where().line == 3);
+    CHECK(e.message().find("'tuning: manual' needs the gains") != std::string::npos);
+  }
+}
+
+TEST_CASE("rig yaml: a file without controller gains runs the runtime's default tuning") {
+  // Before, the demo's loader had defaults of its own (kp 0.5, ki 50) that the runtime's
+  // HilLoopConfig did not share. Now an empty file leaves the gains to the loop.
+  const double period = 2e-4;
+  const auto loop = rtmor::examples::make_loop_config(parse_rig_config("{}", "rig.yaml"), period);
+  CHECK(loop.controller == rtmor::rt::ControllerMode::pid);
+  CHECK_FALSE(loop.pid.has_value());
+  // The same gains as pole placement written out at its defaults (0.2 / T, Tf = T, the
+  // command limit), computed by the closed form independently of default_pid_gains.
+  const double w = 0.2 / period, m = 0.45, c1 = 110, k1 = 35000, kf = 10000;
+  const auto g = rtmor::rt::default_pid_gains(rtmor::rt::ShakerParameters{}, period,
+                                              rtmor::rt::SafetyLimits{}.max_command_a);
+  CHECK(g.kp == doctest::Approx((3 * m * w * w - k1) / kf));
+  CHECK(g.ki == doctest::Approx(m * w * w * w / kf));
+  CHECK(g.kd == doctest::Approx((3 * m * w - c1) / kf));
+  CHECK(g.derivative_filter_s == period);
+  CHECK(g.output_max == rtmor::rt::SafetyLimits{}.max_command_a);
 }

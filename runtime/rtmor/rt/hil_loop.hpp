@@ -28,6 +28,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 
 #include "rtmor/rt/clock.hpp"
@@ -37,6 +38,7 @@
 #include "rtmor/rt/model_contract.hpp"
 #include "rtmor/rt/periodic_timer.hpp"
 #include "rtmor/rt/pid.hpp"
+#include "rtmor/rt/pid_tuning.hpp"
 #include "rtmor/rt/rig_io.hpp"
 #include "rtmor/rt/safety.hpp"
 #include "rtmor/rt/shaker_feedforward.hpp"
@@ -63,7 +65,10 @@ struct HilLoopConfig {
   // period old; against a strut with steep friction a weight below 1 can help at low loop rates
   // (docs/paper-validation.md, "Why 1 kHz stays at 10⁻⁵ m").
   double force_feedforward_gain = 1.0;
-  PidGains pid;
+  // The PID's gains. Unset: default_pid_gains (pid_tuning.hpp), pole placement for this
+  // period and `shaker`, output limited to limits.max_command_a; so a loop configured with
+  // `controller = pid` and nothing else tracks, instead of running on all-zero gains.
+  std::optional<PidGains> pid;
   ShakerParameters shaker;  // the shaker model used by the inverse gain and the feedforward
   SafetyLimits limits;
   OverrunPolicy overrun;
@@ -108,7 +113,9 @@ class HilLoop {
         timer_(config.period),
         monitor_(config.period, config.overrun),
         safety_(config.limits, to_seconds(config.period)),
-        pid_(config.pid, to_seconds(config.period)),
+        pid_gains_(config.pid.value_or(default_pid_gains(config.shaker, to_seconds(config.period),
+                                                         config.limits.max_command_a))),
+        pid_(pid_gains_, to_seconds(config.period)),
         feedforward_(config.shaker, to_seconds(config.period)) {
     if (config.force_input < 0 || config.force_input >= Model::kInputs ||
         config.displacement_output < 0 || config.displacement_output >= Model::kOutputs)
@@ -171,6 +178,8 @@ class HilLoop {
   const DeadlineMonitor& monitor() const noexcept { return monitor_; }
   const SafetySupervisor& safety() const noexcept { return safety_; }
   const TrackingStatistics& tracking() const noexcept { return tracking_; }
+  // The gains the PID runs with: config.pid, or the defaults it was given none.
+  const PidGains& pid_gains() const noexcept { return pid_gains_; }
 
  private:
   void work(std::uint64_t cycle, double t, CycleRecord& record) noexcept {
@@ -239,6 +248,7 @@ class HilLoop {
   PeriodicTimer timer_;
   DeadlineMonitor monitor_;
   SafetySupervisor safety_;
+  PidGains pid_gains_;  // before pid_, which is built from it
   Pid pid_;
   ShakerFeedforward feedforward_;
   TrackingStatistics tracking_;

@@ -58,4 +58,13 @@ inline constexpr double bandwidth_for_period(double period_s, double fraction = 
   return fraction / period_s;
 }
 
+// The gains a HIL loop runs with when it is given none: pole placement at the default
+// bandwidth 0.2 / T, the derivative filter Tf = T, and the PID's output limited to the
+// command limit (a larger PID output could only be clipped by the safety filter).
+inline PidGains default_pid_gains(const ShakerParameters& shaker, double period_s,
+                                  double output_limit) noexcept {
+  return pid_gains_by_pole_placement(shaker, bandwidth_for_period(period_s), period_s,
+                                     output_limit);
+}
+
 }  // namespace rtmor::rt
