@@ -83,6 +83,11 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/rtmorConfigVersion.
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/rtmorConfig.cmake
   ${CMAKE_CURRENT_BINARY_DIR}/rtmorConfigVersion.cmake cmake/rtmorAddModel.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/rtmor)
+# What `cmake --install` copies, and nothing else: scripts/run-example builds this target, not
+# the tests and benchmarks.
+add_custom_target(rtmor_package)
+add_dependencies(rtmor_package rtmor rtmor_runtime)
+
 if(RTMOR_FUZZ)
   add_subdirectory(tests/fuzz)
 endif()

@@ -32,6 +32,7 @@
 #include "rtmor/rt/hil_loop.hpp"
 #include "rtmor/rt/log_writer.hpp"
 #include "rtmor/rt/realtime_setup.hpp"
+#include "rtmor/rt/run_end.hpp"
 #include "rtmor/rt/simulated_rig.hpp"
 #include "support/errors.hpp"
 #include "support/failure_report.hpp"
@@ -188,6 +189,7 @@ int run(const RigConfig& config, const rt::FaultPlan& faults, const std::string&
       {"wake_latency_us", latency_json(monitor.wake_latency())},
       {"trips", trips},
       {"stopped_safely", result.stopped_safely},
+      {"run_end", rt::describe_run_end(result, safety, monitor)},
       {"log",
        {{"produced", log.produced},
         {"written", log.written},
@@ -202,7 +204,12 @@ int run(const RigConfig& config, const rt::FaultPlan& faults, const std::string&
               static_cast<unsigned long long>(monitor.overruns()),
               rt::summarize(monitor.wake_latency()).p99_us,
               rt::summarize(monitor.execution_time()).p99_us,
-              result.stopped_safely ? "stopped safely" : "ran to the end");
+              rt::describe_run_end(result, safety, monitor).c_str());
+  if (safety.trip_count() > 0 && safety.trip_at(0).cause == rt::TripCause::overrun_policy)
+    std::printf(
+        "That is the right stop on a rig. On a machine without real-time guarantees, run it\n"
+        "best-effort with the policy off in the --rig file (overruns are still counted):\n"
+        "  overrun_policy: {max_consecutive: 0, max_in_window: 0}\n");
   // Said before the summary is written, which may fail on the same full disk.
   if (log.failed != 0)
     std::fprintf(stderr, "rtmor-rig-demo: error: %s\n",

@@ -8,6 +8,10 @@
 // Usage: washer_rig [--duration S] [--rate HZ] [--controller none|pid]
 //                   [--realtime strict|best-effort] [--summary FILE.json] [--log FILE.csv|.bin]
 //                   [--unbalance KG_M] [--max-rpm RPM] [--ramp RPM_PER_S]
+//                   [--overrun-policy stop|count]
+// --overrun-policy count keeps the overruns counted but never stops the run on them: for a
+// machine without real-time guarantees (a shared CI runner), where the default policy (stop
+// after 10 overruns in a row or 100 within 1 s) ends the run early, as it must on a rig.
 // Exit codes: 0 the run reached its end or stopped safely; 1 strict real-time setup failed, or
 // the log is incomplete (a write to it failed: the summary's log.failed counts the records
 // lost) or its accounting did not balance; 2 usage or input error (nothing written), including
@@ -32,6 +36,7 @@
 #include "rtmor/rt/log_writer.hpp"
 #include "rtmor/rt/pid_tuning.hpp"
 #include "rtmor/rt/realtime_setup.hpp"
+#include "rtmor/rt/run_end.hpp"
 #include "rtmor/rt/simulated_rig.hpp"
 
 namespace {
@@ -45,6 +50,7 @@ struct Options {
   double rate_hz = 1.0 / Reduced::kSamplePeriod;
   rt::ControllerMode controller = rt::ControllerMode::pid;
   rt::RealtimeMode realtime = rt::RealtimeMode::best_effort;
+  bool stop_on_overruns = true;  // --overrun-policy stop (the runtime's default policy)
   std::string summary, log;
   washer_rig::Unbalance unbalance;
 };
@@ -91,7 +97,8 @@ Options parse_options(int argc, char** argv) {
       std::printf(
           "washer_rig [--duration S] [--rate HZ] [--controller none|pid]\n"
           "           [--realtime strict|best-effort] [--summary FILE.json] [--log FILE.csv|.bin]\n"
-          "           [--unbalance KG_M] [--max-rpm RPM] [--ramp RPM_PER_S]\n");
+          "           [--unbalance KG_M] [--max-rpm RPM] [--ramp RPM_PER_S]\n"
+          "           [--overrun-policy stop|count]\n");
       std::exit(0);
     }
     if (i + 1 >= argc)
@@ -115,6 +122,14 @@ Options parse_options(int argc, char** argv) {
         o.realtime = rt::RealtimeMode::best_effort;
       else
         throw UsageError("--realtime: expected strict or best-effort, got '" + std::string(value) +
+                         "'");
+    } else if (option == "--overrun-policy") {
+      if (std::strcmp(value, "stop") == 0)
+        o.stop_on_overruns = true;
+      else if (std::strcmp(value, "count") == 0)
+        o.stop_on_overruns = false;
+      else
+        throw UsageError("--overrun-policy: expected stop or count, got '" + std::string(value) +
                          "'");
     } else if (option == "--summary") {
       o.summary = non_empty("--summary", value);
@@ -208,6 +223,10 @@ int run(const Options& o) {
   loop.force_input = 0;  // the machine's one input: the left strut's tension
   loop.displacement_output = Machine::kLeftElongation;
   loop.force_sign = 1.0;  // the load cell reads the strut force, which is its tension
+  if (!o.stop_on_overruns) {
+    loop.overrun.max_consecutive = 0;  // 0 disables a rule (rt/deadline_monitor.hpp)
+    loop.overrun.max_in_window = 0;
+  }
 
   rt::SpscRing<rt::CycleRecord> ring(65536);
   std::unique_ptr<rt::LogSink> sink;
@@ -260,6 +279,9 @@ int run(const Options& o) {
              rt::to_string(safety.trip_at(i).cause) + "\"}";
   }
   trips += "]";
+  const std::string ending = rt::describe_run_end(result, safety, monitor);
+  const bool stopped_by_overruns =
+      safety.trip_count() > 0 && safety.trip_at(0).cause == rt::TripCause::overrun_policy;
   const double rpm_reached =
       machine.drum_speed_rad_s(static_cast<double>(monitor.cycles()) * Reduced::kSamplePeriod) *
       60.0 / (2.0 * M_PI);
@@ -273,6 +295,7 @@ int run(const Options& o) {
       "  \"unbalance\": {\"mass_radius_kg_m\": %.17g, \"max_rpm\": %.17g, "
       "\"ramp_rpm_s\": %.17g, \"rpm_reached\": %.17g},\n"
       "  \"realtime\": {\"mode\": \"%s\", \"ok\": %s},\n"
+      "  \"overrun_policy\": \"%s\",\n"
       "  \"cycles\": %llu,\n"
       "  \"overruns\": %llu,\n"
       "  \"skipped_periods\": %llu,\n"
@@ -280,6 +303,7 @@ int run(const Options& o) {
       "  \"wake_latency_us\": %s,\n"
       "  \"trips\": %s,\n"
       "  \"stopped_safely\": %s,\n"
+      "  \"run_end\": %s,\n"
       "  \"log\": {\"produced\": %llu, \"written\": %llu, \"dropped\": %llu, \"failed\": %llu, "
       "\"error\": %s},\n"
       "  \"tracking\": {\"rms_m\": %.17g, \"peak_m\": %.17g},\n"
@@ -289,11 +313,12 @@ int run(const Options& o) {
       o.duration_s, o.controller == rt::ControllerMode::pid ? "pid" : "none",
       o.unbalance.mass_radius_kg_m, o.unbalance.max_rpm, o.unbalance.ramp_rate_rpm_s, rpm_reached,
       o.realtime == rt::RealtimeMode::strict ? "strict" : "best-effort",
-      report.ok() ? "true" : "false", static_cast<unsigned long long>(monitor.cycles()),
+      report.ok() ? "true" : "false", o.stop_on_overruns ? "stop" : "count",
+      static_cast<unsigned long long>(monitor.cycles()),
       static_cast<unsigned long long>(monitor.overruns()),
       static_cast<unsigned long long>(monitor.skipped_periods()),
       latency_json(monitor.execution_time()).c_str(), latency_json(monitor.wake_latency()).c_str(),
-      trips.c_str(), result.stopped_safely ? "true" : "false",
+      trips.c_str(), result.stopped_safely ? "true" : "false", json_string_or_null(ending).c_str(),
       static_cast<unsigned long long>(log.produced), static_cast<unsigned long long>(log.written),
       static_cast<unsigned long long>(log.dropped), static_cast<unsigned long long>(log.failed),
       json_string_or_null(log.failure()).c_str(), hil.tracking().rms(), hil.tracking().peak,
@@ -323,7 +348,13 @@ int run(const Options& o) {
       hil.tracking().rms(), hil.tracking().peak, static_cast<unsigned long long>(log.produced),
       static_cast<unsigned long long>(log.written), static_cast<unsigned long long>(log.dropped),
       static_cast<unsigned long long>(log.failed), log.failed == 0 ? "" : " (LOG INCOMPLETE)",
-      result.stopped_safely ? "stopped safely (see trips)" : "ran to the end");
+      ending.c_str());
+  if (stopped_by_overruns)
+    std::printf(
+        "  That is the right stop on a rig. On a machine without real-time guarantees (shared,\n"
+        "  loaded, no PREEMPT_RT), run it best-effort, overruns counted but never stopping it:\n"
+        "    washer_rig --overrun-policy count ...\n"
+        "  (scripts/run-example: RTMOR_EXAMPLE_OVERRUNS=count scripts/run-example)\n");
   if (!log.balances()) {
     std::fprintf(stderr, "washer_rig: log accounting does not balance\n");
     return 1;

@@ -26,8 +26,10 @@ run_step("configure" ${CMAKE_COMMAND} -S ${SOURCE_DIR}/examples/washer_rig -B ${
          ${configure_args})
 run_step("build (with rtmor compile --check)" ${CMAKE_COMMAND} --build ${build})
 set(summary_file ${WORK_DIR}/summary.json)
+# Not a latency test: overruns are counted but do not stop the run (on a loaded CI machine the
+# default policy once stopped it, and the test with it).
 run_step("washer_rig" ${build}/washer_rig --duration 1 --summary ${summary_file}
-         --log ${WORK_DIR}/log.csv)
+         --log ${WORK_DIR}/log.csv --overrun-policy count)
 message(STATUS "${step_output}")
 
 file(READ ${summary_file} summary)
@@ -41,6 +43,8 @@ string(JSON dropped GET "${summary}" log dropped)
 string(JSON rms GET "${summary}" tracking rms_m)
 string(JSON peak GET "${summary}" tracking peak_m)
 string(JSON end_stops GET "${summary}" end_stop_hits)
+string(JSON policy GET "${summary}" overrun_policy)
+string(JSON run_end GET "${summary}" run_end)
 
 set(failures)
 # expect(MESSAGE CONDITION...): records MESSAGE when the if() condition is false.
@@ -58,6 +62,9 @@ expect("${trips} safety trips" trips EQUAL 0)
 expect("log produced ${produced} written ${written} dropped ${dropped}, cycles ${cycles}"
        produced EQUAL cycles AND written EQUAL cycles AND dropped EQUAL 0)
 expect("${end_stops} end-stop hits" end_stops EQUAL 0)
+expect("overrun_policy '${policy}', expected 'count'" policy STREQUAL "count")
+expect("run_end '${run_end}', expected 'ran to the end (${cycles} cycles)'"
+       run_end STREQUAL "ran to the end (${cycles} cycles)")
 # X1 - X2 over the first second (drum 0 -> 60 rpm, PID with pole-placement gains): measured
 # rms 1.6e-11 m, peak 6.2e-11 m (with the earlier fixed gains 2.9e-8 and 6.5e-8 m); the bounds
 # leave a factor of several hundred for overruns on a loaded or sanitized build, whose held
@@ -121,6 +128,7 @@ expect_refused("--duration: '1e30' is out of range" --duration 1e30)
 expect_refused("--rate: '-5000' is out of range" --rate -5000)
 expect_refused("--max-rpm: 'inf' is not a finite number" --max-rpm inf)
 expect_refused("--unbalance: '1e9' is out of range" --unbalance 1e9)
+expect_refused("--overrun-policy: expected stop or count, got 'ignore'" --overrun-policy ignore)
 expect_refused("--rate: the model is compiled for 5000 Hz [^\n]*; got 1234\n" --rate 1234)
 execute_process(COMMAND ${build}/washer_rig --summary "" RESULT_VARIABLE rc ERROR_VARIABLE err
                 OUTPUT_QUIET TIMEOUT 60)

@@ -12,6 +12,7 @@ target_sources(rtmor_tests PRIVATE
   test_udp.cpp
   test_udp_process.cpp
   test_hil_loop.cpp
+  test_run_end.cpp
   test_allocation_free.cpp
   test_rig_config.cpp
   test_rig_demo.cpp

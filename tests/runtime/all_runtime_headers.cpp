@@ -17,6 +17,7 @@
 #include "rtmor/rt/pid_tuning.hpp"
 #include "rtmor/rt/realtime_setup.hpp"
 #include "rtmor/rt/rig_io.hpp"
+#include "rtmor/rt/run_end.hpp"
 #include "rtmor/rt/safety.hpp"
 #include "rtmor/rt/shaker_feedforward.hpp"
 #include "rtmor/rt/simulated_rig.hpp"

@@ -68,6 +68,9 @@ TEST_CASE("rig demo: --inject nan trips at that cycle and stops safely (exit 0)"
   CHECK(s["trips"][0]["cause"] == "force_not_finite");
   CHECK(s["trips"][0]["cycle"] == 1000);
   CHECK(s["cycles"].get<std::uint64_t>() < 4000);
+  CHECK(s["run_end"] ==
+        "stopped safely at t = 0.5 s (cycle 1000): the load-cell force was not a finite number");
+  CHECK(r.out.find("stopped safely at t = 0.5 s (cycle 1000)") != std::string::npos);
 }
 
 TEST_CASE("rig demo: --inject overrun with COUNT trips the overrun policy and stops safely") {
@@ -83,6 +86,10 @@ TEST_CASE("rig demo: --inject overrun with COUNT trips the overrun policy and st
   for (const auto& trip : s["trips"])
     policy = policy || trip["cause"] == "overrun_policy";
   CHECK(policy);
+  // The summary says why it stopped, and how to run on a machine without real-time guarantees.
+  const std::string end = s["run_end"].get<std::string>();
+  CHECK_MESSAGE(end.find("the overrun policy (10 overruns in a row)") != std::string::npos, end);
+  CHECK(r.out.find("overrun_policy: {max_consecutive: 0, max_in_window: 0}") != std::string::npos);
 }
 
 TEST_CASE("rig demo: bad input exits 2 and writes nothing") {

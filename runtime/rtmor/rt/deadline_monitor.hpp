@@ -35,6 +35,9 @@ struct OverrunPolicy {
 
 enum class DeadlineVerdict { on_time, overrun, stop };
 
+// Which rule of the overrun policy asked for the stop (none while no stop was asked).
+enum class OverrunRule : std::uint8_t { none, consecutive, window };
+
 class DeadlineMonitor {
  public:
   DeadlineMonitor(Nanoseconds period, const OverrunPolicy& policy)
@@ -59,22 +62,25 @@ class DeadlineMonitor {
     ++consecutive_;
     if (consecutive_ > max_consecutive_seen_)
       max_consecutive_seen_ = consecutive_;
-    bool stop = false;
+    OverrunRule rule = OverrunRule::none;
     if (policy_.max_in_window > 0) {
       // The ring holds the end times of the last M overruns; after storing the newest, the
       // slot after it holds the oldest of them.
       const std::size_t capacity = policy_.max_in_window;
       window_times_[static_cast<std::size_t>(overruns_in_ring_ % capacity)] = end;
       ++overruns_in_ring_;
-      const Nanoseconds oldest = window_times_[static_cast<std::size_t>(overruns_in_ring_ % capacity)];
+      const Nanoseconds oldest =
+          window_times_[static_cast<std::size_t>(overruns_in_ring_ % capacity)];
       if (overruns_in_ring_ >= capacity && end - oldest <= policy_.window)
-        stop = true;
+        rule = OverrunRule::window;
     }
     if (policy_.max_consecutive > 0 && consecutive_ >= policy_.max_consecutive)
-      stop = true;
+      rule = OverrunRule::consecutive;
     if (release - first_release_ < policy_.grace)
-      stop = false;
-    if (stop) {
+      rule = OverrunRule::none;
+    if (rule != OverrunRule::none) {
+      if (!stop_requested_)
+        stop_rule_ = rule;
       stop_requested_ = true;
       return DeadlineVerdict::stop;
     }
@@ -91,6 +97,9 @@ class DeadlineMonitor {
   std::uint32_t max_consecutive_overruns() const noexcept { return max_consecutive_seen_; }
   std::int64_t skipped_periods() const noexcept { return skipped_periods_; }
   bool stop_requested() const noexcept { return stop_requested_; }
+  // The rule of the first stop request.
+  OverrunRule stop_rule() const noexcept { return stop_rule_; }
+  const OverrunPolicy& policy() const noexcept { return policy_; }
   Nanoseconds period() const noexcept { return period_; }
 
  private:
@@ -107,6 +116,7 @@ class DeadlineMonitor {
   std::uint32_t max_consecutive_seen_ = 0;
   std::int64_t skipped_periods_ = 0;
   bool stop_requested_ = false;
+  OverrunRule stop_rule_ = OverrunRule::none;
 };
 
 }  // namespace rtmor::rt

@@ -1,0 +1,104 @@
+// describe_run_end: the sentence a program's summary prints on how a run ended, for the ways a
+// run ends (to the end, the overrun policy, a limit, the watchdog).
+#include <doctest/doctest.h>
+
+#include <string>
+
+#include "rig_fixture.hpp"
+#include "rtmor/rt/run_end.hpp"
+
+using namespace rtmor::rt;
+
+namespace {
+bool contains(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
+}  // namespace
+
+TEST_CASE("run end: a run that reaches its end says so with its cycle count") {
+  rtmor::test::RigFixture<1000> f;
+  f.config.releases = 200;
+  f.config.overrun.max_consecutive = 0;  // not a latency test
+  f.config.overrun.max_in_window = 0;
+  HilLoop<decltype(f.model)> loop(f.model, f.rig, &f.rig, f.rig, f.config, nullptr);
+  const HilRunResult result = loop.run();
+  REQUIRE(result.ran_to_end);
+  const std::string text = describe_run_end(result, loop.safety(), loop.monitor());
+  CHECK(text == "ran to the end (" + std::to_string(result.cycles) + " cycles)");
+}
+
+TEST_CASE("run end: the overrun policy names its rule, the period and the latencies") {
+  // 30 cycles from cycle 200 on each take 3 ms longer than the 1 ms period: the 10th overrun
+  // in a row stops the loop (the default policy), after the 100 ms grace.
+  rtmor::test::RigFixture<1000> f;
+  f.config.releases = 1000;
+  f.config.faults.overrun_cycle = 200;
+  f.config.faults.overrun_count = 30;
+  f.config.faults.overrun_extra = 3'000'000;
+  f.config.overrun.max_in_window = 0;  // only the consecutive rule can fire
+  HilLoop<decltype(f.model)> loop(f.model, f.rig, &f.rig, f.rig, f.config, nullptr);
+  const HilRunResult result = loop.run();
+  REQUIRE(result.stopped_safely);
+  REQUIRE(loop.safety().trip_count() >= 1);
+  REQUIRE(loop.safety().trip_at(0).cause == TripCause::overrun_policy);
+  CHECK(loop.monitor().stop_rule() == OverrunRule::consecutive);
+  const std::string text = describe_run_end(result, loop.safety(), loop.monitor());
+  CAPTURE(text);
+  const std::uint64_t cycle = loop.safety().trip_at(0).cycle;
+  CHECK(cycle >= 209);  // the 10th overrun, at the earliest
+  CHECK(contains(text, "stopped safely at t = "));
+  CHECK(contains(text, "(cycle " + std::to_string(cycle) + ")"));
+  CHECK(contains(text, "the overrun policy (10 overruns in a row)"));
+  CHECK(contains(text, "within the 1000 us period"));
+  CHECK(contains(text, "wake-up latency p99"));
+}
+
+TEST_CASE("run end: the window rule of the overrun policy is named as such") {
+  rtmor::test::RigFixture<1000> f;
+  f.config.releases = 1000;
+  f.config.faults.overrun_cycle = 200;
+  f.config.faults.overrun_count = 30;
+  f.config.faults.overrun_extra = 3'000'000;
+  f.config.overrun.max_consecutive = 0;  // only the window rule can fire
+  f.config.overrun.max_in_window = 5;
+  HilLoop<decltype(f.model)> loop(f.model, f.rig, &f.rig, f.rig, f.config, nullptr);
+  const HilRunResult result = loop.run();
+  REQUIRE(result.stopped_safely);
+  CHECK(loop.monitor().stop_rule() == OverrunRule::window);
+  const std::string text = describe_run_end(result, loop.safety(), loop.monitor());
+  CAPTURE(text);
+  CHECK(contains(text, "the overrun policy (5 overruns within 1 s)"));
+}
+
+TEST_CASE("run end: a limit trip names the value and the limit") {
+  // The excitation moves the washer by millimetres; a 0.1 mm displacement limit trips early.
+  rtmor::test::RigFixture<1000> f;
+  f.config.releases = 2000;
+  f.config.overrun.max_consecutive = 0;
+  f.config.overrun.max_in_window = 0;
+  f.config.limits.max_displacement_m = 1e-4;
+  HilLoop<decltype(f.model)> loop(f.model, f.rig, &f.rig, f.rig, f.config, nullptr);
+  const HilRunResult result = loop.run();
+  REQUIRE(result.stopped_safely);
+  const Trip& first = loop.safety().trip_at(0);
+  REQUIRE(first.cause == TripCause::displacement_limit);
+  const std::string text = describe_run_end(result, loop.safety(), loop.monitor());
+  CAPTURE(text);
+  char value[32];
+  std::snprintf(value, sizeof value, "%.4g m", first.value);
+  CHECK(contains(text, std::string("the shaker displacement ") + value +
+                           " exceeded max_displacement_m = 0.0001 m"));
+}
+
+TEST_CASE("run end: every trip cause has its own clause") {
+  // A new TripCause without a clause would fall through to "an unknown trip".
+  rtmor::test::RigFixture<1000> f;
+  HilLoop<decltype(f.model)> loop(f.model, f.rig, &f.rig, f.rig, f.config, nullptr);
+  for (std::size_t c = 1; c < kTripCauseCount; ++c) {
+    Trip trip;
+    trip.cause = static_cast<TripCause>(c);
+    trip.value = 1.0;
+    CAPTURE(to_string(trip.cause));
+    CHECK(describe_trip(trip, f.config.limits, loop.monitor()) != "an unknown trip");
+  }
+}
