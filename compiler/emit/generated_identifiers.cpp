@@ -88,14 +88,6 @@ std::optional<std::string> identifier_problem(std::string_view word, bool namesp
   return std::nullopt;
 }
 
-bool is_identifier_start(char c) {
-  return is_ascii_letter(c) || c == '_';
-}
-
-bool is_identifier_char(char c) {
-  return is_identifier_start(c) || is_ascii_digit(c);
-}
-
 }  // namespace
 
 const std::span<const GeneratedIdentifierGroup> kGeneratedIdentifiers = kGroups;

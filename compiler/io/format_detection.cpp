@@ -14,10 +14,6 @@
 namespace rtmor {
 namespace {
 
-bool is_identifier_char(char c) {
-  return is_ascii_letter(c) || is_ascii_digit(c) || c == '_';
-}
-
 // Rule 4: an identifier, optional blanks, '=', optional blanks, '['.
 bool holds_matrix_assignment(std::string_view text) {
   std::size_t at = 0;

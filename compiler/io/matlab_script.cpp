@@ -12,9 +12,6 @@
 namespace rtmor {
 namespace {
 
-bool is_identifier_char(char c) {
-  return is_ascii_letter(c) || is_ascii_digit(c) || c == '_';
-}
 bool is_newline(char c) {
   return c == '\n' || c == '\r';
 }

@@ -19,6 +19,16 @@ constexpr bool is_ascii_letter(char c) {
   return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z');
 }
 
+// A character of a C/C++/MATLAB identifier: letter, digit or underscore (the first one may
+// not be a digit: is_identifier_start).
+constexpr bool is_identifier_start(char c) {
+  return is_ascii_letter(c) || c == '_';
+}
+
+constexpr bool is_identifier_char(char c) {
+  return is_identifier_start(c) || is_ascii_digit(c);
+}
+
 // A blank inside a line: space or horizontal tab.
 constexpr bool is_blank(char c) {
   return c == ' ' || c == '\t';
