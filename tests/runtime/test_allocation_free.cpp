@@ -5,6 +5,7 @@
 // before counting starts, as on the rig.
 #include <doctest/doctest.h>
 
+#include <cstdint>
 #include <cstdlib>
 #include <new>
 
@@ -19,6 +20,18 @@ void* counted_allocation(std::size_t size) {
   if (counting)
     ++allocations;
   if (void* p = std::malloc(size == 0 ? 1 : size))
+    return p;
+  throw std::bad_alloc();
+}
+
+// Over-aligned types (alignas above the default new alignment) go through the align_val_t
+// forms; without these replacements such an allocation in a cycle would not be counted.
+void* counted_aligned_allocation(std::size_t size, std::align_val_t alignment) {
+  if (counting)
+    ++allocations;
+  const auto a = static_cast<std::size_t>(alignment);
+  const std::size_t rounded = (size == 0 ? a : (size + a - 1) / a * a);  // aligned_alloc's rule
+  if (void* p = std::aligned_alloc(a, rounded))
     return p;
   throw std::bad_alloc();
 }
@@ -44,6 +57,38 @@ void* operator new[](std::size_t size, const std::nothrow_t&) noexcept {
     return nullptr;
   }
 }
+void* operator new(std::size_t size, std::align_val_t alignment) {
+  return counted_aligned_allocation(size, alignment);
+}
+void* operator new[](std::size_t size, std::align_val_t alignment) {
+  return counted_aligned_allocation(size, alignment);
+}
+void* operator new(std::size_t size, std::align_val_t alignment, const std::nothrow_t&) noexcept {
+  try {
+    return counted_aligned_allocation(size, alignment);
+  } catch (...) {
+    return nullptr;
+  }
+}
+void* operator new[](std::size_t size, std::align_val_t alignment, const std::nothrow_t&) noexcept {
+  try {
+    return counted_aligned_allocation(size, alignment);
+  } catch (...) {
+    return nullptr;
+  }
+}
+void operator delete(void* p, std::align_val_t) noexcept {
+  std::free(p);
+}
+void operator delete[](void* p, std::align_val_t) noexcept {
+  std::free(p);
+}
+void operator delete(void* p, std::size_t, std::align_val_t) noexcept {
+  std::free(p);
+}
+void operator delete[](void* p, std::size_t, std::align_val_t) noexcept {
+  std::free(p);
+}
 void operator delete(void* p) noexcept {
   std::free(p);
 }
@@ -64,6 +109,23 @@ TEST_CASE("allocation hook: counts an allocation made while counting") {
   counting = false;
   delete p;
   CHECK(allocations == 1);
+}
+
+TEST_CASE("allocation hook: counts an over-aligned allocation too") {
+  struct alignas(64) CacheLine {
+    unsigned char bytes[64];
+  };
+  static_assert(alignof(CacheLine) > __STDCPP_DEFAULT_NEW_ALIGNMENT__);
+  counting = true;
+  allocations = 0;
+  auto* one = new CacheLine{};
+  auto* many = new CacheLine[3];
+  counting = false;
+  CHECK(reinterpret_cast<std::uintptr_t>(one) % 64 == 0);
+  CHECK(reinterpret_cast<std::uintptr_t>(many) % 64 == 0);
+  delete one;
+  delete[] many;
+  CHECK(allocations == 2);
 }
 
 TEST_CASE("hil loop: no cycle allocates (counting operator new)") {

@@ -41,9 +41,11 @@ enum class TripCause : std::uint8_t {
   overrun_policy,
 };
 
-inline constexpr std::size_t kTripCauseCount = 11;
+// The number of causes, none included: overrun_policy is the last enumerator (checked below).
+inline constexpr std::size_t kTripCauseCount =
+    static_cast<std::size_t>(TripCause::overrun_policy) + 1;
 
-inline const char* to_string(TripCause cause) noexcept {
+constexpr const char* to_string(TripCause cause) noexcept {
   switch (cause) {
     case TripCause::none:
       return "none";
@@ -70,6 +72,18 @@ inline const char* to_string(TripCause cause) noexcept {
   }
   return "unknown";
 }
+
+namespace detail {
+constexpr bool same_text(const char* a, const char* b) noexcept {
+  for (; *a != '\0' && *a == *b; ++a, ++b) {
+  }
+  return *a == *b;
+}
+}  // namespace detail
+// An enumerator appended after overrun_policy must be named in to_string (-Wswitch says so);
+// once it is, this fails until kTripCauseCount counts it.
+static_assert(detail::same_text(to_string(static_cast<TripCause>(kTripCauseCount)), "unknown"),
+              "kTripCauseCount must count every TripCause");
 
 struct SafetyLimits {
   double max_displacement_m = 0.02;
