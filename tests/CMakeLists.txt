@@ -11,7 +11,8 @@ target_compile_definitions(rtmor_tests PRIVATE
   RTMOR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(rtmor_tests rtmor)
 
-add_subdirectory(unit)
+add_subdirectory(support)
+add_subdirectory(model)
 add_subdirectory(analysis)
 add_subdirectory(cli)
 add_subdirectory(io)

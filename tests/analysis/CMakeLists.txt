@@ -5,4 +5,8 @@ target_sources(rtmor_tests PRIVATE
   test_dc_gain.cpp
   test_system_norms.cpp
   test_frequency_limited_gramians.cpp
+  test_gramian_factors.cpp
+  test_upper_triangular_product.cpp
+  test_hinf_norm.cpp
+  test_two_mass_analysis.cpp
 )

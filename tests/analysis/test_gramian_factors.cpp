@@ -9,7 +9,6 @@
 #include "analysis/hankel_singular_values.hpp"
 #include "analysis/poles.hpp"
 #include "analysis/real_schur.hpp"
-#include "analysis/upper_triangular_product.hpp"
 #include "reduce/reduction_fixtures.hpp"
 #include "support/errors.hpp"
 
@@ -209,18 +208,4 @@ TEST_CASE("an unstable quasi-triangular matrix is refused with NumericalError") 
   A << -1.0, 1.0, 0.0, 0.5;
   const Matrix B = Matrix::Ones(2, 1);
   CHECK_THROWS_AS(controllability_factor(A, B, false), NumericalError);
-}
-
-TEST_CASE("upper_triangular_product equals the dense product of two triangles, across panels") {
-  std::mt19937 rng(5);
-  for (const Index n : {Index(1), Index(7), Index(63), Index(64), Index(65), Index(200)}) {
-    CAPTURE(n);
-    const Matrix R = random_matrix(n, n, rng).triangularView<Eigen::Upper>();
-    const Matrix S = random_matrix(n, n, rng).triangularView<Eigen::Upper>();
-    const Matrix M = upper_triangular_product(R, S);
-    CHECK(M.triangularView<Eigen::StrictlyLower>().toDenseMatrix().norm() == 0.0);
-    const Matrix reference = R * S;
-    CHECK((M - reference).cwiseAbs().maxCoeff() <=
-          double(n) * 1e-16 * (R.cwiseAbs() * S.cwiseAbs()).maxCoeff());
-  }
 }

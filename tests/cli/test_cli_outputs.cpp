@@ -1,7 +1,7 @@
 // Issue 17's output reproductions through the commands: every writer refuses a path that is not
 // a regular file or a folder rtmor wrote (exit 2, the path and what it is named, nothing
 // replaced), compile's files are one commit, and a write beyond the file-size limit names the
-// output. The module's own tests are tests/unit/test_output_files.cpp.
+// output. The module's own tests are tests/support/test_output_files.cpp.
 #include <doctest/doctest.h>
 #include <fmt/format.h>
 #include <sys/stat.h>

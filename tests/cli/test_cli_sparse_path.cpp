@@ -254,7 +254,7 @@ void check_generated_on_both_paths(const std::string& arguments, int kept, std::
 
 TEST_CASE("rtmor-generate --bodies/--negative-springs: the sparse hsv keeps them, as dense") {
   // Three free heat strips: 3 zero eigenvalues; one of them with a negative spring: one unstable
-  // pole and 2 zero ones (tests/unit/test_lattice_bodies.cpp counts them independently).
+  // pole and 2 zero ones (tests/model/test_lattice_model.cpp counts them independently).
   check_generated_on_both_paths(
       "--kind heat --nx 12 --ny 8 --ground-stiffness 0 --bodies 3 --inputs 3 --outputs 3", 3, 10);
   check_generated_on_both_paths(

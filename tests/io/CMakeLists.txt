@@ -14,4 +14,7 @@ target_sources(rtmor_tests PRIVATE
   test_signal_units.cpp
   test_adams_function_dimension.cpp
   test_cut_files.cpp
+  test_number_token.cpp
+  test_matrix_market.cpp
+  test_model_folder.cpp
 )

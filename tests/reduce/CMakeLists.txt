@@ -1,7 +1,5 @@
 target_sources(rtmor_tests PRIVATE
-  test_gramian_factors.cpp
   test_balanced_truncation.cpp
-  test_hinf_norm.cpp
   test_cli_reduce.cpp
   test_no_state_kept.cpp
   test_rigid_body_modes.cpp
