@@ -7,6 +7,7 @@
 
 #include "emit/generated_identifiers.hpp"
 #include "emit/number_format.hpp"
+#include "emit/steady_state.hpp"
 #include "support/ascii.hpp"
 
 namespace rtmor {
@@ -85,11 +86,27 @@ CWrapperFiles emit_c_wrapper(const StateSpace& model, const EmitOptions& options
       "typedef struct {0} {{\n  {1} state_[{2}];\n}} {0};\n\n",
       p, scalar, model.states());
   h += fmt::format("/* x = 0. */\nvoid {}_reset({}* model);\n", p, p);
+  const bool has_settle = steady_state_map(model).S.has_value();
+  h += fmt::format(
+      "/* x = the {0}_STATES values at x, in the coordinates of {1}.hpp (e.g. saved from\n"
+      " * the state_ member after a step); after {2}_reset(). */\n"
+      "void {2}_set_state({2}* model, const {3}* x);\n",
+      macro, options.name, p, scalar);
+  if (has_settle)
+    h += fmt::format(
+        "/* x = (I - A)^-1 B u: the steady state for the constant input u, from which\n"
+        " * {0}_step(model, u, y) returns the DC gain times u; after {0}_reset(). */\n"
+        "void {0}_settle({0}* model, const {1}* u);\n",
+        p, scalar);
+  else
+    h += fmt::format("/* No {}_settle(): {}.hpp says why (a pole at z = 1). */\n", p, options.name);
   h += fmt::format("/* y = C x + D u; u has {}_INPUTS values, y {}_OUTPUTS. */\n", macro, macro);
   h += fmt::format("void {0}_output(const {0}* model, const {1}* u, {1}* y);\n", p, scalar);
   h += fmt::format("/* x = A x + B u. */\nvoid {0}_update({0}* model, const {1}* u);\n", p, scalar);
-  h += fmt::format("/* output, then update. */\nvoid {0}_step({0}* model, const {1}* u, {1}* y);\n",
-                   p, scalar);
+  h += fmt::format(
+      "/* output, then update: y = C x[k] + D u from the state before the call, then\n"
+      " * x = x[k+1] = A x[k] + B u. */\nvoid {0}_step({0}* model, const {1}* u, {1}* y);\n",
+      p, scalar);
   h += fmt::format(
       "/* The original signal names; NULL for an index out of range. */\n"
       "const char* {0}_input_name(int index);\nconst char* {0}_output_name(int index);\n",
@@ -131,6 +148,12 @@ CWrapperFiles emit_c_wrapper(const StateSpace& model, const EmitOptions& options
   s += "  // Begins the lifetime of the class in the caller's storage; reset() zeroes it.\n";
   s += "  ::new (static_cast<void*>(model)) Model;\n";
   s += "  model_in(model)->reset();\n}\n\n";
+  s += fmt::format("extern \"C\" void {0}_set_state({0}* model, const {1}* x) {{\n", p, scalar);
+  s += "  model_in(model)->set_state(x);\n}\n\n";
+  if (has_settle) {
+    s += fmt::format("extern \"C\" void {0}_settle({0}* model, const {1}* u) {{\n", p, scalar);
+    s += "  model_in(model)->settle(u);\n}\n\n";
+  }
   s += fmt::format("extern \"C\" void {0}_output(const {0}* model, const {1}* u, {1}* y) {{\n", p,
                    scalar);
   s += "  model_in(model)->output(u, y);\n}\n\n";

@@ -12,6 +12,9 @@
 //                              // ID: the class's Input::/Output:: identifier, upper-cased
 //     typedef struct P { Scalar state_[n]; } P;    // the model's state; the caller owns it
 //     void P_reset(P* model);                      // x = 0; call it before any other function
+//     void P_set_state(P* model, const Scalar* x); // x = x (the class's set_state)
+//     void P_settle(P* model, const Scalar* u);    // the steady state for a constant u; only
+//                                                  // when the class has settle()
 //     void P_output(const P* model, const Scalar* u, Scalar* y);
 //     void P_update(P* model, const Scalar* u);
 //     void P_step(P* model, const Scalar* u, Scalar* y);

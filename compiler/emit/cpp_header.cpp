@@ -8,7 +8,9 @@
 
 #include "emit/comment_text.hpp"
 #include "emit/generated_identifiers.hpp"
+#include "emit/kept_modes.hpp"
 #include "emit/number_format.hpp"
+#include "emit/steady_state.hpp"
 #include "model/identifiers.hpp"
 #include "support/errors.hpp"
 
@@ -81,8 +83,22 @@ void provenance_comment(Writer& w, const Realization& realization, const EmitOpt
       w.line("{}", row);
     }
   }
-  if (provenance.error_bound)
-    w.line("// A-priori error bound (2 x sum of discarded HSVs): {:.6e}", *provenance.error_bound);
+  if (provenance.hsv) {
+    w.line("// Reduction ({}): kept the {} largest of these HSVs and {} marginal or unstable",
+           comment_text(provenance.reduction_method), provenance.kept_stable,
+           provenance.kept_unstable);
+    w.line("//   state(s) exactly; dropped {}.", provenance.hsv->size() - provenance.kept_stable);
+  }
+  if (provenance.error_bound) {
+    w.line("// A-priori error bound of what was dropped, 2 x sum of the dropped HSVs: {:.6e}",
+           *provenance.error_bound);
+    w.line("//   (||G - Gr||_inf <= this bound for {} in exact arithmetic).",
+           comment_text(provenance.reduction_method));
+  } else if (provenance.hsv) {
+    w.line("// No a-priori error bound: {} does not have one (2 x sum of the dropped HSVs does",
+           comment_text(provenance.reduction_method));
+    w.line("//   not bound its error).");
+  }
   if (!provenance.reduction_notes.empty())
     w.line("// Reduction notes: {}", comment_text(provenance.reduction_notes));
   w.line("// Realization: {} (requested {}), eigenvector basis condition {:.3e}",
@@ -100,6 +116,12 @@ void provenance_comment(Writer& w, const Realization& realization, const EmitOpt
       break;
     start = end + 1;
   }
+  w.line("//");
+  const std::vector<std::string> modes = provenance.continuous_A
+                                             ? kept_modes_lines(*provenance.continuous_A, 0.0)
+                                             : kept_modes_lines(model.A, model.sample_time);
+  for (const auto& text : modes)
+    w.line("// {}", text);
   w.line("//");
   w.line("// x[k+1] = A x[k] + B u[k],  y[k] = C x[k] + D u[k],  {} states, {} inputs, {} outputs,",
          model.states(), model.inputs(), model.outputs());
@@ -344,6 +366,7 @@ std::string emit_cpp_header(const Realization& realization, const EmitOptions& o
   const Index n = model.states(), m = model.inputs(), p = model.outputs();
   const bool has_d = !model.D.isZero(0.0);
   const ModelIdentifiers identifiers = model_identifiers(model);
+  const SteadyStateMap steady = steady_state_map(model);
 
   Writer w(options.scalar);
   provenance_comment(w, realization, options, provenance, identifiers.notes);
@@ -362,14 +385,51 @@ std::string emit_cpp_header(const Realization& realization, const EmitOptions& o
   w.line("  static constexpr double kSamplePeriod = {};  // s", double_literal(model.sample_time));
   name_array(w, "kInputNames", "kInputs", model.input_names);
   name_array(w, "kOutputNames", "kOutputs", model.output_names);
+  // The units, for a rig that labels what it logs; "unknown" where the export does not say.
+  std::vector<std::string> input_units, output_units;
+  for (std::size_t i = 0; i < model.input_names.size(); ++i)
+    input_units.push_back(signal_unit(model.input_units, i).known()
+                              ? signal_unit(model.input_units, i).unit
+                              : "unknown");
+  for (std::size_t i = 0; i < model.output_names.size(); ++i)
+    output_units.push_back(signal_unit(model.output_units, i).known()
+                               ? signal_unit(model.output_units, i).unit
+                               : "unknown");
+  w.line("  // The unit of each signal's values (\"unknown\" where the model does not say).");
+  name_array(w, "kInputUnits", "kInputs", input_units);
+  name_array(w, "kOutputUnits", "kOutputs", output_units);
   w.line("  // Indices into u and y by signal name, with each signal's unit.");
   index_struct(w, "Input", identifiers.inputs, model.input_units);
   index_struct(w, "Output", identifiers.outputs, model.output_units);
   w.blank();
+  w.line("  // The state x has kStates values in this header's coordinates (those of the");
+  w.line("  // realization above, not the model's physical states): a state to restore is one");
+  w.line("  // that state() returned or settle() set.");
   w.line("  // x = 0.");
   w.line("  void reset() noexcept {{");
   w.line("    for (int i = 0; i < kStates; ++i) x_[i] = Scalar(0);");
   w.line("  }}");
+  w.line("  // x = x0.");
+  w.line("  void reset(const Scalar* x0) noexcept {{ set_state(x0); }}");
+  w.line("  // x = the kStates values at x.");
+  w.line("  void set_state(const Scalar* x) noexcept {{");
+  w.line("    for (int i = 0; i < kStates; ++i) x_[i] = x[i];");
+  w.line("  }}");
+  if (steady.S) {
+    w.line(
+        "  // x = (I - A)^-1 B u (kSettle, computed by rtmor): the steady state for the constant");
+    w.line("  // input u, where update(u) leaves x unchanged (to rounding). From there step(u)");
+    w.line(
+        "  // returns y = (C (I - A)^-1 B + D) u, the discrete model's DC gain times u, at every");
+    w.line("  // step.");
+    w.line("  void settle(const Scalar* u) noexcept {{");
+    w.line("    for (int i = 0; i < kStates; ++i) x_[i] = Scalar(0);");
+    w.line("    for (int j = 0; j < kInputs; ++j)");
+    w.line("      for (int i = 0; i < kStates; ++i) x_[i] += kSettle[j * kStates + i] * u[j];");
+    w.line("  }}");
+  } else {
+    w.line("  // No settle(u): {}.", comment_text(steady.why_not));
+  }
   output_function(w, n, has_d);
   const bool modal = realization.form == RealizationForm::kModal;
   if (modal) {
@@ -388,7 +448,16 @@ std::string emit_cpp_header(const Realization& realization, const EmitOptions& o
     w.line("    for (int i = 0; i < kStates; ++i) x_[i] = next[i];");
   }
   w.line("  }}");
-  w.line("  // output(u, y), then update(u).");
+  w.line("  // step(u, y): first y = y[k] = C x[k] + D u[k] from the state x[k] held before the");
+  w.line(
+      "  // call and this u (output(u, y)), then x = x[k+1] = A x[k] + B u[k] (update(u)). y is");
+  w.line("  // the current sample's output; state() afterwards returns x[k+1].");
+  if (has_d) {
+    w.line("  // After reset(), the first call returns y = D u.");
+  } else {
+    w.line("  // D = 0: y does not depend on this call's u, an input reaches y one call later;");
+    w.line("  // after reset(), the first call returns y = 0.");
+  }
   w.line("  void step(const Scalar* u, Scalar* y) noexcept {{");
   w.line("    output(u, y);");
   w.line("    update(u);");
@@ -415,6 +484,8 @@ std::string emit_cpp_header(const Realization& realization, const EmitOptions& o
   w.array("kC", column_major(model.C));
   if (has_d)
     w.array("kD", column_major(model.D));
+  if (steady.S)
+    w.array("kSettle", column_major(*steady.S));
   w.line("  Scalar x_[kStates] = {{}};");
   w.line("}};");
   if (!options.name_space.empty()) {

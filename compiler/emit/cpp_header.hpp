@@ -12,15 +12,21 @@
 //     struct Input  { static constexpr int <identifier> = index; ... };  // emit/
 //     struct Output { static constexpr int <identifier> = index; ... };  // generated_identifiers
 //                                          (each index with a comment: its signal's unit)
+//     static constexpr const char* kInputUnits[kInputs], kOutputUnits[kOutputs];  // "unknown"
 //     void reset() noexcept;                                       // x = 0
+//     void reset(const Scalar* x0) noexcept;                       // x = x0
+//     void set_state(const Scalar* x) noexcept;                    // x = x (e.g. from state())
+//     void settle(const Scalar* u) noexcept;   // x = (I - A)^-1 B u, the steady state for a
+//                                              // constant u (only when 1 is not a pole of A)
 //     void output(const Scalar* u, Scalar* y) const noexcept;     // y = C x + D u
 //     void update(const Scalar* u) noexcept;                       // x = A x + B u
 //     void step(const Scalar* u, Scalar* y) noexcept;              // output, then update
 //     const Scalar* state() const noexcept;
 //    private:
 //     static constexpr Scalar kA[], kB[], kC[], kD[];              // coefficients (modal:
-//     Scalar x_[kStates];                                          // kSigma, kOmega, kLambda
-//   };                                                             // instead of kA)
+//     static constexpr Scalar kSettle[];                           // kSigma, kOmega, kLambda
+//     Scalar x_[kStates];                                          // instead of kA)
+//   };
 //
 // No heap, exceptions, virtual calls, I/O or static objects with constructors. The arithmetic
 // is the one realize/simulate.hpp describes, operation for operation: each output as four
@@ -32,6 +38,11 @@
 // over the real poles, in increment form x + ((A - I) x + B u) (σ - 1 and ω per pair, λ - 1 per
 // real pole: two multiply-adds and two adds per state; realize/simulate.hpp says why); schur
 // runs each column down to its last nonzero row. A D of zeros is left out entirely.
+//
+// The comments say what the model is: each signal's unit, the kept modes of the reduced
+// continuous model (emit/kept_modes.hpp), the reduction's method and a-priori bound, and what
+// step() returns and when. settle()'s matrix is computed here (emit/steady_state.hpp); when
+// I - A is singular (a kept rigid-body mode) settle() is left out and the header says why.
 //
 // Output is deterministic: no timestamp, no absolute path, literals from emit/number_format.hpp.
 // The user's text reaches the header only as string literals (number_format.hpp) and comment
@@ -63,6 +74,12 @@ struct HeaderProvenance {
   std::vector<std::pair<std::string, std::string>> options;  // every option, in spec order
   std::optional<Vector> hsv;                                 // when reduced
   std::optional<double> error_bound;
+  std::string reduction_method;  // "bfsr", ... (reduce/reduction_options.hpp), when reduced
+  Index kept_stable = 0;         // σ kept, when reduced
+  Index kept_unstable = 0;       // marginal and unstable states kept exactly, when reduced
+  // A of the model before discretization (the reduced one, when reduced), for the list of kept
+  // modes; none when the model was given discrete.
+  std::optional<Matrix> continuous_A;
   std::string reduction_notes;
   std::string precision_report;  // PrecisionReport::text("")
 };

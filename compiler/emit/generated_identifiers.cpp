@@ -14,13 +14,14 @@ namespace {
 
 // emit/cpp_header.cpp: the class's members, and the parameters and locals of its functions.
 constexpr std::string_view kClassMembers[] = {
-    "Scalar", "kStates",  "kInputs", "kOutputs", "kSamplePeriod", "kInputNames", "kOutputNames",
-    "Input",  "Output",   "reset",   "output",   "update",        "step",        "state",
-    "kA",     "kB",       "kC",      "kD",       "kSigma",        "kOmega",      "kLambda",
-    "kPairs", "kLastRow", "x_"};
-constexpr std::string_view kFunctionLocals[] = {"u",  "y",  "i",  "j",      "next", "a", "a0",
-                                                "a1", "a2", "a3", "column", "part", "q", "v",
-                                                "t",  "re", "im", "b_re",   "b_im", "s", "b"};
+    "Scalar", "kStates",  "kInputs", "kOutputs",    "kSamplePeriod", "kInputNames", "kOutputNames",
+    "Input",  "Output",   "reset",   "output",      "update",        "step",        "state",
+    "kA",     "kB",       "kC",      "kD",          "kSigma",        "kOmega",      "kLambda",
+    "kPairs", "kLastRow", "x_",      "kInputUnits", "kOutputUnits",  "set_state",   "settle",
+    "kSettle"};
+constexpr std::string_view kFunctionLocals[] = {
+    "u", "y", "i", "j",  "next", "a",    "a0",   "a1", "a2", "a3", "column", "part",
+    "q", "v", "t", "re", "im",   "b_re", "b_im", "s",  "b",  "x",  "x0"};
 // emit/c_wrapper.cpp: the C header's struct member and parameters, and the parameter of the
 // C++ source that implements it; the source's names at file scope (an anonymous namespace),
 // which global functions use unqualified, so that a namespace of that name would make them
@@ -51,8 +52,9 @@ constexpr GeneratedIdentifierGroup kGroups[] = {
     {"the entry point of every program", kProgramNames, true},
 };
 
-constexpr std::string_view kFunctionSuffixes[] = {"_reset", "_output",     "_update",
-                                                  "_step",  "_input_name", "_output_name"};
+constexpr std::string_view kFunctionSuffixes[] = {"_reset",     "_output",     "_update",
+                                                  "_step",      "_input_name", "_output_name",
+                                                  "_set_state", "_settle"};
 constexpr std::string_view kMacroSuffixes[] = {"_STATES", "_INPUTS", "_OUTPUTS", "_SAMPLE_PERIOD",
                                                "_C_H"};
 

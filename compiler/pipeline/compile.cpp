@@ -124,6 +124,9 @@ CompileOutput compile_model(const CompileSpec& spec) {
     const ReductionResult reduction = reduce_balanced(full, *spec.reduce, spec.reduce_sources);
     provenance.hsv = reduction.hsv;
     provenance.reduction_notes = reduction.notes_text();
+    provenance.reduction_method = std::string(to_string(spec.reduce->method));
+    provenance.kept_unstable = reduction.kept_unstable;
+    provenance.kept_stable = reduction.order - reduction.kept_unstable;
     if (std::isfinite(reduction.error_bound)) {
       provenance.error_bound = reduction.error_bound;
       result.summary += fmt::format(
@@ -148,6 +151,8 @@ CompileOutput compile_model(const CompileSpec& spec) {
     model = to_dense(full);
   }
   result.reduced = model;
+  if (!model.is_discrete())
+    provenance.continuous_A = model.A;
 
   if (spec.discretize) {
     if (model.is_discrete())

@@ -21,6 +21,15 @@
 
 namespace rtmor::test {
 
+// Compiles dir/driver.cpp into dir/driver with the contract's flags; the command's result.
+inline CommandResult build_driver(const std::filesystem::path& dir) {
+  const std::string d = "'" + dir.string() + "'";
+  return run_command(
+      fmt::format("'{}' -std=c++17 -O2 -Wall -Wextra -Wpedantic -Wconversion -Wshadow "
+                  "-Wsign-conversion -Werror -fno-exceptions -fno-rtti -o {}/driver {}/driver.cpp",
+                  RTMOR_TEST_CXX, d, d));
+}
+
 struct GeneratedRun {
   bool built = false;
   std::string build_log;
@@ -107,10 +116,7 @@ int main() {{
   }
   GeneratedRun run;
   const std::string d = "'" + dir.string() + "'";
-  const auto build = run_command(
-      fmt::format("'{}' -std=c++17 -O2 -Wall -Wextra -Wpedantic -Wconversion -Wshadow "
-                  "-Wsign-conversion -Werror -fno-exceptions -fno-rtti -o {}/driver {}/driver.cpp",
-                  RTMOR_TEST_CXX, d, d));
+  const auto build = build_driver(dir);
   run.build_log = build.out + build.err;
   run.built = build.exit_code == 0;
   if (!run.built)

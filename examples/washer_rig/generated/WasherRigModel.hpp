@@ -42,12 +42,66 @@
 //   1.227872e-05 1.223263e-05 1.193157e-05 1.172933e-05 1.058581e-05 9.615235e-06
 //   3.462999e-06 3.421703e-06 3.016497e-06 2.152816e-06 1.592798e-06 1.414780e-06
 //   3.893646e-07 3.642387e-07
-// A-priori error bound (2 x sum of discarded HSVs): 4.381591e-03
+// Reduction (bfsr): kept the 96 largest of these HSVs and 0 marginal or unstable
+//   state(s) exactly; dropped 56.
+// A-priori error bound of what was dropped, 2 x sum of the dropped HSVs: 4.381591e-03
+//   (||G - Gr||_inf <= this bound for bfsr in exact arithmetic).
 // Realization: modal (requested modal), eigenvector basis condition 5.047e+00
 // precision analysis for scalar double
 //   pole shift from rounding the coefficients: max |dz| 0.000e+00, damping error 0.000e+00 (relative), frequency error 0.000e+00 (relative)
 //   deviation from the exact recursion over 20000 steps (relative to peak): step 3.283e-15, chirp (0.593 to 2.25e+03 Hz) 1.735e-15
 //   verdict: safe (tolerance 0.001)
+//
+// Kept modes of the reduced continuous model (the eigenvalues of its A), 96 states:
+//   48 complex pairs (natural frequency, damping ratio), 0 real poles, 0 at s = 0.
+//     1  1.18631 Hz, damping ratio 0.001242
+//     2  1.27782 Hz, damping ratio 0.05468
+//     3  2.36954 Hz, damping ratio 0.04822
+//     4  2.87151 Hz, damping ratio 0.01756
+//     5  3.40683 Hz, damping ratio 0.05765
+//     6  13.6245 Hz, damping ratio 0.06685
+//     7  32.173 Hz, damping ratio 0.06614
+//     8  38.315 Hz, damping ratio 0.01802
+//     9  39.7711 Hz, damping ratio 0.01875
+//    10  41.2801 Hz, damping ratio 0.01787
+//    11  42.7463 Hz, damping ratio 0.01786
+//    12  44.4542 Hz, damping ratio 0.01715
+//    13  46.0939 Hz, damping ratio 0.01728
+//    14  49.759 Hz, damping ratio 0.01619
+//    15  51.6822 Hz, damping ratio 0.01678
+//    16  53.6078 Hz, damping ratio 0.01565
+//    17  55.6715 Hz, damping ratio 0.01538
+//    18  57.8598 Hz, damping ratio 0.01672
+//    19  60.0627 Hz, damping ratio 0.01574
+//    20  64.962 Hz, damping ratio 0.01838
+//    21  67.3323 Hz, damping ratio 0.01666
+//    22  72.9619 Hz, damping ratio 0.01743
+//    23  75.5638 Hz, damping ratio 0.01482
+//    24  78.4791 Hz, damping ratio 0.01558
+//    25  81.4951 Hz, damping ratio 0.01569
+//    26  84.724 Hz, damping ratio 0.01555
+//    27  87.3464 Hz, damping ratio 0.02089
+//    28  91.4378 Hz, damping ratio 0.0147
+//    29  94.9392 Hz, damping ratio 0.016
+//    30  98.5972 Hz, damping ratio 0.01603
+//    31  102.393 Hz, damping ratio 0.01506
+//    32  106.11 Hz, damping ratio 0.01991
+//    33  114.633 Hz, damping ratio 0.0169
+//    34  129.068 Hz, damping ratio 0.01432
+//    35  133.958 Hz, damping ratio 0.01527
+//    36  138.734 Hz, damping ratio 0.01769
+//    37  149.689 Hz, damping ratio 0.01983
+//    38  168.219 Hz, damping ratio 0.06773
+//    39  179.641 Hz, damping ratio 0.01344
+//    40  188.668 Hz, damping ratio 0.0162
+//    41  203.393 Hz, damping ratio 0.01783
+//    42  210.907 Hz, damping ratio 0.01433
+//    43  221.633 Hz, damping ratio 0.02669
+//    44  266.548 Hz, damping ratio 0.02045
+//    45  275.149 Hz, damping ratio 0.01341
+//    46  286.094 Hz, damping ratio 0.01505
+//    47  345.566 Hz, damping ratio 0.02042
+//    48  387.811 Hz, damping ratio 0.02129
 //
 // x[k+1] = A x[k] + B u[k],  y[k] = C x[k] + D u[k],  96 states, 2 inputs, 4 outputs,
 // period 0.00020000000000000001 s. Coefficient arrays are stored column by column.
@@ -64,6 +118,9 @@ class WasherRigModel {
   static constexpr double kSamplePeriod = 0.00020000000000000001;  // s
   static constexpr const char* kInputNames[kInputs] = {"strut_left_tension", "strut_right_tension"};
   static constexpr const char* kOutputNames[kOutputs] = {"strut_left_elongation", "strut_right_elongation", "strut_left_rate", "strut_right_rate"};
+  // The unit of each signal's values ("unknown" where the model does not say).
+  static constexpr const char* kInputUnits[kInputs] = {"unknown", "unknown"};
+  static constexpr const char* kOutputUnits[kOutputs] = {"unknown", "unknown", "unknown", "unknown"};
   // Indices into u and y by signal name, with each signal's unit.
   struct Input {
     static constexpr int strut_left_tension = 0;  // unit unknown
@@ -76,9 +133,27 @@ class WasherRigModel {
     static constexpr int strut_right_rate = 3;  // unit unknown
   };
 
+  // The state x has kStates values in this header's coordinates (those of the
+  // realization above, not the model's physical states): a state to restore is one
+  // that state() returned or settle() set.
   // x = 0.
   void reset() noexcept {
     for (int i = 0; i < kStates; ++i) x_[i] = Scalar(0);
+  }
+  // x = x0.
+  void reset(const Scalar* x0) noexcept { set_state(x0); }
+  // x = the kStates values at x.
+  void set_state(const Scalar* x) noexcept {
+    for (int i = 0; i < kStates; ++i) x_[i] = x[i];
+  }
+  // x = (I - A)^-1 B u (kSettle, computed by rtmor): the steady state for the constant
+  // input u, where update(u) leaves x unchanged (to rounding). From there step(u)
+  // returns y = (C (I - A)^-1 B + D) u, the discrete model's DC gain times u, at every
+  // step.
+  void settle(const Scalar* u) noexcept {
+    for (int i = 0; i < kStates; ++i) x_[i] = Scalar(0);
+    for (int j = 0; j < kInputs; ++j)
+      for (int i = 0; i < kStates; ++i) x_[i] += kSettle[j * kStates + i] * u[j];
   }
   // y[k] = C x[k] + D u[k]; u has kInputs values, y kOutputs. C x is summed in four
   // parts, over the states j = q (mod 4) for q = 0..3.
@@ -108,7 +183,11 @@ class WasherRigModel {
       x_[kPairs + t] = im + ((kSigma[t] * im - kOmega[t] * re) + b_im);
     }
   }
-  // output(u, y), then update(u).
+  // step(u, y): first y = y[k] = C x[k] + D u[k] from the state x[k] held before the
+  // call and this u (output(u, y)), then x = x[k+1] = A x[k] + B u[k] (update(u)). y is
+  // the current sample's output; state() afterwards returns x[k+1].
+  // D = 0: y does not depend on this call's u, an input reaches y one call later;
+  // after reset(), the first call returns y = 0.
   void step(const Scalar* u, Scalar* y) noexcept {
     output(u, y);
     update(u);
@@ -293,6 +372,56 @@ class WasherRigModel {
       -8.1210359564327816e-06, 6.8181304964521001e-06, -0.088471813669846799, 0.065502138700970713,
       -3.7229767522093955e-05, 2.5948377034736165e-05, -0.0081128845516821868, -0.0056555757355612295,
       4.7015653263849661e-05, -7.7681947679010353e-06, 0.0047207489825390218, -0.0069610712067319147,
+  };
+  static constexpr Scalar kSettle[192] = {
+      -0.051147837662706544, -0.022176088574216612, 0.017717969152848633, -0.010477441752099876,
+      -0.029645172596151428, -0.0018890891122889247, -0.00042827532498571514, 0.00088631852270027519,
+      -0.00092226295713055003, -0.00039511513848425648, 1.8715393034355617e-05, -9.6589227327945347e-05,
+      7.0956195285985695e-05, -1.2817416946536873e-05, -3.7148294704936518e-05, -8.5675226660291273e-06,
+      -1.7822392711263089e-05, 0.00046339329088729265, -0.00050649691189204934, -0.00024737514605620032,
+      -0.00058832816521200905, 0.00024954115616735145, -0.00028377387703697567, 0.00050126704339734877,
+      -0.00030852460533333295, 4.1177745048620633e-05, 4.2332637531024101e-05, -1.5422975824784163e-05,
+      -1.154818911455502e-05, 1.821863950319943e-05, 1.7386297685159328e-05, 5.1696172582322972e-05,
+      1.6693456772409123e-05, -0.00016842526167284782, -0.00010264567717803484, 0.00010638592176006946,
+      -0.00011322734655298721, -0.00017569254185329688, -7.6957155428473367e-06, 2.2114191860680494e-06,
+      1.6754692982918342e-05, -2.9282837652011798e-05, 4.4458577690747683e-05, 0.00019561465502100737,
+      0.00012564199305073611, 0.00012147437639804038, -1.444710241545149e-05, 2.541576262570763e-06,
+      -4.552910358777853e-05, -0.00065314648671208693, -0.003194480254805062, 0.00017649897181987899,
+      -0.0048176085715707865, -0.00014173616784659619, -4.0467876184417775e-05, 0.00029509690236445736,
+      -0.00034378339762822972, -0.00074597776663034253, -0.00010395796360165857, -0.00061388551827332226,
+      0.0010899343983077679, 0.00084048271137930977, -0.00057777217531457996, 0.00083486410710833635,
+      -0.00082272985044499873, -1.796040691247118e-06, 3.8940571286445562e-05, -7.9045356052825826e-05,
+      -1.5261139167198936e-05, 8.0604810992804897e-05, -3.6421474893640968e-05, 0.00011576089706963536,
+      -0.00030492890297539096, 0.00015191821310884759, 0.00015609411012572938, 0.00010168310308255873,
+      -0.00036977468330676757, 0.000325197740955521, 0.00028129757318975522, 0.00026851119971763732,
+      0.00028854666263874361, -1.3335020072297501e-05, 3.8261486326761999e-06, -2.468396972656115e-05,
+      1.9593879838090531e-05, -0.00017635009501943414, -2.8768094051902532e-06, -0.00014329029061378189,
+      0.00020477855690814636, -0.00012719692121690074, -4.0100405082949096e-05, 3.0313937261506521e-05,
+      -2.0001999128645456e-05, -4.4129046985648334e-06, 8.4713857863331316e-05, -9.8024311003839607e-05,
+      0.049583822184029146, -0.022637028425654938, 0.017829950449213785, 0.012735055718145203,
+      -0.029467626030543422, 0.0018799165735356946, -0.0004298832194272253, 0.0021635504206430466,
+      -0.00072264900757293686, 0.0005545954121984857, 0.00011704576148110028, -0.00011645551952087853,
+      -0.00012044710528088325, 1.1515256904365505e-05, 9.4481363890407389e-06, 1.2749688979817915e-06,
+      2.7783628635727925e-06, 0.00062251225127642098, -0.00097072137491631774, 0.00030440000139012215,
+      -0.00062161171509281547, -0.0001117279458676724, -0.00036162596247340314, -0.00025383844027817833,
+      -0.00015999753637232128, -6.2544835409060671e-05, 5.3110727827452812e-05, -1.2952357721783633e-05,
+      -8.6324757002554061e-06, -1.0392156434472872e-05, -1.875406095530009e-05, 7.197992456565337e-06,
+      1.3205199795730621e-05, -0.00014005864796255525, 0.00019302673248077577, -0.00026938560306217655,
+      0.0001551906769385325, -0.00026330716347731985, -5.4798791305284853e-05, 2.5985118028780001e-06,
+      1.0030059498294965e-06, -7.5123535407051573e-06, 1.269075515828273e-05, -2.4099697711711401e-05,
+      9.2262798285758113e-05, -8.9896852360760892e-05, -1.510149880531369e-06, -5.5080335636047598e-06,
+      -1.0335056549402808e-05, -0.00086330372478726834, -0.0032615093326114242, 0.00073890731584030911,
+      -0.0047328038435840063, 0.0001456467575420724, -4.1358652486083331e-05, 0.00042366157474684656,
+      -0.00014314379572478734, 0.0011266601472673902, 0.00098527127498973521, -0.00064206074863032501,
+      -0.00048151650569329575, -0.00081894493642182447, -0.00045994114060921162, -0.00025065890265869872,
+      -0.00038388622384755362, 5.8201647269837779e-05, 3.4585390256143856e-06, -2.2788351171091746e-07,
+      -1.1426724665743378e-05, -1.9318445185111143e-06, -4.5962956664608776e-05, -5.6486952013602934e-05,
+      -0.00016637118672473212, -0.00038047976220203036, 0.00018405411271780895, -0.00030940410160094662,
+      0.00011532206838323865, -0.00027095446131517108, -0.0002781064398107543, 4.0360447564347027e-05,
+      4.58425124137854e-05, -3.643665921352793e-05, 6.0138292162399938e-05, -1.1807873358131724e-05,
+      3.3228902656599356e-05, -0.00016131265988105384, -0.00011570022365977087, 0.00013360960509289587,
+      1.4243253313057524e-05, -0.00010976953168194267, 0.000158627121740272, -5.5557609752281803e-06,
+      -2.7481586444512226e-06, 3.0170677637092664e-06, -5.7969756824264737e-05, 1.0439123869010228e-05,
   };
   Scalar x_[kStates] = {};
 };
