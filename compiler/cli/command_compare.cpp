@@ -1,6 +1,6 @@
-// `rtmor compare SPEC.yaml [--json FILE] [--report FILE.html] [--no-emitted]`: the regression of
-// a rig build's CI (docs/design.md, "verify"): the reduced, discretized and emitted model against
-// the full one.
+// `rtmor compare SPEC.yaml [--json FILE] [--report FILE.html] [--no-emitted] [--summary]`: the
+// regression of a rig build's CI (docs/design.md, "verify"): the reduced, discretized and emitted
+// model against the full one.
 //
 // The spec's pipeline runs in memory (pipeline/compile.hpp, the same stages as `rtmor compile`;
 // nothing is written next to the spec) and gives (a) the full model with the spec's inputs and
@@ -8,7 +8,9 @@
 // header is compiled with the system C++ compiler and run on the same signals
 // (verify/emitted_code.hpp), or skipped with a notice when there is no compiler or with
 // --no-emitted. The metrics of verify/comparison.hpp are judged by the spec's
-// verify.tolerances (docs/spec.md) and printed as a table. The full model is computed densely
+// verify.tolerances (docs/spec.md) and printed as a table (with --summary only the failing
+// rows and the worst row per metric; the JSON always has every row). The report's title is the
+// spec's emit.name, the class the rig uses. The full model is computed densely
 // unless the reduction took the sparse path; then from its sparse form, never densified (a
 // 10⁵-state model would need 80 GB per dense matrix), and the lines `full model` and `time`
 // say how.
@@ -42,6 +44,7 @@ namespace {
 struct CompareOptions {
   std::string spec, json, report;
   bool no_emitted = false;
+  bool summary = false;
 };
 
 // The options of compare_models from the spec's verify section; recorded inputs are read here
@@ -119,6 +122,8 @@ Command add_compare_command(CLI::App& parent) {
       ->check(non_empty("file name"));
   app->add_flag("--no-emitted", options->no_emitted,
                 "Do not compile and run the generated header (model d)");
+  app->add_flag("--summary", options->summary,
+                "Print only the failing rows and the worst row of each metric");
   return {app, [options] {
             // A path that cannot take the JSON or the report is refused before the comparison.
             if (!options->json.empty())
@@ -172,10 +177,10 @@ Command add_compare_command(CLI::App& parent) {
               check_emitted_code(spec, stages, verify, result);
 
             // Render everything first, so that a failure leaves no file of this run behind.
-            const std::string table = format_metric_table(result.metrics);
+            const std::string table = format_metric_table(
+                result.metrics, options->summary ? MetricRows::kSummary : MetricRows::kAll);
             const std::string json = options->json.empty() ? "" : metrics_to_json(result.metrics);
-            const std::string html =
-                options->report.empty() ? "" : html_report(result, spec.model_name);
+            const std::string html = options->report.empty() ? "" : html_report(result, spec.name);
             fmt::print("{}", table);
             std::vector<OutputFile> files;
             if (!options->json.empty())

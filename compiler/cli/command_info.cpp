@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include <algorithm>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -12,6 +13,7 @@
 #include "cli/load_options.hpp"
 #include "cli/option_checks.hpp"
 #include "io/load_model.hpp"
+#include "model/identifiers.hpp"
 
 namespace rtmor::cli {
 namespace {
@@ -98,6 +100,31 @@ std::string short_names(const std::vector<std::string>& names,
   return fmt::format("{}, ... ({} more)", fmt::join(head, ", "), names.size() - kShown);
 }
 
+// G(0) as a table: a row per output, a column per input, each labelled with its name, so that
+// the entry of an output and an input can be read off without counting.
+void print_dc_gain(const Matrix& gain, const std::vector<std::string>& inputs,
+                   const std::vector<std::string>& outputs) {
+  const auto name = [](const std::vector<std::string>& names, Index i) {
+    return printable_name(names[static_cast<std::size_t>(i)]);
+  };
+  std::size_t label = std::string_view("output \\ input").size();
+  for (Index i = 0; i < gain.rows(); ++i)
+    label = std::max(label, name(outputs, i).size());
+  std::vector<std::size_t> width;
+  std::string line = fmt::format("dc gain      {:<{}}", "output \\ input", label);
+  for (Index j = 0; j < gain.cols(); ++j) {
+    width.push_back(std::max<std::size_t>(14, name(inputs, j).size() + 2));
+    line += fmt::format("{:>{}}", name(inputs, j), width.back());
+  }
+  fmt::print("{}\n", line);
+  for (Index i = 0; i < gain.rows(); ++i) {
+    line = fmt::format("             {:<{}}", name(outputs, i), label);
+    for (Index j = 0; j < gain.cols(); ++j)
+      line += fmt::format("{:>{}.6g}", gain(i, j), width[static_cast<std::size_t>(j)]);
+    fmt::print("{}\n", line);
+  }
+}
+
 void print_text(const ModelSummary& s) {
   fmt::print("model        {}\n", s.provenance.source_path);
   fmt::print("format       {}\n", s.provenance.format);
@@ -135,14 +162,7 @@ void print_text(const ModelSummary& s) {
     fmt::print("dc gain      {}x{} (no {})\n", s.dc_gain->rows(), s.dc_gain->cols(),
                s.inputs == 0 ? "inputs" : "outputs");
   } else if (s.dc_gain) {
-    fmt::print("dc gain      ");
-    for (Index i = 0; i < s.dc_gain->rows(); ++i) {
-      if (i > 0)
-        fmt::print("             ");
-      for (Index j = 0; j < s.dc_gain->cols(); ++j)
-        fmt::print("{:>14.6g}", (*s.dc_gain)(i, j));
-      fmt::print("\n");
-    }
+    print_dc_gain(*s.dc_gain, s.input_names, s.output_names);
   } else {
     fmt::print("dc gain      none (pole at {})\n", s.sample_time > 0.0 ? "z = 1" : "s = 0");
   }

@@ -87,10 +87,13 @@ void add_time_metrics(std::vector<Metric>& metrics, const TimeRun& run, const Ma
     const auto e = time_errors(run.full.col(i), other.col(i), floor);
     const std::string& channel = outputs[static_cast<std::size_t>(i)];
     const std::string& signal = run.input.name;
+    const double worst_s = static_cast<double>(e.worst) * run.input.dt;
     metrics.push_back({channel, signal, "time_max_abs", model, e.max_abs, {}, true, reference});
+    metrics.back().worst_s = worst_s;
     metrics.push_back({channel, signal, "time_rms", model, e.rms, {}, true, reference});
     metrics.push_back(
         {channel, signal, "time_peak_relative", model, e.peak_relative, {}, true, reference});
+    metrics.back().worst_s = worst_s;
     metrics.push_back(
         {channel, signal, "time_rms_relative", model, e.rms_relative, {}, true, reference});
   }
@@ -115,7 +118,10 @@ void add_frequency_metrics(std::vector<Metric>& metrics, const ComparisonResult&
                                   r.input_names[static_cast<std::size_t>(j)];
       metrics.push_back(
           {channel, band, "magnitude_relative", model, e.magnitude_relative, {}, true, ""});
+      metrics.back().worst_hz = r.frequency_hz(e.magnitude_worst);
       metrics.push_back({channel, band, "phase_deg", model, e.phase_deg, {}, true, ""});
+      if (e.phase_worst >= 0)
+        metrics.back().worst_hz = r.frequency_hz(e.phase_worst);
     }
   }
 }
@@ -138,9 +144,15 @@ void add_dc_metrics(std::vector<Metric>& metrics, const ComparisonResult& r, con
                          {},
                          true,
                          ""});
+      metrics.back().worst_hz = 0.0;  // a DC gain is the response at 0 Hz
     }
   }
 }
+
+// ‖G − Gr‖∞ / ‖G‖∞ and the frequency (Hz) at which ‖G − Gr‖∞ is attained (may be +∞).
+struct HinfRatio {
+  double value = 0.0, frequency_hz = 0.0;
+};
 
 // What the comparison needs of the full model G, computed densely or sparsely.
 struct FullModel {
@@ -149,7 +161,7 @@ struct FullModel {
   std::function<Eigen::MatrixXcd(double)> at_frequency;  // G(jω), ω in rad/s
   std::optional<Matrix> dc_gain;                         // G(0) when G has one
   // ‖G − Gr‖∞ / ‖G‖∞ exactly (level sets), when G is stable and dense; else the band's ratio.
-  std::function<std::optional<double>()> hinf_relative;
+  std::function<std::optional<HinfRatio>()> hinf_relative;
   // The full model's outputs for the signals, one matrix per signal; null: not computed.
   std::function<std::vector<Matrix>(const std::vector<SampledSignal>&)> time_responses;
   std::string time_reference;  // how time_responses computes, when not exactly (Metric)
@@ -189,7 +201,7 @@ ComparisonResult compare_with(const FullModel& full, const StateSpace& reduced,
   std::optional<FrequencyResponse> gd;
   if (discrete)
     gd.emplace(*discrete);
-  double band_peak = 0, band_error_peak = 0;
+  double band_peak = 0, band_error_peak = 0, band_error_peak_hz = 0;
   for (Index k = 0; k < points; ++k) {
     const double f =
         std::pow(10.0, lo + (hi - lo) * static_cast<double>(k) / static_cast<double>(points - 1));
@@ -200,12 +212,18 @@ ComparisonResult compare_with(const FullModel& full, const StateSpace& reduced,
     if (gd && f < r.nyquist_hz)
       r.discrete_response.push_back(gd->at_frequency(w));
     band_peak = std::max(band_peak, largest_singular_value(r.full_response.back()));
-    band_error_peak = std::max(band_error_peak, largest_singular_value(r.full_response.back() -
-                                                                       r.reduced_response.back()));
+    const double band_error =
+        largest_singular_value(r.full_response.back() - r.reduced_response.back());
+    if (band_error > band_error_peak) {
+      band_error_peak = band_error;
+      band_error_peak_hz = f;
+    }
   }
 
-  if (const std::optional<double> hinf = full.hinf_relative()) {
-    r.metrics.push_back({"all", "all", "hinf_relative", "reduced", *hinf, {}, true, ""});
+  if (const std::optional<HinfRatio> hinf = full.hinf_relative()) {
+    r.metrics.push_back({"all", "all", "hinf_relative", "reduced", hinf->value, {}, true, ""});
+    if (std::isfinite(hinf->frequency_hz))
+      r.metrics.back().worst_hz = hinf->frequency_hz;
   } else {
     r.metrics.push_back({"all",
                          "band",
@@ -215,6 +233,7 @@ ComparisonResult compare_with(const FullModel& full, const StateSpace& reduced,
                          {},
                          true,
                          ""});
+    r.metrics.back().worst_hz = band_error_peak_hz;  // where σ(G − Gr) peaks on the grid
   }
   add_frequency_metrics(r.metrics, r, r.reduced_response, "reduced");
   add_frequency_metrics(r.metrics, r, r.discrete_response, "discrete");
@@ -257,10 +276,11 @@ ComparisonResult compare_models(const StateSpace& full, const StateSpace& reduce
   const auto g = std::make_shared<FrequencyResponse>(full);
   FullModel model = described(full, g);
   model.dc_gain = rtmor::dc_gain(full);
-  model.hinf_relative = [&]() -> std::optional<double> {
+  model.hinf_relative = [&]() -> std::optional<HinfRatio> {
     if (!is_stable(full))
       return std::nullopt;
-    return hinf_norm(difference(full, reduced)).value / hinf_norm(full).value;
+    const HinfNorm error = hinf_norm(difference(full, reduced));
+    return HinfRatio{error.value / hinf_norm(full).value, error.frequency / (2 * std::numbers::pi)};
   };
   model.time_responses = [&](const std::vector<SampledSignal>& signals) {
     std::vector<Matrix> outputs;
@@ -279,7 +299,7 @@ ComparisonResult compare_models(const SparseStateSpace& full, const StateSpace& 
   const auto g = std::make_shared<SparseFrequencyResponse>(full);
   FullModel model = described(full, g);
   model.dc_gain = g->dc_gain();
-  model.hinf_relative = [] { return std::optional<double>(); };  // the band's ratio
+  model.hinf_relative = [] { return std::optional<HinfRatio>(); };  // the band's ratio
   std::vector<std::string> notes;
   if (full.states() > options.sparse_time_max_states) {
     notes.push_back(fmt::format(
@@ -337,6 +357,8 @@ void add_emitted_metrics(ComparisonResult& r, const std::vector<Matrix>& outputs
                            {},
                            true,
                            ""});
+      if (finite)
+        r.metrics.back().worst_s = static_cast<double>(e.worst) * run.input.dt;
     }
   }
   apply_tolerances(r.metrics, tolerances);

@@ -8,7 +8,7 @@
 // The peak in the denominator is floored at `peak_floor` (the caller passes a small fraction of
 // the largest peak of any channel under the same signal), so a channel that the signal does not
 // excite, whose responses are zero up to round-off, reports a round-off-sized ratio instead of
-// 0/0.
+// 0/0. worst is the sample k of max_abs (the first of equal ones), where the error peaks.
 //
 // Frequency (one input-output pair over a grid of frequencies; g the full response, ĝ the other):
 //   magnitude_relative = max_ω | |ĝ(jω)| - |g(jω)| | / max(|g(jω)|, f·max_ω|g|)
@@ -17,7 +17,8 @@
 // lightly damped anti-resonance |g| dips by orders of magnitude and a reduced model that shifts
 // the notch by a fraction of a percent would otherwise report an arbitrarily large ratio at a
 // gain no rig can resolve. The phase difference is taken as arg of the quotient, so it is free of
-// ±360° wrapping.
+// ±360° wrapping. magnitude_worst and phase_worst are the grid indices of the two maxima (the
+// first of equal ones; phase_worst -1 when no frequency is above the floor).
 #pragma once
 
 #include <Eigen/Core>
@@ -30,12 +31,14 @@ inline constexpr double kMagnitudeFloor = 1e-3;
 
 struct TimeErrors {
   double max_abs = 0, rms = 0, peak = 0, peak_relative = 0, rms_relative = 0;
+  Index worst = 0;
 };
 
 TimeErrors time_errors(const Vector& full, const Vector& other, double peak_floor);
 
 struct FrequencyErrors {
   double magnitude_relative = 0, phase_deg = 0;
+  Index magnitude_worst = 0, phase_worst = -1;
 };
 
 FrequencyErrors frequency_errors(const Eigen::VectorXcd& full, const Eigen::VectorXcd& other);

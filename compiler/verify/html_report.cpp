@@ -238,6 +238,15 @@ constexpr const char* kScript = R"js(
       var td = document.createElement('td');
       td.textContent = m.limit === null ? 'info' : (m.pass ? 'pass' : 'FAIL');
       tr.appendChild(td);
+      var at = document.createElement('td');
+      at.className = 'num';
+      // Where the worst value is (verify/metric.hpp), 4 digits as in the text table.
+      var place = function (v, unit) {
+        return v === null ? '-' : Number(v).toPrecision(4) + ' ' + unit;
+      };
+      at.textContent = 'worst_at_hz' in m ? place(m.worst_at_hz, 'Hz') :
+                       'worst_at_s' in m ? place(m.worst_at_s, 's') : '-';
+      tr.appendChild(at);
       body.appendChild(tr);
     });
   }
@@ -366,10 +375,10 @@ std::string html_report(const ComparisonResult& result, const std::string& title
   page += R"html(
 <h2>Summary (worst value of each metric)</h2>
 <table><thead><tr><th>channel</th><th>signal</th><th>model</th><th>metric</th><th>value</th>
-<th>limit</th><th>result</th></tr></thead><tbody id="summary-body"></tbody></table>
+<th>limit</th><th>result</th><th>worst at</th></tr></thead><tbody id="summary-body"></tbody></table>
 <details><summary>All metrics</summary>
 <table><thead><tr><th>channel</th><th>signal</th><th>model</th><th>metric</th><th>value</th>
-<th>limit</th><th>result</th></tr></thead><tbody id="metrics-body"></tbody></table></details>
+<th>limit</th><th>result</th><th>worst at</th></tr></thead><tbody id="metrics-body"></tbody></table></details>
 <h2>Frequency response</h2>
 <p>Input-output pair: <select id="pair"></select> <span class="note" id="nyquist"></span></p>
 <div id="bode-mag" class="plot"></div>

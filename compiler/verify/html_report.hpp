@@ -1,11 +1,11 @@
 // The report engineers look at: one standalone HTML page of a comparison run.
 //
-// Contents: the verdict and the metric table (failing rows first and highlighted; every row in
-// a collapsible full table), Bode magnitude and phase of full vs reduced vs discrete for a
-// chosen input-output pair with the Nyquist frequency marked, the Hankel singular values with
-// the kept/discarded cut and the a-priori bound 2·Σ(discarded σ), and for a chosen run and
-// output the time responses and their errors against the full model. Plots zoom (drag; double
-// click resets) and show values on hover.
+// Contents: the verdict and the metric table (failing rows first and highlighted, each with the
+// frequency or time of its worst value; every row in a collapsible full table), Bode magnitude and
+// phase of full vs reduced vs discrete for a chosen input-output pair with the Nyquist frequency
+// marked, the Hankel singular values with the kept/discarded cut and the a-priori bound
+// 2·Σ(discarded σ), and for a chosen run and output the time responses and their errors against the
+// full model. Plots zoom (drag; double click resets) and show values on hover.
 //
 // The page needs no network: the plotting library (verify/plot_library.hpp) and the data (as
 // JSON) are inlined. Time series longer than 1000 samples are plotted at every k-th sample
@@ -21,6 +21,7 @@
 
 namespace rtmor {
 
+// `title`: the page's title and heading (`rtmor compare` passes the spec's emit.name).
 std::string html_report(const ComparisonResult& result, const std::string& title);
 
 }  // namespace rtmor

@@ -32,6 +32,10 @@ struct Metric {
   // How the full model's response was computed, when not exactly (the sparse path's time
   // reference, verify/comparison.hpp); empty otherwise. Written to the JSON when set.
   std::string reference;
+  // Where a metric that is a worst case over frequency or time takes its value: the frequency
+  // (Hz) or the time since the run's start (s) of the worst point, so that a failure says where
+  // to look. None for averages (time_rms, time_rms_relative) and whole-run facts.
+  std::optional<double> worst_hz{}, worst_s{};
 };
 
 using Tolerances = std::map<std::string, double>;

@@ -67,6 +67,17 @@ TEST_CASE("rtmor info prints text, and dc_gain is null for a rigid-body model") 
   CHECK(json["poles"]["marginal"] == 2);
 }
 
+TEST_CASE("rtmor info labels its DC gain with the output and input names") {
+  const auto text = run_rtmor("info '" + kShippedModel + "'");
+  INFO(text.out);
+  REQUIRE(text.exit_code == 0);
+  // models/two_mass_chain: force in, x1 and x2 out, G(0) = 1/k, 2/k with k = 1000 N/m. The
+  // label column is as wide as "output \ input", each value column 14 wide.
+  CHECK(text.out.find("dc gain      output \\ input         force\n") != std::string::npos);
+  CHECK(text.out.find("             x1" + std::string(21, ' ') + "0.001\n") != std::string::npos);
+  CHECK(text.out.find("             x2" + std::string(21, ' ') + "0.002\n") != std::string::npos);
+}
+
 TEST_CASE("--stability-margin changes what counts as marginal") {
   // Lightly damped mode 1: Re λ = -ζω ≈ -0.382; with margin 0.1, |Re λ| <= 0.1·|λ| ≈ 1.95.
   const auto result = run_rtmor("info --json --stability-margin 0.1 '" + kShippedModel + "'");

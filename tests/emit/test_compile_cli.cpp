@@ -150,6 +150,7 @@ TEST_CASE("compile with a reduce section emits the reduced order with its HSVs a
   CHECK(header.find("static constexpr int kStates = 2;") != std::string::npos);
   // All four HSVs of the (stable, minimal) chain, and the bound of the truncation.
   CHECK(header.find("// Hankel singular values of the stable part (4):") != std::string::npos);
-  CHECK(header.find("A-priori error bound (2 x sum of discarded HSVs):") != std::string::npos);
+  CHECK(header.find("A-priori error bound of what was dropped, 2 x sum of the dropped HSVs:") !=
+        std::string::npos);
   CHECK(result.out.find("reduced      4 -> 2 states") != std::string::npos);
 }

@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 #include <algorithm>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <set>
 
@@ -89,7 +90,7 @@ TEST_CASE("rtmor compare: the shipped 1-DOF washer passes, with JSON, report and
   CHECK(worst(json, "emitted_relative") <= 1e-11);
   const std::string html = slurp(html_path);
   CHECK(html.rfind("<!DOCTYPE html>", 0) == 0);
-  CHECK(html.find("washer_1dof") != std::string::npos);
+  CHECK(html.find("<title>Washer1Dof</title>") != std::string::npos);  // the spec's emit.name
 }
 
 TEST_CASE("rtmor compare: the shipped multibody washer on its feet passes") {
@@ -142,6 +143,81 @@ TEST_CASE("rtmor compare: a tolerance below the measured error exits 1 and names
     }
   }
   CHECK(failing >= 1);
+}
+
+TEST_CASE("rtmor compare: failures say where, --summary keeps them and the worst per metric") {
+  const TempDir dir;
+  // A magnitude limit far below the zoh's error at 5 kHz fails; the band starts at 0.5 Hz.
+  const auto spec = washer_spec(dir,
+                                "  signals: [step, chirp]\n  duration: 1.0\n  band_hz: [0.5, 50]\n"
+                                "  tolerances: {magnitude_relative: 1.0e-12, hinf_relative: 1}\n");
+  const auto full =
+      run_rtmor("compare " + shell_word(spec) + " --no-emitted --json " +
+                shell_word(dir / "all.json") + " --report " + shell_word(dir / "report.html"));
+  INFO(full.out << full.err);
+  REQUIRE(full.exit_code == 1);
+  const auto json = nlohmann::json::parse(slurp(dir / "all.json"));
+  // Every failing metric names its worst frequency, inside the band; peak time metrics name a
+  // time inside the run, and the row of the table shows the same place.
+  int failing = 0;
+  for (const auto& m : json["metrics"]) {
+    const std::string name = m["metric"];
+    if (name == "magnitude_relative" || name == "phase_deg") {
+      REQUIRE(m.contains("worst_at_hz"));
+      CHECK(m["worst_at_hz"].get<double>() >= 0.5 * (1 - 1e-12));
+      CHECK(m["worst_at_hz"].get<double>() <= 50 * (1 + 1e-12));
+    }
+    if (name == "time_peak_relative" || name == "time_max_abs") {
+      REQUIRE(m.contains("worst_at_s"));
+      CHECK(m["worst_at_s"].get<double>() >= 0.0);
+      CHECK(m["worst_at_s"].get<double>() < 1.0);
+    }
+    if (name == "time_rms" || name == "time_rms_relative")
+      CHECK_FALSE((m.contains("worst_at_s") || m.contains("worst_at_hz")));
+    if (m["pass"] == false) {
+      ++failing;
+      CHECK(name == "magnitude_relative");
+      CHECK(full.out.find(fmt::format("FAIL    {:.4g} Hz", m["worst_at_hz"].get<double>())) !=
+            std::string::npos);
+    }
+  }
+  REQUIRE(failing >= 1);
+
+  // --summary: the failing rows and, per metric name, the row of largest value (the union,
+  // counted here from the JSON of every row).
+  std::set<std::size_t> expected;
+  std::map<std::string, std::size_t> worst_row;
+  for (std::size_t i = 0; i < json["metrics"].size(); ++i) {
+    const auto& m = json["metrics"][i];
+    if (m["pass"] == false)
+      expected.insert(i);
+    const std::string name = m["metric"];
+    const auto it = worst_row.find(name);
+    if (it == worst_row.end() ||
+        m["value"].get<double>() > json["metrics"][it->second]["value"].get<double>())
+      worst_row[name] = i;
+  }
+  for (const auto& [name, row] : worst_row)
+    expected.insert(row);
+  const auto summary = run_rtmor("compare " + shell_word(spec) + " --no-emitted --summary");
+  INFO(summary.out << summary.err);
+  CHECK(summary.exit_code == 1);
+  const auto header = summary.out.find("channel ");
+  const auto footer = summary.out.find("\n(", header);
+  REQUIRE(header != std::string::npos);
+  REQUIRE(footer != std::string::npos);
+  const std::string rows = summary.out.substr(header, footer - header);
+  CHECK(static_cast<std::size_t>(std::count(rows.begin(), rows.end(), '\n')) == expected.size());
+  CHECK(summary.out.find(fmt::format("({} of {} rows: the failing ones and the worst of each "
+                                     "metric",
+                                     expected.size(), json["metrics"].size())) !=
+        std::string::npos);
+  CHECK(summary.out.find("limits exceeded: magnitude_relative)") != std::string::npos);
+
+  // The report's title is the spec's emit.name, not the model's folder or file name.
+  const std::string html = slurp(dir / "report.html");
+  CHECK(html.find("<title>Washer1Dof</title>") != std::string::npos);
+  CHECK(html.find("<title>washer_1dof</title>") == std::string::npos);
 }
 
 TEST_CASE("rtmor compare: a recorded CSV input, and a bad row fails with its line number") {
