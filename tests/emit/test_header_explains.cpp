@@ -211,25 +211,27 @@ void check_modes_match(const ListedModes& listed, const Matrix& A) {
 
 TEST_CASE("generated header: settle(u) holds y at the discrete DC gain, set_state round trip") {
   // Double: the fixed point is exact to rounding, so y stays within a few ulps of its first
-  // value and of the DC gain (solved independently, in other coordinates).
+  // value and of the DC gain (solved independently, in other coordinates). Measured: drift 0
+  // (modal, dense) and 3.9e-15 (schur), 1.7e-15 to 6.2e-15 off the gain; the limits leave
+  // about two orders of headroom.
   SUBCASE("modal") {
     check_settle_and_state("{name: ChainModal, scalar: double, realization: modal}", "ChainModal",
-                           1e-13, 1e-11);
+                           1e-13, 1e-12);
   }
   SUBCASE("dense") {
     check_settle_and_state("{name: ChainDense, scalar: double, realization: dense}", "ChainDense",
-                           1e-13, 1e-11);
+                           1e-13, 1e-12);
   }
   SUBCASE("schur") {
     check_settle_and_state("{name: ChainSchur, scalar: double, realization: schur}", "ChainSchur",
-                           1e-13, 1e-11);
+                           1e-13, 1e-12);
   }
   SUBCASE("modal float") {
-    // Float: kSettle and every update round to 24 bits, so the state sits within rounding of
-    // the fixed point; the header's precision analysis bounds the recursion's deviation for
-    // this model at 1.5e-4 of the peak (models/two_mass_chain/compile.yaml), the limit here.
+    // Float: kSettle, C and every update round to 24 bits (ε = 6e-8). Measured: y does not
+    // change at all from step to step, and is 8.6e-8 off the DC gain (about 1.5 ε); the limits
+    // allow 16 ε for either.
     check_settle_and_state("{name: ChainFloat, scalar: float, realization: modal}", "ChainFloat",
-                           1.5e-4, 1.5e-4);
+                           1e-6, 1e-6);
   }
 }
 
