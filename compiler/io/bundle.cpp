@@ -476,11 +476,21 @@ bool is_adams_model(const fs::path& path, const ReaderOptions& options) {
   return false;
 }
 
-StateSpace read_adams_model(const fs::path& path, const ReaderOptions& options,
-                            const UnitOptions& units, Diagnostics* diagnostics) {
-  Sources sources;
-  fs::path base = path;
+namespace {
+
+// The files an export at `path` consists of, in the order they are read: the one-matrix
+// tables (letter, file), then the matrix file given alone (if any) and its siblings
+// {base}.mat/.m/.adm/.cmd/.xml. The resolution of read_adams_model, shared with
+// adams_model_files so that the listed files are those the reader opens.
+struct BundleFiles {
+  std::vector<std::pair<char, fs::path>> tables;
   std::optional<fs::path> single;
+  std::vector<fs::path> others;  // the single file first
+};
+
+BundleFiles bundle_files(const fs::path& path, const ReaderOptions& options) {
+  BundleFiles files;
+  fs::path base = path;
   if (is_file(path)) {
     const std::string bytes = read_file_bytes(path);
     const std::string_view text = prepare_text(bytes, path.string(), nullptr);
@@ -495,7 +505,7 @@ StateSpace read_adams_model(const fs::path& path, const ReaderOptions& options,
       }
       base = table->first;
     } else {
-      single = path;
+      files.single = path;
       base = path.parent_path() / path.stem();
     }
   } else if (!is_adams_model(path, options)) {
@@ -504,26 +514,49 @@ StateSpace read_adams_model(const fs::path& path, const ReaderOptions& options,
                      "{base}.mat, {base}.m, {base}.adm, {base}.cmd or {base}.xml beside it");
   }
   // Tables first, then the matrix file, the Controls script and the dataset.
-  if (!single) {
+  if (!files.single) {
     for (char letter : {'a', 'b', 'c', 'd'}) {
       for (const auto& pattern : options.table_patterns) {
         if (const auto file = find_table(base, pattern, letter)) {
-          const std::string name(1, ascii_upper(letter));
-          sources.files.push_back(read_file(*file, options, {}, {}, name, diagnostics));
+          files.tables.emplace_back(letter, *file);
           break;
         }
       }
     }
   }
-  std::vector<fs::path> others;
-  if (single)
-    others.push_back(*single);
+  if (files.single)
+    files.others.push_back(*files.single);
   std::error_code ec;
   for (const char* ext : {".mat", ".m", ".adm", ".cmd", ".xml"}) {
     const fs::path candidate(base.string() + ext);
-    if (is_file(candidate) && (!single || !fs::equivalent(candidate, *single, ec)))
-      others.push_back(candidate);
+    if (is_file(candidate) && (!files.single || !fs::equivalent(candidate, *files.single, ec)))
+      files.others.push_back(candidate);
   }
+  return files;
+}
+
+}  // namespace
+
+std::vector<fs::path> adams_model_files(const fs::path& path, const ReaderOptions& options) {
+  BundleFiles files = bundle_files(path, options);
+  std::vector<fs::path> out;
+  for (auto& [letter, file] : files.tables)
+    out.push_back(std::move(file));
+  for (auto& file : files.others)
+    out.push_back(std::move(file));
+  return out;
+}
+
+StateSpace read_adams_model(const fs::path& path, const ReaderOptions& options,
+                            const UnitOptions& units, Diagnostics* diagnostics) {
+  Sources sources;
+  const BundleFiles files = bundle_files(path, options);
+  const std::optional<fs::path>& single = files.single;
+  for (const auto& [letter, file] : files.tables) {
+    const std::string name(1, ascii_upper(letter));
+    sources.files.push_back(read_file(file, options, {}, {}, name, diagnostics));
+  }
+  const std::vector<fs::path>& others = files.others;
   // The Controls script names the PINPUT/POUTPUT elements the .adm (.cmd) choice depends on:
   // read the others in two passes, datasets and command files last.
   std::vector<std::string> pinputs, poutputs;

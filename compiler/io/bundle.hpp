@@ -30,6 +30,7 @@
 #pragma once
 
 #include <filesystem>
+#include <vector>
 
 #include "io/diagnostics.hpp"
 #include "io/reader_options.hpp"
@@ -40,6 +41,13 @@ namespace rtmor {
 
 // True when `path` is a file one of the Adams readers takes, or the base of a bundle.
 bool is_adams_model(const std::filesystem::path& path, const ReaderOptions& options);
+
+// The files read_adams_model reads for `path`, in its order: the tables {base}.a/.b/.c/.d (by
+// the patterns), the file given, its siblings {base}.mat/.m/.adm/.cmd/.xml that exist. For the
+// build's dependencies (`rtmor compile --list-outputs`); the same InputErrors as the reader for
+// a path that is no export.
+std::vector<std::filesystem::path> adams_model_files(const std::filesystem::path& path,
+                                                     const ReaderOptions& options);
 
 StateSpace read_adams_model(const std::filesystem::path& path, const ReaderOptions& options,
                             const UnitOptions& units, Diagnostics* diagnostics);

@@ -83,6 +83,14 @@ StateSpace load_model(const fs::path& path, const LoadOptions& options, Diagnost
   unknown_model(path);
 }
 
+std::vector<fs::path> model_source_files(const fs::path& path, const ReaderOptions& options) {
+  if (is_model_folder(path))
+    return model_folder_files(path);
+  if (is_adams_model(path, options))
+    return adams_model_files(path, options);
+  unknown_model(path);
+}
+
 SparseStateSpace load_sparse_model(const fs::path& path, const LoadOptions& options,
                                    Diagnostics* diagnostics) {
   if (is_model_folder(path)) {

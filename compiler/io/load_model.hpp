@@ -7,6 +7,7 @@
 #pragma once
 
 #include <filesystem>
+#include <vector>
 
 #include "io/diagnostics.hpp"
 #include "io/reader_options.hpp"
@@ -23,6 +24,12 @@ struct LoadOptions {
 
 StateSpace load_model(const std::filesystem::path& path, const LoadOptions& options = {},
                       Diagnostics* diagnostics = nullptr);
+
+// The files the readers above read for `path` (a model folder's matrices and signals.yaml, an
+// export's bundle), without reading the model: what a build must depend on
+// (`rtmor compile --list-outputs`). InputError when `path` holds no model.
+std::vector<std::filesystem::path> model_source_files(const std::filesystem::path& path,
+                                                      const ReaderOptions& options = {});
 
 // The same model in sparse descriptor form (for the large-model path).
 SparseStateSpace load_sparse_model(const std::filesystem::path& path,

@@ -129,6 +129,15 @@ SignalsFile signals_of(const Model& model) {
 
 }  // namespace
 
+std::vector<fs::path> model_folder_files(const fs::path& folder) {
+  std::vector<fs::path> files;
+  for (const char* name : {"A.mtx", "B.mtx", "C.mtx", "D.mtx", "E.mtx", "signals.yaml"}) {
+    if (entry_exists(folder / name))
+      files.push_back(folder / name);
+  }
+  return files;
+}
+
 bool is_model_folder(const fs::path& path) {
   std::error_code ec;
   return fs::is_directory(path, ec) && entry_exists(path / "A.mtx");

@@ -12,6 +12,7 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "io/reader_options.hpp"
 #include "model/state_space.hpp"
@@ -22,6 +23,10 @@ namespace rtmor {
 // True when `path` is a folder holding at least A.mtx (an entry of that name, even a broken link:
 // reading the folder then says what is wrong with it).
 bool is_model_folder(const std::filesystem::path& path);
+
+// The files of the folder a reader takes, those present of A.mtx, B.mtx, C.mtx, D.mtx, E.mtx and
+// signals.yaml (in that order): for the build's dependencies (`rtmor compile --list-outputs`).
+std::vector<std::filesystem::path> model_folder_files(const std::filesystem::path& folder);
 
 // Reads the folder as a sparse descriptor model (matrices in whichever storage they use). The
 // size lines of all files are checked against each other (and B, C, D, held dense, against

@@ -94,6 +94,15 @@ template SparseStateSpace select_signals(const SparseStateSpace&,
                                          const std::optional<std::vector<std::string>>&,
                                          const SourceLocation&);
 
+std::vector<std::string> compile_output_names(const CompileSpec& spec) {
+  std::vector<std::string> names = {spec.name + ".hpp"};
+  if (spec.c_wrapper) {
+    names.push_back(spec.name + "_c.h");
+    names.push_back(spec.name + "_c.cpp");
+  }
+  return names;
+}
+
 CompileOutput compile_model(const CompileSpec& spec) {
   LoadOptions load_options;
   load_options.units = spec.units;

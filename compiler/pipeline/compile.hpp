@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <map>
 #include <string>
+#include <vector>
 
 #include "io/diagnostics.hpp"
 #include "pipeline/spec.hpp"
@@ -31,6 +32,11 @@ struct CompileOutput {
 };
 
 CompileOutput compile_model(const CompileSpec& spec);
+
+// The names (in spec.dir) of the files compile_model generates for `spec`, known without
+// compiling: <name>.hpp, and with c_wrapper <name>_c.h and <name>_c.cpp (emit/c_wrapper.hpp).
+// For a build that must know them at configure time (`rtmor compile --list-outputs`).
+std::vector<std::string> compile_output_names(const CompileSpec& spec);
 
 // The model restricted to the named inputs and outputs, in the given order (InputError at
 // `where` naming the first unknown name and the available ones). For StateSpace and

@@ -1,8 +1,13 @@
-// `rtmor compile` end to end: reproducible bytes, --check, --strict, and spec errors.
+// `rtmor compile` end to end: reproducible bytes, --check, --strict, --list-outputs, and spec
+// errors.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
 
 #include "emit/number_format.hpp"
 #include "support/run_command.hpp"
@@ -68,7 +73,111 @@ TEST_CASE("compile --check exits 0 when up to date and 1 naming what differs") {
   CHECK(changed.exit_code == 1);
   CHECK(changed.out.find("differs") != std::string::npos);
   CHECK(changed.out.find("TwoMassChain.hpp") != std::string::npos);
+  // The failure says how to fix it: the command that regenerates, the spec as given.
+  const std::string spec_word = (dir / "compile.yaml").string();  // a plain word: no quotes
+  CHECK(changed.out.find("to regenerate them, run: rtmor compile " + spec_word) !=
+        std::string::npos);
   CHECK(slurp(header) == text);  // --check writes nothing
+  const auto elsewhere = run_rtmor("compile --check " + spec + " -o " + quoted(root / "a b"));
+  CHECK(elsewhere.exit_code == 1);
+  CHECK(elsewhere.out.find("run: rtmor compile " + spec_word + " -o " + quoted(root / "a b")) !=
+        std::string::npos);
+}
+
+namespace {
+
+// The paths after "output " and after "input " in --list-outputs' stdout.
+struct Listing {
+  std::vector<std::string> outputs, inputs;
+};
+
+Listing parse_listing(const std::string& text) {
+  Listing listing;
+  std::istringstream lines(text);
+  for (std::string line; std::getline(lines, line);) {
+    if (line.rfind("output ", 0) == 0)
+      listing.outputs.push_back(line.substr(7));
+    else if (line.rfind("input ", 0) == 0)
+      listing.inputs.push_back(line.substr(6));
+    else
+      FAIL("unexpected line: " << line);
+  }
+  return listing;
+}
+
+std::vector<std::string> files_in(const std::filesystem::path& dir) {
+  std::vector<std::string> files;
+  for (const auto& entry : std::filesystem::directory_iterator(dir))
+    if (entry.path().filename() != ".rtmor-output")
+      files.push_back(entry.path().string());
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+}  // namespace
+
+TEST_CASE("compile --list-outputs names the files compile writes and the files it reads") {
+  rtmor::test::TempDir root;
+  const auto dir = copy_example(root, "m");
+  std::ofstream(dir / "wrapped.yaml")
+      << "model: .\ndiscretize: {sample_time: 1.0e-4, method: zoh}\n"
+         "emit: {name: Chain, dir: out, c_wrapper: true}\n";
+  const auto listed = run_rtmor("compile --list-outputs " + quoted(dir / "wrapped.yaml"));
+  REQUIRE_MESSAGE(listed.exit_code == 0, listed.err);
+  const Listing listing = parse_listing(listed.out);
+  const auto out = (dir / "out").string();
+  CHECK(listing.outputs ==
+        std::vector<std::string>{out + "/Chain.hpp", out + "/Chain_c.h", out + "/Chain_c.cpp"});
+  CHECK(listing.inputs ==
+        std::vector<std::string>{(dir / "wrapped.yaml").string(), (dir / "A.mtx").string(),
+                                 (dir / "B.mtx").string(), (dir / "C.mtx").string(),
+                                 (dir / "signals.yaml").string()});
+  CHECK_FALSE(std::filesystem::exists(dir / "out"));  // nothing compiled, nothing written
+
+  // What compile then writes is exactly the listed outputs (the names are known without
+  // compiling, so this is what keeps the two in step).
+  REQUIRE(run_rtmor("compile " + quoted(dir / "wrapped.yaml")).exit_code == 0);
+  std::vector<std::string> listed_outputs = listing.outputs;
+  std::sort(listed_outputs.begin(), listed_outputs.end());
+  CHECK(files_in(dir / "out") == listed_outputs);
+
+  // -o moves the outputs, not the inputs; without c_wrapper there is the header alone.
+  const auto moved =
+      parse_listing(run_rtmor("compile --list-outputs " + quoted(dir / "compile.yaml") + " -o " +
+                              quoted(root / "elsewhere"))
+                        .out);
+  CHECK(moved.outputs ==
+        std::vector<std::string>{(root / "elsewhere" / "TwoMassChain.hpp").string()});
+  CHECK(moved.inputs.size() == 5);
+}
+
+TEST_CASE("compile --list-outputs lists an Adams bundle's files, and refuses what is no model") {
+  rtmor::test::TempDir root;
+  const auto models = std::string(RTMOR_SOURCE_DIR) + "/models/washer_multibody/feet";
+  std::ofstream(root / "spec.yaml") << "model: " << models << "/washer\n"
+                                    << "discretize: {sample_time: 2.0e-4, method: zoh}\n"
+                                       "emit: {name: Washer}\n";
+  const auto listed = run_rtmor("compile --list-outputs " + quoted(root / "spec.yaml"));
+  REQUIRE_MESSAGE(listed.exit_code == 0, listed.err);
+  const Listing listing = parse_listing(listed.out);
+  CHECK(listing.outputs == std::vector<std::string>{(root / "Washer.hpp").string()});
+  // The tables the reader takes, then the Controls script beside them (its names).
+  std::vector<std::string> expected = {(root / "spec.yaml").string()};
+  for (const char* ext : {"a", "b", "c", "d", "m"})
+    expected.push_back(models + "/washer." + ext);
+  CHECK(listing.inputs == expected);
+
+  std::ofstream(root / "nothing.yaml") << "model: no_such_model\n"
+                                          "discretize: {sample_time: 2.0e-4, method: zoh}\n"
+                                          "emit: {name: Nothing}\n";
+  const auto refused = run_rtmor("compile --list-outputs " + quoted(root / "nothing.yaml"));
+  CHECK(refused.exit_code == 2);
+  CHECK(refused.err.find("no_such_model") != std::string::npos);
+  CHECK(refused.out.empty());  // no partial listing
+
+  const auto both = run_rtmor("compile --list-outputs --check " + quoted(root / "spec.yaml"));
+  CHECK(both.exit_code == 2);
+  CHECK(both.err.find("excludes") != std::string::npos);
 }
 
 TEST_CASE("compile -o overrides emit.dir and --strict fails without writing when float is unsafe") {
