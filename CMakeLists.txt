@@ -69,7 +69,7 @@ endif()
 # Installation and the CMake package a rig build finds with find_package(rtmor).
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
-install(TARGETS rtmor RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS rtmor rtmor-fake-udp-target RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 set_target_properties(rtmor_runtime PROPERTIES EXPORT_NAME runtime)
 install(TARGETS rtmor_runtime EXPORT rtmorTargets)
 install(DIRECTORY runtime/rtmor DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

@@ -11,6 +11,15 @@ target_compile_definitions(rtmor_tests PRIVATE
   RTMOR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(rtmor_tests rtmor)
 
+# The rtmor package as a rig team gets it: this build installed into a prefix of the build tree,
+# once, for the tests that build a project against it (fixture rtmor_installed: docs_first_rig,
+# example_washer_rig_installed_package).
+set(RTMOR_TEST_PREFIX ${PROJECT_BINARY_DIR}/tests/installed_rtmor)
+add_test(NAME installed_package_setup
+         COMMAND sh -c "rm -rf \"$1\" && \"$2\" --install \"$3\" --prefix \"$1\" >/dev/null"
+                 sh ${RTMOR_TEST_PREFIX} ${CMAKE_COMMAND} ${PROJECT_BINARY_DIR})
+set_tests_properties(installed_package_setup PROPERTIES FIXTURES_SETUP rtmor_installed)
+
 add_subdirectory(unit)
 add_subdirectory(analysis)
 add_subdirectory(cli)

@@ -1,6 +1,15 @@
-// A fake external I/O target on loopback for the UDP backend tests: a thread that answers each
-// command datagram with a sensor datagram (force = gain * current, displacement = the current,
-// acceleration = 0), and can drop replies or stop answering to exercise loss and timeouts.
+// A fake external I/O target for the UDP backend (rt/udp_rig_io.hpp): a thread that answers
+// each command datagram with a sensor datagram, and can drop replies or stop answering to
+// exercise loss and timeouts. Two kinds of answer:
+//   - the echo (the default): force = gain * current, displacement = the current, acceleration
+//     = 0; it checks the transport, not the physics;
+//   - the simulated rig (SimulatedRigParameters given): each command is applied to a
+//     SimulatedRig (rt/simulated_rig.hpp) for one period, and the reply carries its load cell
+//     force, displacement and acceleration after that period, what the loop would read from the
+//     rig in process at its next cycle; a HIL loop over UDP then behaves like one on the
+//     simulated rig, with the network in between.
+// Used in process by tests/runtime/test_udp.cpp and as the installed rtmor-fake-udp-target
+// (fake_udp_target_main.cpp).
 #pragma once
 
 #include <arpa/inet.h>
@@ -11,9 +20,11 @@
 
 #include <atomic>
 #include <cstdint>
+#include <optional>
 #include <thread>
 
 #include "rtmor/rt/clock.hpp"
+#include "rtmor/rt/simulated_rig.hpp"
 #include "rtmor/rt/udp_datagram.hpp"
 #include "rtmor/rt/udp_rig_io.hpp"
 
@@ -21,9 +32,16 @@ namespace rtmor::test {
 
 class FakeUdpTarget {
  public:
-  explicit FakeUdpTarget(double gain) : gain_(gain) {
+  // Binds `port` on every local address (0: any free port; port() says which); throws
+  // std::runtime_error when the socket cannot be bound.
+  // With `rig`, the answers come from a simulated rig with those parameters (`gain` unused).
+  explicit FakeUdpTarget(double gain, std::uint16_t port = 0,
+                         const std::optional<rt::SimulatedRigParameters>& rig = std::nullopt)
+      : gain_(gain) {
+    if (rig)
+      rig_.emplace(*rig);  // throws std::invalid_argument for parameters the rig refuses
     sockaddr_in bound{};
-    fd_ = rt::open_udp_socket(0, bound);
+    fd_ = rt::open_udp_socket(port, bound);
     port_ = ntohs(bound.sin_port);
     thread_ = std::thread([this] { run(); });
   }
@@ -65,9 +83,16 @@ class FakeUdpTarget {
       reply.ack = command.sequence;
       reply.send_ns = rt::monotonic_now();
       reply.echo_ns = command.send_ns;
-      reply.values[0] = gain_ * command.values[0];
-      reply.values[1] = command.values[0];
-      reply.flags = rt::kFlagDisplacementValid;
+      if (rig_) {
+        rig_->write_current(command.values[0]);
+        rig_->read_force(reply.values[0]);
+        rig_->read_motion(reply.values[1], reply.values[2]);
+        reply.flags = rt::kFlagDisplacementValid | rt::kFlagAccelerationValid;
+      } else {
+        reply.values[0] = gain_ * command.values[0];
+        reply.values[1] = command.values[0];
+        reply.flags = rt::kFlagDisplacementValid;
+      }
       const std::uint32_t every = drop_every_.load();
       if (every != 0 && sequence % every == 0) {
         dropped_.fetch_add(1);
@@ -81,6 +106,7 @@ class FakeUdpTarget {
   }
 
   double gain_;
+  std::optional<rt::SimulatedRig> rig_;  // touched by the answering thread only, once started
   int fd_ = -1;
   std::uint16_t port_ = 0;
   std::atomic<bool> stop_{false}, silent_{false}, garbage_{false};

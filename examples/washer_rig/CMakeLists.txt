@@ -23,20 +23,16 @@ option(WASHER_RIG_CHECK "Check the committed generated/ sources instead of regen
 
 find_package(rtmor 0.1 REQUIRED)
 
-# The spec reads the Adams export of the multi-DOF washer on its feet; a changed model file
-# re-runs the generation (or the check).
-set(model ${CMAKE_CURRENT_SOURCE_DIR}/../../models/washer_multibody/feet/washer)
-set(model_files)
-foreach(ext m a b c d)
-  list(APPEND model_files ${model}.${ext})
-endforeach()
 if(WASHER_RIG_CHECK)
   set(check CHECK)
 else()
   set(check)
 endif()
-rtmor_add_model(washer_model SPEC washer_rig.yaml DIRECTORY generated
-                HEADERS WasherRigModel.hpp DEPENDS ${model_files} ${check})
+# WasherRigModel.hpp in generated/ (washer_rig.yaml's emit.dir). rtmor lists at configure time
+# what the spec generates and reads (the Adams export of the multi-DOF washer on its feet), so a
+# changed model file re-runs the generation (or the check); HEADERS is checked against that
+# list (docs/cmake.md).
+rtmor_add_model(washer_model SPEC washer_rig.yaml HEADERS WasherRigModel.hpp ${check})
 
 add_executable(washer_rig main.cpp)
 target_link_libraries(washer_rig PRIVATE washer_model rtmor::runtime)

@@ -1,6 +1,6 @@
-# Runs as `cmake -P` (tests/examples/CMakeLists.txt): installs BUILD_DIR into a temporary
-# prefix, configures and builds SOURCE_DIR/examples/washer_rig against it with the check of the
-# committed generated sources, runs 1 s of the loop and checks its summary JSON, runs it again
+# Runs as `cmake -P` (tests/examples/CMakeLists.txt): configures and builds
+# SOURCE_DIR/examples/washer_rig against the rtmor installed in PREFIX (the fixture
+# rtmor_installed) with the check of the committed generated sources, runs 1 s of the loop and checks its summary JSON, runs it again
 # with its log on a full disk; then checks that an altered generated header fails the build.
 cmake_minimum_required(VERSION 3.25)
 
@@ -12,7 +12,7 @@ function(run_step what)
   set(step_output "${out}" PARENT_SCOPE)
 endfunction()
 
-set(prefix ${WORK_DIR}/prefix)
+set(prefix ${PREFIX})
 set(build ${WORK_DIR}/build)
 file(REMOVE_RECURSE ${WORK_DIR})
 set(configure_args -G ${GENERATOR} -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH=${prefix}
@@ -21,7 +21,6 @@ if(CXX_LAUNCHER)
   list(APPEND configure_args -DCMAKE_CXX_COMPILER_LAUNCHER=${CXX_LAUNCHER})
 endif()
 
-run_step("install" ${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${prefix})
 run_step("configure" ${CMAKE_COMMAND} -S ${SOURCE_DIR}/examples/washer_rig -B ${build}
          ${configure_args})
 run_step("build (with rtmor compile --check)" ${CMAKE_COMMAND} --build ${build})
@@ -144,5 +143,9 @@ if(rc EQUAL 0)
 endif()
 if(NOT "${out}${err}" MATCHES "differs [^\n]*WasherRigModel.hpp")
   message(FATAL_ERROR "the stale check failed without naming the header:\n${out}\n${err}")
+endif()
+# ... and with the one command that regenerates it.
+if(NOT "${out}${err}" MATCHES "to regenerate them, run: rtmor compile [^\n]*/washer_rig.yaml\n")
+  message(FATAL_ERROR "the stale check failed without the command that regenerates:\n${out}")
 endif()
 message(STATUS "stale generated header rejected: ${out}")

@@ -29,9 +29,9 @@ add_test(NAME runtime_headers_compile_cxx17_werror
                  -Wsign-conversion -Wshadow -Werror -fsyntax-only
                  -I${PROJECT_SOURCE_DIR}/runtime ${CMAKE_CURRENT_SOURCE_DIR}/all_runtime_headers.cpp)
 
-# The fake UDP I/O target as a process of its own (test_udp_process.cpp runs it).
-add_executable(rtmor-fake-udp-target fake_udp_target_main.cpp)
-target_link_libraries(rtmor-fake-udp-target PRIVATE rtmor::runtime rtmor_warnings)
+# The fake UDP I/O target (tools/fake_udp_target.hpp): in process (test_udp.cpp) and as the
+# process rtmor-fake-udp-target (test_udp_process.cpp runs it).
+target_include_directories(rtmor_tests PRIVATE ${PROJECT_SOURCE_DIR}/tools)
 target_compile_definitions(rtmor_tests PRIVATE
   RTMOR_FAKE_UDP_TARGET_EXE="$<TARGET_FILE:rtmor-fake-udp-target>")
 add_dependencies(rtmor_tests rtmor-fake-udp-target)

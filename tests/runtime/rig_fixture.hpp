@@ -45,7 +45,7 @@ struct RigFixture {
   }
 };
 
-// A 300-cycle loop at 1 kHz against a fake UDP I/O target (tests/runtime/fake_udp_target.hpp),
+// A 300-cycle loop at 1 kHz against a fake UDP I/O target (tools/fake_udp_target.hpp),
 // which echoes the current as the displacement: static inverse controller, the overrun policy
 // off (these are not latency tests), the displacement limit opened (the echo is not a physical
 // value) and a watchdog of `watchdog_cycles`.
