@@ -1,5 +1,5 @@
 // The UDP backend with the fake target on loopback: the datagram layout, round trips,
-// sequence-gap loss accounting, malformed datagrams, and timeouts.
+// sequence-gap loss accounting, malformed datagrams, timeouts, and the target's simulated rig.
 #include <doctest/doctest.h>
 
 #include "fake_udp_target.hpp"
@@ -7,6 +7,7 @@
 #include "rtmor/rt/udp_rig_io.hpp"
 
 #include <chrono>
+#include <cmath>
 #include <cstdint>
 #include <thread>
 
@@ -113,6 +114,40 @@ TEST_CASE("udp backend: a silent target times out after the receive timeout, rea
   CHECK(elapsed >= 5 * settings.receive_timeout);  // each read waited its full timeout
   CHECK(force == doctest::Approx(0.5));            // the previous value is held
   CHECK(io.statistics().stale - stale_before == 5);
+}
+
+TEST_CASE("the fake target's simulated rig answers with the in-process rig's readings") {
+  // rtmor-fake-udp-target --simulate: each command drives a SimulatedRig for one period and the
+  // reply carries its readings after it, which is what the loop would read from the same rig
+  // in process at its next cycle. Compared bit for bit over 200 commands of a 5 Hz, 0.01 A
+  // sine current (the shaker moving a fraction of a millimetre against the strut's friction).
+  SimulatedRigParameters parameters;
+  parameters.period_s = 1e-3;
+  parameters.strut.preload_n = 2.0;  // a force reading that is not 0 from the first cycle
+  rtmor::test::FakeUdpTarget target(0.0, 0, parameters);
+  SimulatedRig in_process(parameters);
+  UdpSettings settings;
+  settings.target_port = target.port();
+  settings.receive_timeout = 1'000'000'000;  // 1 s: every reply is read, however loaded the machine
+  UdpRigIo io(settings);
+  int compared = 0;
+  for (int k = 0; k < 200; ++k) {
+    const double current = 0.01 * std::sin(2 * M_PI * 5.0 * k * parameters.period_s);
+    io.write_current(current);
+    in_process.write_current(current);
+    double force = 0, x = 0, a = 0, expected_force = 0, expected_x = 0, expected_a = 0;
+    REQUIRE(io.read_force(force) == ReadStatus::fresh);
+    io.read_motion(x, a);
+    in_process.read_force(expected_force);
+    in_process.read_motion(expected_x, expected_a);
+    CHECK(force == expected_force);
+    CHECK(x == expected_x);
+    CHECK(a == expected_a);
+    compared += force == expected_force && x == expected_x && a == expected_a;
+  }
+  CHECK(compared == 200);
+  CHECK(io.statistics().lost == 0);
+  CHECK(in_process.displacement() != 0.0);  // the rig moved: the comparison is not of zeros
 }
 
 #include "rig_fixture.hpp"

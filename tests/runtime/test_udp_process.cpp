@@ -13,11 +13,13 @@
 #include <fstream>
 #include <string>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include "rig_fixture.hpp"
 #include "rtmor/rt/hil_loop.hpp"
 #include "rtmor/rt/udp_rig_io.hpp"
+#include "support/run_command.hpp"
 #include "support/temp_dir.hpp"
 
 extern char** environ;
@@ -128,4 +130,24 @@ TEST_CASE("udp backend across processes: a HIL loop runs to its end over the soc
   // One command per cycle reached the other process.
   CHECK(static_cast<unsigned long>(target.commands()) == io.statistics().sent);
   CHECK(io.statistics().sent >= 250);
+}
+
+TEST_CASE("rtmor-fake-udp-target refuses option values that mean nothing, naming them") {
+  using rtmor::test::run_command;
+  const std::string exe = RTMOR_FAKE_UDP_TARGET_EXE;
+  for (const auto& [arguments, message] : std::vector<std::pair<std::string, std::string>>{
+           {"--port 99999", "--port: '99999' is not a port number in [0, 65535]"},
+           {"--port -1", "--port: '-1' is not a port number"},
+           {"--gain nan", "--gain: 'nan' is not a finite number"},
+           {"--drop-every 1.5", "--drop-every: '1.5' is not a whole number"},
+           {"--simulate 1000", "--simulate: '1000' is not a period in (0, 1] s"},
+           {"--simulate 0", "--simulate: '0' is not a period"},
+           {"--port-file", "--port-file needs a value"},
+           {"--colour red", "unknown option --colour"}}) {
+    CAPTURE(arguments);
+    const auto result = run_command(exe + " " + arguments, 10);
+    CHECK(result.exit_code == 2);
+    CHECK(result.err.find(message) != std::string::npos);
+    CHECK(result.out.empty());  // refused before binding: no "listening on port"
+  }
 }
