@@ -2,8 +2,9 @@
 # docs/first-rig.md as a reader follows it: every fenced block tagged `file=NAME` is written to
 # NAME in an empty project folder, and every block tagged `run` is run there, in page order,
 # with the rtmor installed in PREFIX first on PATH (RTMOR_PREFIX set, as the page's `setup`
-# block has it). A block that is not tagged file=, run, setup or output fails the test, so
-# that no block of the page goes untested. The C and C++ code is built with the project's
+# block has it). Blocks tagged `setup` (what this test does its own way), `output` or `figure`
+# are shown only; a block tagged none of these fails the test, so that no block of the page
+# goes untested by mistake. The C and C++ code is built with the project's
 # warnings as errors. Then the page's promises about rtmor_add_model are checked on the same
 # project: a changed model file regenerates the header at the next build, and a HEADERS entry
 # the spec does not generate is a configure error that names it.
@@ -36,8 +37,8 @@ awk -v project="$project" -v work="$work" '
       system("mkdir -p \"" directory "\"")
     } else if (info ~ /(^| )run( |$)/) {
       target = sprintf("%s/run_%02d.sh", work, ++runs)
-    } else if (info !~ /(^| )(setup|output)( |$)/) {
-      fail("a fenced block tagged neither file=NAME, run, setup nor output: " $0)
+    } else if (info !~ /(^| )(setup|output|figure)( |$)/) {
+      fail("a fenced block tagged neither file=NAME, run, setup, output nor figure: " $0)
     }
     next
   }
