@@ -205,7 +205,7 @@ int run(const RigConfig& config, const rt::FaultPlan& faults, const std::string&
               rt::summarize(monitor.wake_latency()).p99_us,
               rt::summarize(monitor.execution_time()).p99_us,
               rt::describe_run_end(result, safety, monitor).c_str());
-  if (safety.trip_count() > 0 && safety.trip_at(0).cause == rt::TripCause::overrun_policy)
+  if (rt::first_trip_was(safety, rt::TripCause::overrun_policy))
     std::printf(
         "That is the right stop on a rig. On a machine without real-time guarantees, run it\n"
         "best-effort with the policy off in the --rig file (overruns are still counted):\n"

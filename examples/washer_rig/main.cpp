@@ -280,8 +280,7 @@ int run(const Options& o) {
   }
   trips += "]";
   const std::string ending = rt::describe_run_end(result, safety, monitor);
-  const bool stopped_by_overruns =
-      safety.trip_count() > 0 && safety.trip_at(0).cause == rt::TripCause::overrun_policy;
+  const bool stopped_by_overruns = rt::first_trip_was(safety, rt::TripCause::overrun_policy);
   const double rpm_reached =
       machine.drum_speed_rad_s(static_cast<double>(monitor.cycles()) * Reduced::kSamplePeriod) *
       60.0 / (2.0 * M_PI);

@@ -13,6 +13,15 @@ namespace {
 bool contains(const std::string& text, const std::string& part) {
   return text.find(part) != std::string::npos;
 }
+
+// 1000 cycles at 1 kHz of which the 30 from cycle 200 on each take 3 ms longer than the
+// period, after the 100 ms grace: enough for either rule of the overrun policy to stop the loop.
+void inject_30_overruns(rtmor::rt::HilLoopConfig& config) {
+  config.releases = 1000;
+  config.faults.overrun_cycle = 200;
+  config.faults.overrun_count = 30;
+  config.faults.overrun_extra = 3'000'000;
+}
 }  // namespace
 
 TEST_CASE("run end: a run that reaches its end says so with its cycle count") {
@@ -28,13 +37,9 @@ TEST_CASE("run end: a run that reaches its end says so with its cycle count") {
 }
 
 TEST_CASE("run end: the overrun policy names its rule, the period and the latencies") {
-  // 30 cycles from cycle 200 on each take 3 ms longer than the 1 ms period: the 10th overrun
-  // in a row stops the loop (the default policy), after the 100 ms grace.
+  // The 10th overrun in a row stops the loop (the default policy).
   rtmor::test::RigFixture<1000> f;
-  f.config.releases = 1000;
-  f.config.faults.overrun_cycle = 200;
-  f.config.faults.overrun_count = 30;
-  f.config.faults.overrun_extra = 3'000'000;
+  inject_30_overruns(f.config);
   f.config.overrun.max_in_window = 0;  // only the consecutive rule can fire
   HilLoop<decltype(f.model)> loop(f.model, f.rig, &f.rig, f.rig, f.config, nullptr);
   const HilRunResult result = loop.run();
@@ -55,10 +60,7 @@ TEST_CASE("run end: the overrun policy names its rule, the period and the latenc
 
 TEST_CASE("run end: the window rule of the overrun policy is named as such") {
   rtmor::test::RigFixture<1000> f;
-  f.config.releases = 1000;
-  f.config.faults.overrun_cycle = 200;
-  f.config.faults.overrun_count = 30;
-  f.config.faults.overrun_extra = 3'000'000;
+  inject_30_overruns(f.config);
   f.config.overrun.max_consecutive = 0;  // only the window rule can fire
   f.config.overrun.max_in_window = 5;
   HilLoop<decltype(f.model)> loop(f.model, f.rig, &f.rig, f.rig, f.config, nullptr);

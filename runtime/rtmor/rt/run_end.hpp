@@ -79,6 +79,11 @@ inline std::string describe_trip(const Trip& trip, const SafetyLimits& limits,
   return "an unknown trip";
 }
 
+// True when the run's first trip (the one that stopped it) had `cause`.
+inline bool first_trip_was(const SafetySupervisor& safety, TripCause cause) noexcept {
+  return safety.trip_count() > 0 && safety.trip_at(0).cause == cause;
+}
+
 // "ran to the end (N cycles)" or "stopped safely at t = 1.102 s (cycle 5510): <the first
 // trip's clause>".
 inline std::string describe_run_end(const HilRunResult& result, const SafetySupervisor& safety,
