@@ -94,6 +94,15 @@ template SparseStateSpace select_signals(const SparseStateSpace&,
                                          const std::optional<std::vector<std::string>>&,
                                          const SourceLocation&);
 
+std::vector<std::string> compile_output_names(const CompileSpec& spec) {
+  std::vector<std::string> names = {spec.name + ".hpp"};
+  if (spec.c_wrapper) {
+    names.push_back(spec.name + "_c.h");
+    names.push_back(spec.name + "_c.cpp");
+  }
+  return names;
+}
+
 CompileOutput compile_model(const CompileSpec& spec) {
   LoadOptions load_options;
   load_options.units = spec.units;
@@ -124,6 +133,9 @@ CompileOutput compile_model(const CompileSpec& spec) {
     const ReductionResult reduction = reduce_balanced(full, *spec.reduce, spec.reduce_sources);
     provenance.hsv = reduction.hsv;
     provenance.reduction_notes = reduction.notes_text();
+    provenance.reduction_method = std::string(to_string(spec.reduce->method));
+    provenance.kept_unstable = reduction.kept_unstable;
+    provenance.kept_stable = reduction.order - reduction.kept_unstable;
     if (std::isfinite(reduction.error_bound)) {
       provenance.error_bound = reduction.error_bound;
       result.summary += fmt::format(
@@ -148,6 +160,8 @@ CompileOutput compile_model(const CompileSpec& spec) {
     model = to_dense(full);
   }
   result.reduced = model;
+  if (!model.is_discrete())
+    provenance.continuous_A = model.A;
 
   if (spec.discretize) {
     if (model.is_discrete())

@@ -1,6 +1,6 @@
 // A HIL setup for the loop tests: the demo's generated 1-DOF washer (rig_demo/
-// demo_washer_model.hpp) in the simulated rig, with the demo's default gains and a sinusoidal
-// excitation force on the washer.
+// demo_washer_model.hpp) in the simulated rig, with the rig file's defaults (the runtime's PID
+// tuning) and a sinusoidal excitation force on the washer.
 #pragma once
 
 #include <cmath>
@@ -45,7 +45,7 @@ struct RigFixture {
   }
 };
 
-// A 300-cycle loop at 1 kHz against a fake UDP I/O target (tests/runtime/fake_udp_target.hpp),
+// A 300-cycle loop at 1 kHz against a fake UDP I/O target (tools/fake_udp_target.hpp),
 // which echoes the current as the displacement: static inverse controller, the overrun policy
 // off (these are not latency tests), the displacement limit opened (the echo is not a physical
 // value) and a watchdog of `watchdog_cycles`.
