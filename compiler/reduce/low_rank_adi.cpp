@@ -268,9 +268,12 @@ struct LowRankAdi::State {
     initial = false;
   }
 
-  // Iterates until every equation's relative residual is at most `tolerance`.
+  // Iterates until every equation's relative residual is at most `tolerance`. Each call has
+  // its own budget of options.max_iterations steps, as each rerun had before continuation
+  // replaced it: a continuation to a tighter tolerance is no cheaper per digit.
   void run(double tolerance) {
     const auto start = std::chrono::steady_clock::now();
+    const Index first_iteration = iteration;
     const double nan = std::numeric_limits<double>::quiet_NaN();
     for (Equation& eq : equations) {
       eq.take_back_factor();
@@ -288,7 +291,7 @@ struct LowRankAdi::State {
         refill();
       const Complex p = queue.front();
       const Index steps = p.imag() == 0.0 ? 1 : 2;
-      if (iteration + steps > options.max_iterations)
+      if (iteration - first_iteration + steps > options.max_iterations)
         throw_not_converging(active, iteration, tolerance, "did not converge");
       queue.pop_front();
       if (shared_solver) {  // a symmetric pencil: one solve for both right-hand sides

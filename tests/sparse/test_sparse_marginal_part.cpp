@@ -23,6 +23,13 @@ ReductionOptions sparse_options() {
   ReductionOptions options;
   options.path = ReductionPath::kSparse;
   options.adi.residual_tolerance = 1e-12;
+  // The HSVs are compared to 1e-12-level accuracy, so ADI runs to 1e-12 on a lightly damped
+  // free lattice (alpha = 0, beta = 1e-3), which takes 371 steps with the 2N shifted solves and
+  // more than the default budget of 400 with the N x N second-order ones: the two agree to
+  // round-off, but the projection shifts (Ritz values of a projected, non-normal pencil) move
+  // in their fourth digit with it. The step count is not what these tests check; the budget is
+  // raised so that they test the HSVs, not the last few shifts.
+  options.adi.max_iterations = 800;
   return options;
 }
 
