@@ -71,12 +71,15 @@ std::unique_ptr<BalancingPath> resolved_balancing(
   };
   ReductionOptions tighter = options;
   std::string stopped;
+  bool continued = false;
   while (!options.adi_tolerance_given && !unresolved(*path).empty() &&
          adi_tolerance > kTightestAdiTolerance) {
     tighter.adi.residual_tolerance =
         std::max(kTightestAdiTolerance, adi_tolerance * kTighteningFactor);
     try {
-      if (!path->continue_to_tolerance(tighter.adi.residual_tolerance))
+      if (path->continue_to_tolerance(tighter.adi.residual_tolerance))
+        continued = true;
+      else
         path = balancing_for(forms, choice, tighter, use);
     } catch (const NumericalError& e) {
       stopped = fmt::format("; at {:g} it stopped ({}), so the factors of {:g} are used",
@@ -85,13 +88,32 @@ std::unique_ptr<BalancingPath> resolved_balancing(
     }
     adi_tolerance = tighter.adi.residual_tolerance;
   }
+  // A continued iteration's shifts were chosen for the looser tolerances it passed through: on
+  // the far-apart 10 x 50 heat lattice (Wachspress shifts) continuing 1e-10 -> 1e-14 took 30
+  // steps and left σ₅, σ₆ 1.3e-6 and 2.0e-6 off, where one run at 1e-14 takes 23 and is within
+  // 3.3e-7. So when σ are still unresolved at the tightest tolerance, one run from the start at
+  // that tolerance is tried, and kept if it resolves more of them.
+  std::string restarted;
+  if (continued && stopped.empty() && adi_tolerance <= kTightestAdiTolerance &&
+      !unresolved(*path).empty()) {
+    try {
+      std::unique_ptr<BalancingPath> cold = balancing_for(forms, choice, tighter, use);
+      if (unresolved(*cold).size() < unresolved(*path).size()) {
+        path = std::move(cold);
+        restarted = fmt::format(" and then rerun from the start at {:g}, which resolved more",
+                                adi_tolerance);
+      }
+    } catch (const NumericalError&) {
+      // the continued factors stay; their unresolved σ are warned about below
+    }
+  }
   path->end_refinement();
   if (adi_tolerance != options.adi.residual_tolerance || !stopped.empty()) {
     notes.push_back(
         {NoteCode::kAdiToleranceTightened,
          fmt::format("sparse path: the {} Hankel singular values were not resolved to {:g} "
-                     "relative at the default --adi-tol {:g}; ADI was continued to {:g}{}",
-                     what, kHsvResolution, options.adi.residual_tolerance, adi_tolerance,
+                     "relative at the default --adi-tol {:g}; ADI was continued to {:g}{}{}",
+                     what, kHsvResolution, options.adi.residual_tolerance, adi_tolerance, restarted,
                      stopped)});
   }
   const std::vector<Index> left = unresolved(*path);

@@ -41,6 +41,35 @@ Vector block_sigma(const Matrix& product, Index rows, Index cols, Index count) {
   return out;
 }
 
+// The smaller of the two factors' residual reductions from iterates `c`, `o` to the final ones:
+// the slower factor sets how much of the error a change represents.
+double residual_reduction(const LowRankGramians& run, const Iterate& c, const Iterate& o) {
+  return std::min(c.residual / run.controllability.residual_history.back(),
+                  o.residual / run.observability.residual_history.back());
+}
+
+// The exponent a of e(R) ∝ R^a, the error of σ_i as a function of the residual R, fitted to the
+// changes c_near (residual reduction q_near) and c_far (q_far > q_near) since two earlier
+// iterates: c = e_final · (q^a − 1), so c_far / c_near = (q_far^a − 1) / (q_near^a − 1), which
+// increases with a. Only a < 1 is fitted (at a >= 1 the first-order rule holds or is pessimistic);
+// below kSmallestHsvRateExponent the σ have stalled and the floor is returned.
+double hsv_rate_exponent(double c_near, double q_near, double c_far, double q_far) {
+  const auto ratio = [&](double a) {
+    return (std::pow(q_far, a) - 1.0) / (std::pow(q_near, a) - 1.0);
+  };
+  const double observed = c_far / c_near;
+  if (!(observed < ratio(1.0)))
+    return 1.0;
+  double lo = kSmallestHsvRateExponent, hi = 1.0;
+  if (!(observed > ratio(lo)))
+    return lo;
+  for (int step = 0; step < 60; ++step) {  // bisection to about 1e-18 in a
+    const double mid = 0.5 * (lo + hi);
+    (ratio(mid) < observed ? lo : hi) = mid;
+  }
+  return lo;  // the smaller end: the larger error estimate
+}
+
 }  // namespace
 
 HsvAccuracy estimate_hsv_accuracy(const Matrix& product, const Vector& sigma,
@@ -56,17 +85,37 @@ HsvAccuracy estimate_hsv_accuracy(const Matrix& product, const Vector& sigma,
   out.earlier_columns_observability = o.columns;
   if (c.columns == 0 || o.columns == 0)
     return out;  // compared with the start: nothing is known
-  // The smaller of the two residual reductions since the earlier iterate: the slower factor
-  // sets how much of the error the change represents.
-  const double reduction = std::min(c.residual / run.controllability.residual_history.back(),
-                                    o.residual / run.observability.residual_history.back());
+  const double reduction = residual_reduction(run, c, o);
   const Vector earlier = block_sigma(product, o.columns, c.columns, k);
+
+  // The iterate of a hundred times the final residual, when it is a different one: the rate
+  // at which the σ actually converge (see the header).
+  const Iterate c_far = earlier_iterate(run.controllability, kResidualStep * kResidualStep);
+  const Iterate o_far = earlier_iterate(run.observability, kResidualStep * kResidualStep);
+  const bool has_far = c_far.columns > 0 && o_far.columns > 0 &&
+                       (c_far.columns < c.columns || o_far.columns < o.columns);
+  const double far_reduction = has_far ? residual_reduction(run, c_far, o_far) : 0.0;
+  const Vector far = has_far && far_reduction > reduction
+                         ? block_sigma(product, o_far.columns, c_far.columns, k)
+                         : Vector();
+
   for (Index i = 0; i < k; ++i) {
     if (!(sigma(i) > 0.0 && earlier(i) > 0.0))
       continue;  // σ_i appeared after the earlier iterate: 1
     const double change = std::abs(sigma(i) - earlier(i)) / sigma(i);
-    out.relative_error(i) =
-        change > kExtrapolatedChange ? std::min(1.0, change) : change / (reduction - 1.0);
+    if (change > kExtrapolatedChange) {
+      out.relative_error(i) = std::min(1.0, change);
+      continue;
+    }
+    double exponent = 1.0;
+    if (far.size() == k && far(i) > 0.0 && change > 0.0) {
+      // Only a far iterate in the first-order regime too: where σ_i was still forming there,
+      // its change says nothing of the rate near the end.
+      const double far_change = std::abs(sigma(i) - far(i)) / sigma(i);
+      if (far_change <= kExtrapolatedChange)
+        exponent = hsv_rate_exponent(change, reduction, far_change, far_reduction);
+    }
+    out.relative_error(i) = std::min(1.0, change / (std::pow(reduction, exponent) - 1.0));
   }
   return out;
 }

@@ -28,6 +28,20 @@
 //   not rerun (estimates <= 1e-7); rail_1357 still is, once, at 1e-12 (its σ₃ estimated 1.6e-6
 //   at 1e-10 against an actual 9.8e-8), and so is the 20 x 40 lattice with one input and one
 //   output (σ₆ still moving 2e-2 in the last step, actual error 2e-7).
+//   The first-order rule assumes the error of σ_i falls as fast as the residual. Where it falls
+//   slower the rule is optimistic: continued ADI on the far-apart 10 x 50 heat lattice at 1e-14
+//   estimated σ₁ 1.8e-8 against an actual 2.3e-8, and σ₅ 8.8e-7 against 1.3e-6 (resolved by
+//   the estimate, not in fact). So the rate is measured, not assumed, where the factors have a
+//   second earlier iterate, that of a hundred times the final residual (reduction q'): with
+//   e(R) ∝ R^a, the two changes c_i, c_i' fix a (c_i' / c_i = (q'^a − 1)/(q^a − 1)), and the
+//   error left is c_i / (q^a − 1). Only a < 1 is used (a larger rate keeps the first-order
+//   estimate, which is then pessimistic), with a floor kSmallestHsvRateExponent for σ that have
+//   stalled, and only where σ_i changed by at most kExtrapolatedChange since the far iterate
+//   too (where it was still forming there, the power law does not reach back that far: one run
+//   at 1e-14 on that lattice, whose far iterate is 4e5 times the final residual, would fit
+//   a = 0.8 from σ₃..σ₆ changes of 1.5e-2 to 5.6e-2 and warn about σ known to be within 3.3e-7).
+//   On that lattice's continued run a came out about 0.5, and the estimates 4 to 5 times the
+//   errors.
 //   A σ_i absent from the earlier iterate, or an earlier iterate that is the start, gives 1.
 //
 // Numerical aspects
@@ -55,6 +69,9 @@ inline constexpr double kResidualStep = 10.0;
 // The largest change c_i that is extrapolated (divided by q − 1); above it σ_i is still forming
 // and the change itself is the estimate.
 inline constexpr double kExtrapolatedChange = 1e-2;
+// The smallest rate exponent a fitted (e(R) ∝ R^a): below it the σ have stalled and the
+// estimate, c_i / (q^a − 1), would grow without bound; at a = 0.1 and q = 10 it is 3.9 c_i.
+inline constexpr double kSmallestHsvRateExponent = 0.1;
 // The relative accuracy the leading σ must reach to count as resolved.
 inline constexpr double kHsvResolution = 1e-6;
 

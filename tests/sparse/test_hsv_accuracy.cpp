@@ -114,6 +114,50 @@ TEST_CASE("HSV accuracy estimate: the change extrapolated by the residual reduct
   CHECK(a.relative_error(0) == doctest::Approx(change / 999.0).epsilon(1e-12));
 }
 
+namespace {
+
+// M = [a b c], one observability column throughout, σ₁ of a prefix its norm: the prefixes of 1
+// and 2 columns give σ₁ = 1 − c_far and 1 − c_near, the whole row σ₁ = 1.
+Matrix row_with_prefix_norms(double c_far, double c_near) {
+  const double n1 = 1.0 - c_far, n2 = 1.0 - c_near;
+  Matrix m(1, 3);
+  m << n1, std::sqrt(n2 * n2 - n1 * n1), std::sqrt(1.0 - n2 * n2);
+  return m;
+}
+
+}  // namespace
+
+TEST_CASE("HSV accuracy estimate: the rate fitted where sigma converges slower than the residual") {
+  // Controllability residuals 1e-6, 1e-7, 1e-8: the iterate of 10 times the final residual is the
+  // second (q = 10), that of 100 times the first (q' = 100). The observability factor has one
+  // column and a far larger reduction, so the controllability factor's q and q' count.
+  LowRankGramians run;
+  run.controllability.residual_history = {1e-6, 1e-7, 1e-8};
+  run.controllability.column_history = {1, 2, 3};
+  run.observability.residual_history = {1e-2, 1e-2, 1e-9};
+  run.observability.column_history = {1, 1, 1};
+  const Vector one = Vector::Ones(1);
+
+  // An error falling as √R, e = 1e-4 at the end: c = e (q^0.5 − 1), c' = e (q'^0.5 − 1) = 9e-4.
+  // The first-order rule alone would say c / (q − 1) = 2.4e-5, four times too small.
+  const double e = 1e-4;
+  const double c_near = e * (std::sqrt(10.0) - 1.0), c_far = e * 9.0;
+  HsvAccuracy a = estimate_hsv_accuracy(row_with_prefix_norms(c_far, c_near), one, run);
+  CHECK(a.relative_error(0) == doctest::Approx(e).epsilon(1e-6));
+
+  // An error falling as R² (faster than the residual): the first-order estimate c / (q − 1) is
+  // kept, pessimistic by q + 1 = 11 here.
+  const double fast_near = e * 99.0, fast_far = e * 9999.0;
+  a = estimate_hsv_accuracy(row_with_prefix_norms(fast_far, fast_near), one, run);
+  CHECK(a.relative_error(0) == doctest::Approx(fast_near / 9.0).epsilon(1e-6));
+
+  // Stalled: σ₁ moved as much in the last decade of the residual as in the two: the rate's
+  // floor, c / (10^0.1 − 1) = 3.9 c.
+  a = estimate_hsv_accuracy(row_with_prefix_norms(1.0001e-6, 1e-6), one, run);
+  CHECK(a.relative_error(0) ==
+        doctest::Approx(1e-6 / (std::pow(10.0, kSmallestHsvRateExponent) - 1.0)).epsilon(1e-6));
+}
+
 TEST_CASE("far-apart heat lattice: sigma_1 low at --adi-tol 1e-10 is found and resolved") {
   const SparseStateSpace model = lattice_model(far_apart_lattice());
   const HsvResult dense = hsv_on(model, ReductionPath::kDense, 1e-10);
@@ -126,6 +170,10 @@ TEST_CASE("far-apart heat lattice: sigma_1 low at --adi-tol 1e-10 is found and r
   CHECK(sparse.adi_tolerance < 1e-10);
   CHECK(note_text(sparse.notes, NoteCode::kAdiToleranceTightened).find("--adi-tol 1e-10") !=
         std::string::npos);
+  // Continued to 1e-14, σ₅ and σ₆ stayed about 1.5e-6 off (and the estimate, fitting the rate at
+  // which they converge, said so); the one run from the start at 1e-14 resolved them.
+  CHECK(note_text(sparse.notes, NoteCode::kAdiToleranceTightened)
+            .find("rerun from the start at 1e-14") != std::string::npos);
 
   // What is reported now: each leading σ within its stated estimate of the dense one, or named in
   // the warning.
