@@ -325,8 +325,10 @@ Matrix anti_transpose(const Matrix& M) {
   return out;
 }
 
-// B with m > n columns has the same B B^T as the n x n factor R^T of B^T = QR.
-Matrix compress_columns(const Matrix& B) {
+// A factor with the same outer product B B^T and at most n columns: B itself when m <= n, else
+// the n x n factor R^T of B^T = QR (Hammarling's method wants a square or narrow right side).
+// Not reduce/low_rank_adi.hpp's compress_columns, which truncates a factor's rank.
+Matrix at_most_square_outer_factor(const Matrix& B) {
   if (B.cols() <= B.rows())
     return B;
   Matrix Bt = B.transpose();
@@ -338,15 +340,15 @@ Matrix compress_columns(const Matrix& B) {
 }  // namespace
 
 Matrix controllability_factor(const Matrix& T, const Matrix& B, bool discrete) {
-  return real_hammarling(T, compress_columns(B), discrete);
+  return real_hammarling(T, at_most_square_outer_factor(B), discrete);
 }
 
 Matrix observability_factor(const Matrix& T, const Matrix& C, bool discrete) {
   // Q solves T^T Q + Q T + C^T C = 0. With the reversal J, T' = J T^T J is again upper
   // quasi-triangular and J Q J solves the controllability-type equation with B' = J C^T.
   const Matrix Tflip = anti_transpose(T);
-  const Matrix U =
-      real_hammarling(Tflip, compress_columns(C.transpose()).colwise().reverse(), discrete);
+  const Matrix U = real_hammarling(
+      Tflip, at_most_square_outer_factor(C.transpose()).colwise().reverse(), discrete);
   // Q = (J U J)(J U J)^T with J U J lower triangular, so R = (J U J)^T is upper triangular.
   return anti_transpose(U);
 }
