@@ -10,6 +10,7 @@
 #include <numbers>
 #include <vector>
 
+#include "analysis/bilinear_transform.hpp"
 #include "analysis/frequency_response.hpp"
 #include "analysis/peak_frequency.hpp"
 #include "analysis/poles.hpp"
@@ -34,21 +35,6 @@ Eigen::VectorXcd eigenvalues(Matrix M) {
   for (Index i = 0; i < n; ++i)
     out(i) = {wr(i), wi(i)};
   return out;
-}
-
-// The continuous-time model with the same H∞ norm: z = (1 + s)/(1 - s), and the map of its
-// frequency ν back to the discrete ω = 2·atan(ν)/T.
-StateSpace bilinear_to_continuous(const StateSpace& d) {
-  const Index n = d.states();
-  const Eigen::PartialPivLU<Matrix> lu(Matrix::Identity(n, n) + d.A);
-  StateSpace c;
-  c.A = lu.solve(d.A - Matrix::Identity(n, n));
-  c.B = std::sqrt(2.0) * lu.solve(d.B);
-  const Eigen::PartialPivLU<Matrix> lut((Matrix::Identity(n, n) + d.A).transpose());
-  const Matrix CinvIA = lut.solve(d.C.transpose()).transpose();  // C (I + A)⁻¹
-  c.C = std::sqrt(2.0) * CinvIA;
-  c.D = d.D - CinvIA * d.B;
-  return c;
 }
 
 Matrix hamiltonian(const StateSpace& g, double gamma) {
