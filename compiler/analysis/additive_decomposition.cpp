@@ -45,6 +45,14 @@ std::pair<std::size_t, double> nearest_stable_block(const std::vector<std::compl
 
 AdditiveDecomposition decompose_stable_unstable(const Matrix& A, const Matrix& B, const Matrix& C,
                                                 const Matrix& D, bool discrete, double margin) {
+  StabilityRegion region;
+  region.margin = margin;
+  return decompose_stable_unstable(A, B, C, D, discrete, region);
+}
+
+AdditiveDecomposition decompose_stable_unstable(const Matrix& A, const Matrix& B, const Matrix& C,
+                                                const Matrix& D, bool discrete,
+                                                const StabilityRegion& region) {
   const SystemSchur schur = real_schur_of_system(A, B, C);
   const std::vector<DiagonalBlock> blocks = diagonal_blocks(schur.T);
   std::vector<std::complex<double>> lambda(blocks.size());
@@ -52,7 +60,7 @@ AdditiveDecomposition decompose_stable_unstable(const Matrix& A, const Matrix& B
   const double radius = marginal_round_off_radius(A, discrete);
   for (std::size_t k = 0; k < blocks.size(); ++k) {
     lambda[k] = block_eigenvalue(schur.eigenvalues, blocks[k]);
-    stable[k] = classify_pole(lambda[k], discrete, margin, radius) == PoleClass::kStable;
+    stable[k] = classify_pole(lambda[k], discrete, region, radius) == PoleClass::kStable;
   }
 
   // Step 2 of the header: stable poles within δ of a kept one join it, until none is.
@@ -93,10 +101,14 @@ AdditiveDecomposition decompose_stable_unstable(const Matrix& A, const Matrix& B
     throw NumericalError(fmt::format(
         "the stable part cannot be separated reliably from the {} marginal/unstable poles: the "
         "decoupling transformation has condition number {:.2e} (limit {:.0e}), the closest "
-        "stable and kept poles are {:.3e} apart; a larger --stability-margin (now {:g}) keeps "
-        "more poles exactly",
+        "stable and kept poles are {:.3e} apart; {}",
         split.second_rows.size(), split.condition, kMaxSeparationCondition, out.separation_distance,
-        margin));
+        region.boundary
+            ? fmt::format("a --stability-boundary (now {:g}) further from those poles separates "
+                          "them better",
+                          *region.boundary)
+            : fmt::format("a larger --stability-margin (now {:g}) keeps more poles exactly",
+                          region.margin)));
   }
   out.D = D;
   out.As = split.T1;

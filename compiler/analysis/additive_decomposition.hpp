@@ -35,6 +35,7 @@
 //   try), since Gs would then carry errors of about κ·ε relative.
 #pragma once
 
+#include "analysis/poles.hpp"
 #include "model/state_space.hpp"
 
 namespace rtmor {
@@ -63,5 +64,9 @@ struct AdditiveDecomposition {
 // `discrete` and `margin` select which eigenvalues count as stable (analysis/poles.hpp).
 AdditiveDecomposition decompose_stable_unstable(const Matrix& A, const Matrix& B, const Matrix& C,
                                                 const Matrix& D, bool discrete, double margin);
+// The same with the stable poles chosen by `region` (a margin, or an absolute boundary α).
+AdditiveDecomposition decompose_stable_unstable(const Matrix& A, const Matrix& B, const Matrix& C,
+                                                const Matrix& D, bool discrete,
+                                                const StabilityRegion& region);
 
 }  // namespace rtmor

@@ -1,5 +1,7 @@
 #include "analysis/poles.hpp"
 
+#include <fmt/format.h>
+
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
@@ -44,6 +46,26 @@ PoleClass classify_pole(std::complex<double> pole, bool discrete, double margin,
   if (distance > margin * scale)
     return PoleClass::kUnstable;
   return PoleClass::kMarginal;
+}
+
+std::string StabilityRegion::description(bool discrete) const {
+  if (!boundary)
+    return fmt::format("stability margin {:g}", margin);
+  return fmt::format("stability boundary {} < {:g}", discrete ? "|p|" : "Re(p)", *boundary);
+}
+
+PoleClass classify_pole(std::complex<double> pole, bool discrete, const StabilityRegion& region,
+                        double round_off_radius) {
+  const PoleClass relative = classify_pole(pole, discrete, region.margin, round_off_radius);
+  if (!region.boundary)
+    return relative;
+  const double from_marginal_point = discrete ? std::abs(pole - 1.0) : std::abs(pole);
+  if (from_marginal_point <= round_off_radius)
+    return PoleClass::kMarginal;
+  const double position = discrete ? std::abs(pole) : pole.real();
+  if (position < *region.boundary)
+    return PoleClass::kStable;
+  return relative == PoleClass::kStable ? PoleClass::kMarginal : relative;
 }
 
 PoleCounts count_poles(const Eigen::VectorXcd& poles, bool discrete, double margin,

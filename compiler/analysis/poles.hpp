@@ -31,6 +31,8 @@
 
 #include <Eigen/Core>
 #include <complex>
+#include <optional>
+#include <string>
 
 #include "model/state_space.hpp"
 
@@ -54,6 +56,25 @@ double marginal_round_off_radius(const Matrix& A, bool discrete);
 
 // The class of one pole; `round_off_radius` is ρ above (0 disables the rule).
 PoleClass classify_pole(std::complex<double> pole, bool discrete, double margin,
+                        double round_off_radius = 0.0);
+
+// Which poles a reduction counts as stable (the part it may reduce; the others are kept
+// exactly): by the relative margin above, or, when `boundary` is set, by SLICOT's absolute
+// ALPHA (AB09MD, AB09ED): stable means Re λ < α (continuous; α <= 0) or |z| < α (discrete;
+// 0 <= α <= 1), the boundary itself excluded. α = -1e-8 makes slow poles (time constants above
+// 1e8 s) count as not stable; α = -0.6 keeps every pole right of -0.6 exactly. The round-off
+// radius ρ above applies either way: a pole that close to a rigid-body mode is one.
+struct StabilityRegion {
+  double margin = kDefaultStabilityMargin;
+  std::optional<double> boundary;  // α; the margin is then unused
+
+  // "stability margin 1e-08", "stability boundary Re(p) < -0.6" (discrete: |p| < 0.9).
+  std::string description(bool discrete) const;
+};
+
+// With a boundary: kStable inside it, else kMarginal or kUnstable by the margin's rule (a pole
+// between α and the axis that the margin calls stable is reported as marginal: kept).
+PoleClass classify_pole(std::complex<double> pole, bool discrete, const StabilityRegion& region,
                         double round_off_radius = 0.0);
 
 PoleCounts count_poles(const Eigen::VectorXcd& poles, bool discrete, double margin,

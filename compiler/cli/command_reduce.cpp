@@ -1,6 +1,6 @@
 // `rtmor reduce MODEL (--order N | --hsv-tol T | --error-budget E)
-//  [--method sr|bfsr|spa|fl-bfsr] [--band-hz LO HI]... [--stability-margin A] [--dense | --sparse |
-//  --sparse-above N] [ADI options] -o OUTDIR
+//  [--method sr|bfsr|spa|fl-bfsr|hna] [--band-hz LO HI]... [--stability-margin A |
+//  --stability-boundary ALPHA] [--dense | --sparse | --sparse-above N] [ADI options] -o OUTDIR
 //  [--json]`: balanced truncation by the library's one driver (reduce/balanced_truncation.hpp):
 // the path chosen by cost (reduce/reduction_path.hpp), the stable part reduced and the marginal
 // and unstable part kept exactly. Writes the reduced model as a MatrixMarket folder with the
@@ -32,6 +32,8 @@ struct ReduceCliOptions {
   std::optional<double> hsv_tol, error_budget;
   std::vector<std::pair<double, double>> bands_hz;
   double stability_margin = kDefaultStabilityMargin;
+  std::optional<double> stability_boundary;
+  bool stability_margin_given = false;
   bool json = false;
   LoadOptions load;
   PathOptions path;
@@ -52,6 +54,8 @@ ReductionOptions reduction_options(const ReduceCliOptions& o) {
   for (const auto& [low, high] : o.bands_hz)
     options.bands.push_back({2 * M_PI * low, 2 * M_PI * high});
   options.stability_margin = o.stability_margin;
+  options.stability_margin_given = o.stability_margin_given;
+  options.stability_boundary = o.stability_boundary;
   apply_path_options(o.path, options);
   options.adi = make_adi_options(o.adi);
   options.adi_tolerance_given = o.adi.tolerance_given();
@@ -65,6 +69,7 @@ ReductionOptionSources cli_sources() {
   s.hsv_tolerance = {"--hsv-tol"};
   s.error_budget = {"--error-budget"};
   s.stability_margin = {"--stability-margin"};
+  s.stability_boundary = {"--stability-boundary"};
   s.method = {"--method"};
   s.bands = {"--band-hz"};
   s.adi_tolerance = {"--adi-tol"};
@@ -84,6 +89,8 @@ void print_json(const ReductionResult& result, Index full_states, TruncationMeth
         std::vector<double>(result.hsv_relative_error.data(),
                             result.hsv_relative_error.data() + result.hsv_relative_error.size());
   out["error_bound"] = result.error_bound;
+  if (method == TruncationMethod::kHankelNorm)
+    out["hankel_error"] = optional_json(result.hankel_error);
   out["hinf_error"] = optional_json(result.hinf_error);
   out["dc_gain_error"] = optional_json(result.dc_gain_error);
   out["hinf_norm"] = optional_json(result.hinf_norm ? std::optional<double>(result.hinf_norm->value)
@@ -141,6 +148,12 @@ void print_text(const ReductionResult& result, Index full_states, TruncationMeth
         fmt::print("in-band error  {:.3e} relative to the in-band norm\n",
                    *result.band_error / result.band_norm->value);
     }
+  } else if (method == TruncationMethod::kHankelNorm) {
+    fmt::print("error bound    sigma_(k+1) + 2*sum(distinct sigma after it) = {:.6e} (hna)\n",
+               result.error_bound);
+    if (result.hankel_error)
+      fmt::print("hankel error   sigma_(k+1) = {:.6e} (hna: exact, the least of any order)\n",
+                 *result.hankel_error);
   } else {
     fmt::print("error bound    2*sum(discarded sigma) = {:.6e}\n", result.error_bound);
   }
@@ -190,10 +203,15 @@ Command add_reduce_command(CLI::App& parent) {
   app->add_option("--band-hz", o->bands_hz,
                   "fl-bfsr: a frequency band LO HI in Hz (repeat for several)")
       ->check(finite_non_negative());
-  app->add_option("--stability-margin", o->stability_margin,
-                  "Poles with |Re p| <= margin*max(1,|p|) count as marginal")
-      ->capture_default_str()
-      ->check(finite_non_negative(1.0, UpperLimit::kExcluded));
+  auto* margin = app->add_option("--stability-margin", o->stability_margin,
+                                 "Poles with |Re p| <= margin*max(1,|p|) count as marginal")
+                     ->capture_default_str()
+                     ->check(finite_non_negative(1.0, UpperLimit::kExcluded));
+  auto* boundary =
+      app->add_option("--stability-boundary", o->stability_boundary,
+                      "Absolute boundary ALPHA (SLICOT's): stable means Re p < ALPHA (<= 0; "
+                      "discrete |p| < ALPHA in [0, 1]); the rest is kept exactly; dense path")
+          ->check(finite_at_most(1.0));
   app->add_option("-o,--output", o->out, "Output folder (MatrixMarket)")
       ->required()
       ->check(non_empty("folder name"));
@@ -201,10 +219,16 @@ Command add_reduce_command(CLI::App& parent) {
   add_path_options(app, o->path);
   add_adi_options(app, o->adi);
   add_load_options(app, o->load);
-  app->callback([order, tol, budget] {
+  app->callback([o, order, tol, budget, margin, boundary] {
     if (order->count() + tol->count() + budget->count() != 1) {
       throw CLI::ValidationError("one of --order, --hsv-tol, --error-budget is required");
     }
+    if (margin->count() > 0 && boundary->count() > 0) {
+      throw CLI::ValidationError(
+          "--stability-margin (relative) and --stability-boundary (absolute, SLICOT's ALPHA) "
+          "both choose which poles are stable; give one of them");
+    }
+    o->stability_margin_given = margin->count() > 0;
   });
   return {app, [o] {
             const ReductionOptions options = reduction_options(*o);

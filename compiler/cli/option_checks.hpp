@@ -111,6 +111,27 @@ inline CLI::Validator finite_non_negative(double max = kNoUpperLimit,
   return option_check_detail::number_between_zero_and(true, max, upper);
 }
 
+// A finite number x <= max, of either sign: an absolute boundary such as --stability-boundary.
+inline CLI::Validator finite_at_most(double max) {
+  const std::string range = fmt::format("<= {}", max);
+  const std::string expected = "a finite number " + range;
+  const auto check = [=](std::string& text) -> std::string {
+    using namespace option_check_detail;
+    if (text.empty())
+      return "the value is empty; expected " + expected;
+    double value = 0.0;
+    const NumberText read = read_number(text, value);
+    if (read == NumberText::kNotANumber)
+      return fmt::format("{} is not a number; expected {}", shown(text), expected);
+    if (read == NumberText::kNumber && !std::isfinite(value))
+      return fmt::format("{} is not finite; expected {}", shown(text), expected);
+    if (read == NumberText::kBeyondDouble || !(value <= max))
+      return fmt::format("{} is out of range; expected {}", shown(text), expected);
+    return {};
+  };
+  return CLI::Validator(check, range);
+}
+
 // An integer n with min <= n <= max: orders, counts, thresholds, ids. Written in decimal digits
 // or as a number of integer value (1e3); the value handed on to CLI11 is the decimal integer
 // checked (CLI11 alone reads 010 as octal 8 and refuses 1e3).

@@ -90,7 +90,7 @@ void provenance_comment(Writer& w, const Realization& realization, const EmitOpt
     w.line("//   state(s) exactly; dropped {}.", provenance.hsv->size() - provenance.kept_stable);
   }
   if (provenance.error_bound) {
-    w.line("// A-priori error bound of what was dropped, 2 x sum of the dropped HSVs: {:.6e}",
+    w.line("// A-priori error bound of what was dropped, {}: {:.6e}", provenance.error_bound_rule,
            *provenance.error_bound);
     w.line("//   (||G - Gr||_inf <= this bound for {} in exact arithmetic).",
            comment_text(provenance.reduction_method));

@@ -74,6 +74,8 @@ struct HeaderProvenance {
   std::vector<std::pair<std::string, std::string>> options;  // every option, in spec order
   std::optional<Vector> hsv;                                 // when reduced
   std::optional<double> error_bound;
+  // What error_bound sums, as the header's comment says it (hna's differs from BT's).
+  std::string error_bound_rule = "2 x sum of the dropped HSVs";
   std::string reduction_method;  // "bfsr", ... (reduce/reduction_options.hpp), when reduced
   Index kept_stable = 0;         // σ kept, when reduced
   Index kept_unstable = 0;       // marginal and unstable states kept exactly, when reduced

@@ -138,10 +138,13 @@ CompileOutput compile_model(const CompileSpec& spec) {
     provenance.kept_stable = reduction.order - reduction.kept_unstable;
     if (std::isfinite(reduction.error_bound)) {
       provenance.error_bound = reduction.error_bound;
+      const bool hankel_norm = spec.reduce->method == TruncationMethod::kHankelNorm;
+      if (hankel_norm)
+        provenance.error_bound_rule = "sigma_(k+1) + 2 x sum of the distinct HSVs after it";
       result.summary += fmt::format(
-          "reduced      {} -> {} states ({} marginal/unstable kept), {}, bound 2*sum(tail) = "
-          "{:.3e}\n",
+          "reduced      {} -> {} states ({} marginal/unstable kept), {}, bound {} = {:.3e}\n",
           full.states(), reduction.order, reduction.kept_unstable, to_string(spec.reduce->method),
+          hankel_norm ? "sigma_(k+1) + 2*sum(distinct tail)" : "2*sum(tail)",
           reduction.error_bound);
     } else {
       // fl-bfsr has no a-priori bound; its measured in-band error takes the bound's place.

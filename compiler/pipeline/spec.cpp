@@ -176,7 +176,14 @@ CompileSpec load_compile_spec(const std::filesystem::path& file) {
       {"stability_margin",
        [&](const YAML::Node& v) {
          spec.reduce->stability_margin = in.number(v, "reduce.stability_margin");
+         spec.reduce->stability_margin_given = true;
          sources.stability_margin = in.at(v);
+       }},
+      {"stability_boundary",
+       [&](const YAML::Node& v) {
+         // With stability_margin as well: refused at this key by check_reduction_options.
+         spec.reduce->stability_boundary = in.number(v, "reduce.stability_boundary");
+         sources.stability_boundary = in.at(v);
        }},
       {"band_hz",
        [&](const YAML::Node& v) {
@@ -502,6 +509,9 @@ CompileSpec load_compile_spec(const std::filesystem::path& file) {
     // Only when given, so that the headers of specs without them read as before.
     if (sources.stability_margin.line > 0)
       o.emplace_back("reduce.stability_margin", fmt::format("{}", spec.reduce->stability_margin));
+    if (spec.reduce->stability_boundary)
+      o.emplace_back("reduce.stability_boundary",
+                     fmt::format("{}", *spec.reduce->stability_boundary));
     if (sources.path.line > 0)
       o.emplace_back("reduce.path", std::string(to_string(spec.reduce->path)));
     if (!spec.reduce->bands.empty()) {

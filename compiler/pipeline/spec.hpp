@@ -5,6 +5,8 @@
 //   outputs: [strut_disp]               # optional
 //   reduce: {method: bfsr, order: 24}   # optional; or error_budget: 1e-3, or hsv_tol: 1e-4;
 //                                       # path: auto|dense|sparse, stability_margin: 1e-8
+//                                       # (or stability_boundary: -0.6); method sr|bfsr|spa|
+//                                       # fl-bfsr|hna
 //   discretize: {sample_time: 2.0e-4, method: zoh}   # zoh|foh|tustin|prewarp (+ prewarp_hz)
 //   emit: {name: WasherModel, namespace: rig::washer, scalar: double, realization: modal,
 //          dir: generated, c_wrapper: false}

@@ -12,6 +12,7 @@
 #include "analysis/approximation_error.hpp"
 #include "analysis/dc_gain.hpp"
 #include "reduce/dense_balancing.hpp"
+#include "reduce/hankel_norm_approximation.hpp"
 #include "reduce/hsv_accuracy.hpp"
 #include "reduce/in_band_order.hpp"
 #include "reduce/order_selection.hpp"
@@ -43,7 +44,7 @@ std::unique_ptr<BalancingPath> balancing_for(ModelForms& forms, const PathChoice
   }
   if (!forms.dense)
     forms.dense = &forms.dense_of_sparse.emplace(to_dense(*forms.sparse));
-  return dense_balancing(*forms.dense, options.stability_margin, use, options.bands);
+  return dense_balancing(*forms.dense, options.stability_region(), use, options.bands);
 }
 
 // Steps 3-4 of the sparse path with its accuracy check (reduce/hsv_accuracy.hpp): while some
@@ -103,12 +104,14 @@ std::unique_ptr<BalancingPath> resolved_balancing(
   return path;
 }
 
-void note_kept_part(const BalancingPath& path, double margin, ReductionNotes& notes) {
+void note_kept_part(const BalancingPath& path, const ReductionOptions& options,
+                    ReductionNotes& notes) {
   const SeparationReport& s = path.separation();
   if (s.kept > 0) {
-    notes.push_back({NoteCode::kKeptExactly,
-                     fmt::format("{} marginal/unstable states kept exactly (stability margin {:g})",
-                                 s.kept, margin)});
+    notes.push_back(
+        {NoteCode::kKeptExactly,
+         fmt::format("{} marginal/unstable states kept exactly ({})", s.kept,
+                     options.stability_region().description(path.kept_part().is_discrete()))});
   }
   if (s.kept_by_proximity > 0) {
     notes.push_back(
@@ -149,6 +152,31 @@ StateSpace signals_of(const ModelForms& forms) {
   return s;
 }
 
+// Step 4 for hna: the order rule of order_selection.hpp, except that an error budget is met by
+// the method's own bound (reduce/hankel_norm_approximation.hpp), and the order is lowered to
+// below a multiple σ (its copies are approximated together).
+Index hankel_norm_stable_order(const HsvSet& hsv, const ReductionOptions& options, Index kept,
+                               ReductionNotes& notes) {
+  const Index minimal = hsv.minimal_order.value_or(hsv.sigma.size());
+  Index rs = 0;
+  if (options.error_budget) {
+    while (rs < minimal && hankel_norm_error_bound(hsv.sigma, rs, minimal) > *options.error_budget)
+      ++rs;
+  } else {
+    rs = choose_stable_order(hsv, options, kept, notes);
+  }
+  const HankelNormOrder k = hankel_norm_order(hsv.sigma, rs, minimal);
+  if (k.order < rs) {
+    notes.push_back(
+        {NoteCode::kHankelMultipleSigma,
+         fmt::format("hna: stable order lowered from {} to {}: sigma_{} = {:.6e} has "
+                     "multiplicity {} (equal to sqrt(n*eps) relative), and its copies are "
+                     "approximated together",
+                     rs, k.order, k.order + 1, hsv.sigma(k.order), k.multiplicity)});
+  }
+  return k.order;
+}
+
 ReductionResult reduce(ModelForms& forms, const PathChoice& choice, const ReductionOptions& options,
                        const ReductionOptionSources& sources) {
   ReductionResult result;
@@ -177,11 +205,12 @@ ReductionResult reduce(ModelForms& forms, const PathChoice& choice, const Reduct
   result.kept_unstable = kept.states();
   if (const LowRankGramians* run = path->low_rank_run())
     result.adi = *run;
-  note_kept_part(*path, options.stability_margin, result.notes);
+  note_kept_part(*path, options, result.notes);
 
   // Steps 4-6. A frequency-limited error budget is met by measurement (reduce/in_band_order.hpp):
   // the frequency-limited σ bound no error, in band or out of it.
   const bool frequency_limited = options.method == TruncationMethod::kFrequencyLimited;
+  const bool hankel_norm = options.method == TruncationMethod::kHankelNorm;
   std::optional<InBandOrder> searched;
   Index rs = 0;
   if (frequency_limited && options.error_budget) {
@@ -197,12 +226,22 @@ ReductionResult reduce(ModelForms& forms, const PathChoice& choice, const Reduct
                        "stable order {} has the in-band error {:.3e}",
                        *options.error_budget, rs, searched->error)});
     }
+  } else if (hankel_norm) {
+    rs = hankel_norm_stable_order(hsv, options, kept.states(), result.notes);
   } else {
     rs = choose_stable_order(hsv, options, kept.states(), result.notes);
   }
   require_a_kept_state(hsv, options, sources, rs, kept.states());
-  result.error_bound = frequency_limited ? std::numeric_limits<double>::quiet_NaN()
-                                         : truncation_error_bound(hsv.sigma, rs);
+  if (frequency_limited) {
+    result.error_bound = std::numeric_limits<double>::quiet_NaN();
+  } else if (hankel_norm) {
+    const Index minimal = hsv.minimal_order.value_or(hsv.sigma.size());
+    result.error_bound = hankel_norm_error_bound(hsv.sigma, rs, minimal);
+    if (rs < minimal)
+      result.hankel_error = hsv.sigma(rs);
+  } else {
+    result.error_bound = truncation_error_bound(hsv.sigma, rs);
+  }
   const StateSpace gsr = path->reduce_stable_part(rs, options.method);
   result.reduced = assemble(gsr, kept, signals_of(forms));
   result.order = result.reduced.states();
@@ -263,6 +302,7 @@ ReductionResult reduce_balanced(const SparseStateSpace& model, const ReductionOp
                                 const ReductionOptionSources& sources) {
   check_reduction_options(options, sources);
   validate(model, model.provenance.source_path);
+  check_stability_boundary(options, sources, model.is_discrete());
   ModelForms forms;
   forms.sparse = &model;
   return reduce(forms, choose_reduction_path(model, options), options, sources);
@@ -272,6 +312,7 @@ ReductionResult reduce_balanced(const StateSpace& model, const ReductionOptions&
                                 const ReductionOptionSources& sources) {
   check_reduction_options(options, sources);
   validate(model, model.provenance.source_path);
+  check_stability_boundary(options, sources, model.is_discrete());
   ModelForms forms;
   forms.dense = &model;
   return reduce(forms, choose_reduction_path(model, options), options, sources);
@@ -289,6 +330,7 @@ HsvResult hsv_of(const Model& model, ModelForms& forms, const ReductionOptions& 
                  const ReductionOptionSources& sources) {
   check_reduction_options(options, sources, /*needs_order=*/false);
   validate(model, model.provenance.source_path);
+  check_stability_boundary(options, sources, model.is_discrete());
   HsvResult out;
   out.path = choose_reduction_path(model, options);
   ReductionNotes accuracy_notes;
@@ -301,7 +343,7 @@ HsvResult hsv_of(const Model& model, ModelForms& forms, const ReductionOptions& 
   out.all_resolved = path->hsv().all_resolved;
   out.unstable_states = path->kept_part().states();
   out.separation = path->separation();
-  note_kept_part(*path, options.stability_margin, out.notes);
+  note_kept_part(*path, options, out.notes);
   for (const ReductionNote& note : path->notes())
     out.notes.push_back(note);
   for (const ReductionNote& note : accuracy_notes)

@@ -6,7 +6,8 @@
 //   additively (Gs: the poles that are stable by the margin of analysis/poles.hpp; Gu: the
 //   marginal and unstable ones), reduce Gs by balanced truncation and return Gr = Gsr + Gu.
 //
-// Method (the driver reads as these steps, like SLICOT AB09AD's)
+// Method (the driver reads as these steps, like SLICOT AB09AD's; hna replaces the projection
+// of step 5 by the optimal Hankel-norm approximation, as AB09ED does)
 //   1. Check the options (reduce/reduction_options.hpp), once for every caller.
 //   2. Choose the path, dense or sparse, by cost (reduce/reduction_path.hpp).
 //   3. The path supplies the Gramian factors of Gs, the SVD of their product (the Hankel
@@ -23,7 +24,9 @@
 //
 // Numerical aspects
 //   The invariant σ_{r_s+1} <= ‖Gs − Gsr‖∞ <= 2·Σ_{i>r_s} σ_i holds in exact arithmetic for
-//   sr, bfsr and spa; on the sparse path the sum runs over the resolved σ only.
+//   sr, bfsr and spa; on the sparse path the sum runs over the resolved σ only. For hna
+//   (dense path) ‖Gs − Gsr‖_H = σ_{r_s+1} exactly and the upper bound is its own, smaller
+//   (reduce/hankel_norm_approximation.hpp).
 #pragma once
 
 #include <optional>
@@ -47,8 +50,11 @@ struct ReductionResult {
   Index kept_unstable = 0;    // marginal and unstable states kept exactly
   Vector hsv;                 // Hankel singular values of the stable part (resolved), descending
   Vector hsv_relative_error;  // per σ, estimated (sparse path, reduce/hsv_accuracy.hpp); else empty
-  double error_bound = 0.0;   // 2·Σ of the discarded σ; NaN for fl-bfsr (no a-priori bound)
-  ReductionNotes notes;       // what was done that the user should know (e.g. order clipped)
+  // 2·Σ of the discarded σ; for hna σ_{k+1} + 2·Σ' of the distinct σ after σ_{k+1}'s copies
+  // (reduce/hankel_norm_approximation.hpp); NaN for fl-bfsr (no a-priori bound)
+  double error_bound = 0.0;
+  std::optional<double> hankel_error;  // hna: ‖Gs − Gsr‖_H = σ_{k+1} (exact, not a bound)
+  ReductionNotes notes;  // what was done that the user should know (e.g. order clipped)
   std::optional<Index> minimal_order;  // σ_i above the round-off floor ns·ε·σ_1 (dense path)
   std::optional<double> hinf_error;  // ‖G − Gr‖∞ (= ‖Gs − Gsr‖∞), relative accuracy 1e-9
   std::optional<double> dc_gain_error;  // σ_max(G(0) − Gr(0)) (discrete: at z = 1)

@@ -14,6 +14,7 @@
 #include "analysis/leading_singular_vectors.hpp"
 #include "analysis/reciprocal_condition.hpp"
 #include "analysis/upper_triangular_product.hpp"
+#include "reduce/hankel_norm_approximation.hpp"
 #include "support/errors.hpp"
 
 namespace rtmor {
@@ -80,11 +81,12 @@ StateSpace singular_perturbation(const StateSpace& bal, Index r) {
 
 class DenseBalancing final : public BalancingPath {
  public:
-  DenseBalancing(const StateSpace& model, double margin, const std::vector<FrequencyBand>& bands)
+  DenseBalancing(const StateSpace& model, const StabilityRegion& region,
+                 const std::vector<FrequencyBand>& bands)
       : D_(model.D), sample_time_(model.sample_time), frequency_limited_(!bands.empty()) {
     const bool discrete = model.is_discrete();
     const Equilibration scaled = equilibrate(model.A, model.B, model.C);
-    parts_ = decompose_stable_unstable(scaled.A, scaled.B, scaled.C, model.D, discrete, margin);
+    parts_ = decompose_stable_unstable(scaled.A, scaled.B, scaled.C, model.D, discrete, region);
     const Index ns = parts_.As.rows();
     kept_.A = parts_.Au;
     kept_.B = parts_.Bu;
@@ -157,6 +159,13 @@ class DenseBalancing final : public BalancingPath {
         const auto [TL, TR] = square_root_projection(S_, R_, svd_->leading(minimal), minimal);
         return singular_perturbation(project(parts_, TL, TR, D_, sample_time_), r);
       }
+      case TruncationMethod::kHankelNorm: {
+        const Index minimal = *hsv_.minimal_order;
+        const auto [TL, TR] = square_root_projection(S_, R_, svd_->leading(minimal), minimal);
+        return hankel_norm_approximation(project(parts_, TL, TR, D_, sample_time_),
+                                         hsv_.sigma.head(minimal), r)
+            .stable;
+      }
     }
     throw std::logic_error("unknown truncation method");
   }
@@ -185,12 +194,20 @@ class DenseBalancing final : public BalancingPath {
 
 }  // namespace
 
-std::unique_ptr<BalancingPath> dense_balancing(const StateSpace& model, double stability_margin,
-                                               BalancingUse /*use*/,
+std::unique_ptr<BalancingPath> dense_balancing(const StateSpace& model,
+                                               const StabilityRegion& region, BalancingUse /*use*/,
                                                const std::vector<FrequencyBand>& bands) {
   // Either use costs the same here: the bidiagonalization behind every σ is also the first
   // step of the singular vectors, which are formed only for the kept states.
-  return std::make_unique<DenseBalancing>(model, stability_margin, bands);
+  return std::make_unique<DenseBalancing>(model, region, bands);
+}
+
+std::unique_ptr<BalancingPath> dense_balancing(const StateSpace& model, double stability_margin,
+                                               BalancingUse use,
+                                               const std::vector<FrequencyBand>& bands) {
+  StabilityRegion region;
+  region.margin = stability_margin;
+  return dense_balancing(model, region, use, bands);
 }
 
 }  // namespace rtmor

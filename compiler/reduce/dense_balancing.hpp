@@ -18,6 +18,8 @@
 //        spa   balance the minimal part (sr with all σ above the floor), then eliminate the
 //              weak states by singular perturbation: Gsr(0) = Gs(0) exactly (discrete: z=1).
 //      and Asr = T_L As T_R, Bsr = T_L Bs, Csr = Cs T_R.
+//        hna   balance the minimal part (sr with all σ above the floor), then the optimal
+//              Hankel-norm approximation of order r (reduce/hankel_norm_approximation.hpp).
 //   Frequency-limited (fl-bfsr, continuous models, given bands): step 3 factors instead the
 //   definite frequency-limited Gramians P̃, Q̃ of (As, B̃, C̃) (analysis/frequency_limited
 //   _gramians.hpp: S_Ω from the Schur form As, B̃ B̃ᵀ = |S_Ω Bs Bsᵀ + Bs Bsᵀ S_Ωᵀ|, likewise C̃),
@@ -40,6 +42,7 @@
 #include <vector>
 
 #include "analysis/hinf_norm.hpp"
+#include "analysis/poles.hpp"
 
 #include "reduce/balancing_path.hpp"
 
@@ -47,7 +50,11 @@ namespace rtmor {
 
 // Steps 1-3 for `model` (continuous or discrete); the projection is done on demand. With
 // `bands` (rad/s) not empty, the frequency-limited Gramians of a continuous model, and only the
-// method fl-bfsr is supported; with none, every other method.
+// method fl-bfsr is supported; with none, every other method. `region` says which poles are
+// stable (a relative margin or an absolute boundary, analysis/poles.hpp).
+std::unique_ptr<BalancingPath> dense_balancing(const StateSpace& model,
+                                               const StabilityRegion& region, BalancingUse use,
+                                               const std::vector<FrequencyBand>& bands = {});
 std::unique_ptr<BalancingPath> dense_balancing(const StateSpace& model, double stability_margin,
                                                BalancingUse use,
                                                const std::vector<FrequencyBand>& bands = {});

@@ -32,6 +32,8 @@ std::string_view to_string(NoteCode code) {
       return "hsv_unresolved";
     case NoteCode::kAdiToleranceTightened:
       return "adi_tolerance_tightened";
+    case NoteCode::kHankelMultipleSigma:
+      return "hankel_multiple_sigma";
   }
   return "unknown";
 }

@@ -27,6 +27,7 @@ enum class NoteCode {
   kInBandBudgetNotReached,     // fl-bfsr: no order meets the in-band error budget
   kHsvUnresolved,              // sparse path: kept/leading σ not resolved to 1e-6 (a warning)
   kAdiToleranceTightened,      // sparse path: ADI rerun at a smaller tolerance to resolve them
+  kHankelMultipleSigma,        // hna: order lowered below a multiple σ_{k+1}
 };
 
 // "kept_exactly", "kept_by_proximity", ...: the stable spelling of the JSON.

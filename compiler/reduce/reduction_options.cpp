@@ -11,11 +11,12 @@
 namespace rtmor {
 namespace {
 
-constexpr std::array<std::pair<std::string_view, TruncationMethod>, 4> kMethods = {{
+constexpr std::array<std::pair<std::string_view, TruncationMethod>, 5> kMethods = {{
     {"sr", TruncationMethod::kSquareRoot},
     {"bfsr", TruncationMethod::kBalancingFree},
     {"spa", TruncationMethod::kSingularPerturbation},
     {"fl-bfsr", TruncationMethod::kFrequencyLimited},
+    {"hna", TruncationMethod::kHankelNorm},
 }};
 
 constexpr std::array<std::pair<std::string_view, ReductionPath>, 3> kPaths = {{
@@ -93,7 +94,11 @@ std::string_view to_string(TruncationMethod method) {
 
 bool needs_dense_path(TruncationMethod method) {
   return method == TruncationMethod::kSingularPerturbation ||
-         method == TruncationMethod::kFrequencyLimited;
+         method == TruncationMethod::kFrequencyLimited || method == TruncationMethod::kHankelNorm;
+}
+
+bool needs_dense_path(const ReductionOptions& options) {
+  return needs_dense_path(options.method) || options.stability_boundary.has_value();
 }
 
 std::optional<ReductionPath> reduction_path_named(std::string_view name) {
@@ -136,11 +141,45 @@ void check_reduction_options(const ReductionOptions& o, const ReductionOptionSou
     throw InputError(where.adi_tolerance, fmt::format("the ADI tolerance must be in (0, 1), got {}",
                                                       o.adi.residual_tolerance));
   }
+  if (o.stability_boundary) {
+    if (o.stability_margin_given) {
+      throw InputError(where.stability_boundary,
+                       "a stability boundary (absolute, SLICOT's ALPHA) and a stability margin "
+                       "(relative) both choose which poles are stable; give one of them");
+    }
+    if (!(std::isfinite(*o.stability_boundary) && *o.stability_boundary <= 1.0)) {
+      throw InputError(where.stability_boundary,
+                       fmt::format("the stability boundary must be finite, <= 0 for a "
+                                   "continuous model (Re p < boundary) or in [0, 1] for a "
+                                   "discrete one (|p| < boundary), got {}",
+                                   *o.stability_boundary));
+    }
+  }
   check_bands(o, where);
   if (o.adi.max_iterations < 1) {
     throw InputError(
         where.adi_max_iterations,
         fmt::format("at least 1 ADI iteration is needed, got {}", o.adi.max_iterations));
+  }
+}
+
+void check_stability_boundary(const ReductionOptions& o, const ReductionOptionSources& where,
+                              bool discrete) {
+  if (!o.stability_boundary)
+    return;
+  const double alpha = *o.stability_boundary;
+  if (!discrete && alpha > 0.0) {
+    throw InputError(where.stability_boundary,
+                     fmt::format("the stability boundary of a continuous-time model bounds Re p "
+                                 "and must be <= 0 (above 0 unstable poles would be reduced), "
+                                 "got {}",
+                                 alpha));
+  }
+  if (discrete && alpha < 0.0) {
+    throw InputError(where.stability_boundary,
+                     fmt::format("the stability boundary of a discrete-time model bounds |p| and "
+                                 "must be in [0, 1], got {}",
+                                 alpha));
   }
 }
 

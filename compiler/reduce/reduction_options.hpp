@@ -25,14 +25,16 @@ enum class TruncationMethod {
   kBalancingFree,         // "bfsr": balancing-free square root (Varga), better conditioned basis
   kSingularPerturbation,  // "spa": singular perturbation approximation, exact DC gain of Gs
   kFrequencyLimited,      // "fl-bfsr": bfsr on the definite frequency-limited Gramians of `bands`
+  kHankelNorm,  // "hna": optimal Hankel-norm approximation (reduce/hankel_norm_approximation)
 };
 
-// The spellings of the CLI and the spec, "sr", "bfsr", "spa": the one table of them.
+// The spellings of the CLI and the spec, "sr", "bfsr", "spa", "fl-bfsr", "hna": the one table
+// of them.
 std::optional<TruncationMethod> truncation_method_named(std::string_view name);
 std::string_view to_string(TruncationMethod method);
-inline constexpr std::string_view kTruncationMethodNames = "sr, bfsr, spa, fl-bfsr";
+inline constexpr std::string_view kTruncationMethodNames = "sr, bfsr, spa, fl-bfsr, hna";
 
-// spa and fl-bfsr need the Schur form of the stable part: the dense path only.
+// spa, fl-bfsr and hna need the Schur form of the stable part: the dense path only.
 bool needs_dense_path(TruncationMethod method);
 
 // Where the Gramian factors come from (reduce/reduction_path.hpp chooses for kAuto).
@@ -56,6 +58,10 @@ struct ReductionOptions {
   // fl-bfsr only: the frequency bands in rad/s (the CLI and the spec take Hz), disjoint
   std::vector<FrequencyBand> bands;
   double stability_margin = kDefaultStabilityMargin;
+  bool stability_margin_given = false;  // the user set it (it excludes stability_boundary)
+  // SLICOT's absolute ALPHA instead of the relative margin (analysis/poles.hpp StabilityRegion):
+  // stable means Re λ < α (continuous, α <= 0) or |z| < α (discrete, 0 <= α <= 1). Dense path.
+  std::optional<double> stability_boundary;
   ReductionPath path = ReductionPath::kAuto;
   // With path kAuto: take the sparse path above this many states instead of estimating the
   // cost (`--sparse-above N`).
@@ -67,7 +73,13 @@ struct ReductionOptions {
   // ‖G − Gr‖∞ costs O((n_s + r_s)³) per iteration; above this many states of the error system
   // it is not computed (hinf_error stays empty and a note says so).
   Index hinf_error_max_states = 600;
+
+  StabilityRegion stability_region() const { return {stability_margin, stability_boundary}; }
 };
+
+// The method, or the absolute stability boundary (which only the dense path's classification
+// takes), needs the dense path.
+bool needs_dense_path(const ReductionOptions& options);
 
 // Where each option came from, for the error messages.
 struct ReductionOptionSources {
@@ -76,6 +88,7 @@ struct ReductionOptionSources {
   SourceLocation hsv_tolerance{"reduce.hsv_tol"};
   SourceLocation error_budget{"reduce.error_budget"};
   SourceLocation stability_margin{"reduce.stability_margin"};
+  SourceLocation stability_boundary{"reduce.stability_boundary"};
   SourceLocation method{"reduce.method"};
   SourceLocation path{"reduce.path"};
   SourceLocation bands{"reduce.band_hz"};
@@ -90,7 +103,13 @@ struct ReductionOptionSources {
 // would be marginal); an ADI tolerance outside (0, 1) or fewer than 1 ADI iteration; fl-bfsr
 // without a band, a band without fl-bfsr, a band not 0 <= low < high (low finite), or two
 // bands that overlap.
+// ...; stability_boundary not finite or above 1, or given with a stability margin.
 void check_reduction_options(const ReductionOptions& options,
                              const ReductionOptionSources& sources = {}, bool needs_order = true);
+
+// Once the model is known: a continuous model's boundary must be <= 0 (Re λ < α with α > 0
+// would count unstable poles as stable), a discrete model's in [0, 1]. InputError at its source.
+void check_stability_boundary(const ReductionOptions& options,
+                              const ReductionOptionSources& sources, bool discrete);
 
 }  // namespace rtmor

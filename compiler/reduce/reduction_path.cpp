@@ -86,6 +86,18 @@ PathChoice choose(const PathFacts& model, const ReductionOptions& options) {
                        "(--dense, or reduce.path: dense in a spec); or use the method sr or "
                        "bfsr on the sparse path");
     }
+    if (options.method == TruncationMethod::kHankelNorm) {
+      throw InputError({where},
+                       "Hankel-norm approximation (hna) needs the dense path (--dense, or "
+                       "reduce.path: dense in a spec); or use the method sr or bfsr on the "
+                       "sparse path");
+    }
+    if (options.stability_boundary) {
+      throw InputError({where},
+                       "a stability boundary is applied on the dense path only (--dense, or "
+                       "reduce.path: dense in a spec); on the sparse path use "
+                       "--stability-margin");
+    }
     if (!model.sparse_capable_E()) {
       throw InputError({where}, fmt::format("E is singular but not structurally split (the rows "
                                             "and the columns of E without entries must be the "
@@ -108,7 +120,7 @@ PathChoice choose(const PathFacts& model, const ReductionOptions& options) {
   const bool sparse_capable_E = model.sparse_capable_E();
   if (options.sparse_above) {
     const bool sparse = n > *options.sparse_above && !model.is_discrete() && sparse_capable_E &&
-                        !needs_dense_path(options.method);
+                        !needs_dense_path(options);
     choice.path = sparse ? ReductionPath::kSparse : ReductionPath::kDense;
     choice.reason = fmt::format("n = {} {} {}, the --sparse-above threshold", n,
                                 n > *options.sparse_above ? ">" : "<=", *options.sparse_above);
@@ -120,11 +132,13 @@ PathChoice choose(const PathFacts& model, const ReductionOptions& options) {
   const bool dense_fits = dense_bytes(n) <= 0.25 * memory;
   const std::string dense_text =
       fmt::format("dense ~{}, {:.2g} GB", seconds_text(dense_seconds), dense_bytes(n) / 1e9);
-  if (model.is_discrete() || needs_dense_path(options.method)) {
-    choice.reason = fmt::format(
-        "n = {}: {} only the dense path can do ({})", n,
-        model.is_discrete() ? "a discrete model," : fmt::format("{},", to_string(options.method)),
-        dense_text);
+  if (model.is_discrete() || needs_dense_path(options)) {
+    choice.reason = fmt::format("n = {}: {} only the dense path can do ({})", n,
+                                model.is_discrete() ? "a discrete model,"
+                                : needs_dense_path(options.method)
+                                    ? fmt::format("{},", to_string(options.method))
+                                    : std::string("a stability boundary,"),
+                                dense_text);
     return choice;
   }
   if (dense_fits && dense_seconds <= kDenseBudgetSeconds) {
