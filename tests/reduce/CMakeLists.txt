@@ -8,5 +8,7 @@ target_sources(rtmor_tests PRIVATE
   test_descriptor_reduction.cpp
   test_frequency_limited_reduction.cpp
   test_cli_frequency_limited.cpp
+  test_hankel_norm_approximation.cpp
+  test_cli_hankel_norm.cpp
 )
 target_link_libraries(rtmor_tests PRIVATE rtmor_washer_model)

@@ -274,7 +274,8 @@ TEST_CASE("bad reduction options are InputErrors") {
   two.order = 2;
   two.error_budget = 0.1;
   CHECK_THROWS_AS(reduce_balanced(g, two), InputError);
-  CHECK(!truncation_method_named("hna"));
+  CHECK(!truncation_method_named("hnx"));
+  CHECK(truncation_method_named("hna") == TruncationMethod::kHankelNorm);
   CHECK(truncation_method_named("spa") == TruncationMethod::kSingularPerturbation);
   CHECK(to_string(TruncationMethod::kBalancingFree) == "bfsr");
 }

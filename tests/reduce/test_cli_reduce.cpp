@@ -96,7 +96,7 @@ TEST_CASE("rtmor reduce: usage errors exit 2 and write nothing") {
   CHECK(run_rtmor("reduce " + model + " -o '" + out.string() + "'").exit_code == 2);
   CHECK(run_rtmor("reduce " + model + " --order 2 --hsv-tol 0.1 -o '" + out.string() + "'")
             .exit_code == 2);
-  CHECK(run_rtmor("reduce " + model + " --order 2 --method hna -o '" + out.string() + "'")
+  CHECK(run_rtmor("reduce " + model + " --order 2 --method hnx -o '" + out.string() + "'")
             .exit_code == 2);
   CHECK(run_rtmor("reduce " + model + " --order 2").exit_code == 2);
   const auto missing = run_rtmor("reduce /nonexistent --order 2 -o '" + out.string() + "'");
