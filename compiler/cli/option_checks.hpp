@@ -73,9 +73,9 @@ inline std::string number_range(bool zero_included, double max, UpperLimit upper
                      upper == UpperLimit::kIncluded ? "]" : ")");
 }
 
-// The validator for numbers between 0 (included or not) and `max`.
-inline CLI::Validator number_between_zero_and(bool zero_included, double max, UpperLimit upper) {
-  const std::string range = number_range(zero_included, max, upper);
+// The validator for a finite number that `in_range` accepts, `range` saying which ("in (0, 1]").
+template <typename InRange>
+CLI::Validator finite_number_in(const std::string& range, InRange in_range) {
   const std::string expected = "a finite number " + range;
   const auto check = [=](std::string& text) -> std::string {
     if (text.empty())
@@ -86,13 +86,20 @@ inline CLI::Validator number_between_zero_and(bool zero_included, double max, Up
       return fmt::format("{} is not a number; expected {}", shown(text), expected);
     if (read == NumberText::kNumber && !std::isfinite(value))
       return fmt::format("{} is not finite; expected {}", shown(text), expected);
-    const bool above_low = zero_included ? value >= 0.0 : value > 0.0;
-    const bool below_high = upper == UpperLimit::kIncluded ? value <= max : value < max;
-    if (read == NumberText::kBeyondDouble || !above_low || !below_high)
+    if (read == NumberText::kBeyondDouble || !in_range(value))
       return fmt::format("{} is out of range; expected {}", shown(text), expected);
     return {};
   };
   return CLI::Validator(check, range);
+}
+
+// The validator for numbers between 0 (included or not) and `max`.
+inline CLI::Validator number_between_zero_and(bool zero_included, double max, UpperLimit upper) {
+  return finite_number_in(number_range(zero_included, max, upper), [=](double value) {
+    const bool above_low = zero_included ? value >= 0.0 : value > 0.0;
+    const bool below_high = upper == UpperLimit::kIncluded ? value <= max : value < max;
+    return above_low && below_high;
+  });
 }
 
 }  // namespace option_check_detail
@@ -113,23 +120,8 @@ inline CLI::Validator finite_non_negative(double max = kNoUpperLimit,
 
 // A finite number x <= max, of either sign: an absolute boundary such as --stability-boundary.
 inline CLI::Validator finite_at_most(double max) {
-  const std::string range = fmt::format("<= {}", max);
-  const std::string expected = "a finite number " + range;
-  const auto check = [=](std::string& text) -> std::string {
-    using namespace option_check_detail;
-    if (text.empty())
-      return "the value is empty; expected " + expected;
-    double value = 0.0;
-    const NumberText read = read_number(text, value);
-    if (read == NumberText::kNotANumber)
-      return fmt::format("{} is not a number; expected {}", shown(text), expected);
-    if (read == NumberText::kNumber && !std::isfinite(value))
-      return fmt::format("{} is not finite; expected {}", shown(text), expected);
-    if (read == NumberText::kBeyondDouble || !(value <= max))
-      return fmt::format("{} is out of range; expected {}", shown(text), expected);
-    return {};
-  };
-  return CLI::Validator(check, range);
+  return option_check_detail::finite_number_in(fmt::format("<= {}", max),
+                                               [=](double value) { return value <= max; });
 }
 
 // An integer n with min <= n <= max: orders, counts, thresholds, ids. Written in decimal digits

@@ -34,9 +34,9 @@
 //   D̂ = D + σU is AB09CD's choice (also Octave's hnamodred over AB09JD). With it,
 //       σ_{k+1} <= ‖G − Ĝ_s‖∞ <= σ_{k+1} + ‖F‖∞ <= σ_{k+1} + 2·Σ' σ_j (j > k + r),
 //   Σ' summing each distinct σ once: ‖E‖∞ = σ, and F(−s) is stable with the Hankel singular
-//   values σ_{k+r+1..n} (Glover, Lemma 9.1), so the balanced-truncation bound to order 0
+//   values σ_{k+r+1..n} (Glover 1984, Theorem 6.3), so the balanced-truncation bound to order 0
 //   bounds its norm. This is at most the 2·Σ_{j>k} σ_j that SLICOT documents. Glover's tighter
-//   Σ'_{j>k} σ_j (Theorem 9.7) needs another constant D₀, from the zeroth-order Hankel-norm
+//   Σ'_{j>k} σ_j (Glover 1984, §9) needs another constant D₀, from the zeroth-order Hankel-norm
 //   approximation of F(−s); rtmor keeps AB09CD's D̂ to agree with SLICOT and Octave.
 //
 // References
