@@ -22,6 +22,18 @@ TEST_CASE("periodic timer: on time no skip, after an overrun it skips to the nex
   CHECK((timer.release() - t0) % T == 0);
 }
 
+TEST_CASE("periodic timer: a release at exactly the work's end has not passed, it runs") {
+  // In synthetic time a cycle can end exactly on a release (an injected 5-period overrun):
+  // that release is now, not missed, as a cycle ending exactly at its deadline is on time.
+  const rtmor::rt::Nanoseconds T = 1'000'000;
+  PeriodicTimer timer(T);
+  timer.start(0);
+  CHECK(timer.advance(5 * T) == 4);  // releases T..4T passed, 5T is the next one
+  CHECK(timer.release() == 5 * T);
+  CHECK(timer.advance(5 * T + T + 1) == 1);  // one nanosecond past 6T: 6T passed
+  CHECK(timer.release() == 7 * T);
+}
+
 TEST_CASE("periodic timer: wait() sleeps to the release, never earlier") {
   PeriodicTimer timer(1'000'000);
   const auto release = rtmor::rt::monotonic_now() + 2'000'000;

@@ -6,7 +6,8 @@
 // catch up: catching up would feed the model a burst of samples at the wrong times and
 // shorten the following cycles. The actuator holds its last command over the skipped
 // periods (the loop writes nothing until the next release), and the model time stays on the
-// grid t0 + k*T.
+// grid t0 + k*T. A release at exactly the time the work ended has not passed: it runs (on
+// time), as the deadline monitor counts a cycle ending exactly at its deadline on time.
 #pragma once
 
 #include <cstdint>
@@ -34,13 +35,14 @@ class PeriodicTimer {
   }
 
   // Moves to the next release after the cycle's work ended at `work_end`. Returns the number
-  // of periods skipped: 0 when the work ended before its deadline, otherwise the releases
-  // already past at `work_end` (the cycle overran).
+  // of periods skipped: 0 when the work ended by its deadline, otherwise the releases already
+  // past at `work_end` (the cycle overran), i.e. those before it: the next release is the
+  // first at or after `work_end`.
   std::int64_t advance(Nanoseconds work_end) noexcept {
     release_ += period_;
     if (work_end <= release_)
       return 0;
-    const std::int64_t skipped = (work_end - release_) / period_ + 1;
+    const std::int64_t skipped = (work_end - release_ + period_ - 1) / period_;
     release_ += skipped * period_;
     return skipped;
   }
