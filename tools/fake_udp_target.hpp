@@ -4,9 +4,9 @@
 //   - the echo (the default): force = gain * current, displacement = the current, acceleration
 //     = 0; it checks the transport, not the physics;
 //   - the simulated rig (SimulatedRigParameters given): each command is applied to a
-//     SimulatedRig (rt/simulated_rig.hpp) for one period, and the reply carries its load cell
-//     force, displacement and acceleration after that period, what the loop would read from the
-//     rig in process at its next cycle; a HIL loop over UDP then behaves like one on the
+//     SimulatedRig (rt/paper_rig/simulated_rig.hpp) for one period, and the reply carries its load
+//     cell force, displacement and acceleration after that period, what the loop would read from
+//     the rig in process at its next cycle; a HIL loop over UDP then behaves like one on the
 //     simulated rig, with the network in between.
 // Used in process by tests/runtime/test_udp.cpp and as the installed rtmor-fake-udp-target
 // (fake_udp_target_main.cpp).
@@ -24,7 +24,7 @@
 #include <thread>
 
 #include "rtmor/rt/clock.hpp"
-#include "rtmor/rt/simulated_rig.hpp"
+#include "rtmor/rt/paper_rig/simulated_rig.hpp"
 #include "rtmor/rt/udp_datagram.hpp"
 #include "rtmor/rt/udp_rig_io.hpp"
 

@@ -9,8 +9,8 @@
 // Binds UDP port P (default 0: any free port) on every local address, prints "listening on
 // port P" and writes P to F (atomically: written to F.tmp, then renamed), answers each command
 // datagram until SIGTERM or SIGINT, drains what is queued, then writes "commands <n> dropped
-// <m>" to R. The answer: with --simulate, the simulated rig's (rt/simulated_rig.hpp, default
-// parameters, its shaker driven for PERIOD_S seconds by each command: the loop's period);
+// <m>" to R. The answer: with --simulate, the simulated rig's (rt/paper_rig/simulated_rig.hpp,
+// default parameters, its shaker driven for PERIOD_S seconds by each command: the loop's period);
 // else the echo force = G * current, displacement = current (G default 1). Every N-th reply is
 // dropped (0, the default: none). Bad options: a message and exit 2; a port that cannot be
 // bound or a file that cannot be written: exit 1.

@@ -7,8 +7,8 @@
 // real loop (runtime HilLoop, wall-clock periods, best-effort) and prints the RMS and peak of
 // X1 - X2 as a Markdown table (docs/paper-validation.md). Overruns are counted, not acted on.
 //
-// PID gains: by default from pole placement at w = fraction / T (rt/pid_tuning.hpp, fraction
-// 0.2), so each rate gets its own gains; `--gains demo` uses the rig demo's fixed defaults
+// PID gains: by default from pole placement at w = fraction / T (rt/paper_rig/pid_tuning.hpp,
+// fraction 0.2), so each rate gets its own gains; `--gains demo` uses the rig demo's fixed defaults
 // instead. The feedforward aims one period ahead unless `--no-preview`.
 //   --sweep       prints the step's tracking RMS for a range of fractions at every rate (the
 //                 measurement behind the default fraction)
@@ -43,8 +43,9 @@
 #include "rig_demo/demo_washer_model.hpp"
 #include "rig_demo/rig_config.hpp"
 #include "rtmor/rt/hil_loop.hpp"
-#include "rtmor/rt/pid_tuning.hpp"
-#include "rtmor/rt/simulated_rig.hpp"
+#include "rtmor/rt/paper_rig/pid_tuning.hpp"
+#include "rtmor/rt/paper_rig/shaker_controller.hpp"
+#include "rtmor/rt/paper_rig/simulated_rig.hpp"
 #include "support/errors.hpp"
 #include "support/failure_report.hpp"
 #include "support/output_files.hpp"
@@ -142,11 +143,15 @@ Outcome run_once(rt::ControllerMode controller, rt::Excitation excitation, const
   loop.overrun.max_in_window = 0;
   loop.excitation = excitation;
   loop.excitation_context = context;
-  loop.feedforward_preview = settings.preview;
-  loop.force_feedforward_gain = settings.force_gain;
+  rt::ShakerControllerConfig control =
+      examples::make_controller_config(config, Model::kSamplePeriod);
+  control.feedforward_preview = settings.preview;
+  control.force_feedforward_gain = settings.force_gain;
+  rt::ShakerController shaker_controller(control, loop);
   // The ring holds the whole run, so it is read after the loop, not by a writer thread.
   rt::SpscRing<rt::CycleRecord> ring(trace != nullptr ? loop.releases + 16 : 2);
-  rt::HilLoop<Model> hil(model, rig, &rig, rig, loop, trace != nullptr ? &ring : nullptr);
+  rt::HilLoop<Model> hil(model, rig, &rig, rig, shaker_controller, loop,
+                         trace != nullptr ? &ring : nullptr);
   hil.run();
   if (trace != nullptr) {
     rt::CycleRecord r;

@@ -31,9 +31,10 @@
 #include "rtmor/rt/fault_injection.hpp"
 #include "rtmor/rt/hil_loop.hpp"
 #include "rtmor/rt/log_writer.hpp"
+#include "rtmor/rt/paper_rig/shaker_controller.hpp"
+#include "rtmor/rt/paper_rig/simulated_rig.hpp"
 #include "rtmor/rt/realtime_setup.hpp"
 #include "rtmor/rt/run_end.hpp"
-#include "rtmor/rt/simulated_rig.hpp"
 #include "support/errors.hpp"
 #include "support/failure_report.hpp"
 #include "support/file_io.hpp"
@@ -137,7 +138,9 @@ int run(const RigConfig& config, const rt::FaultPlan& faults, const std::string&
       throw InputError({config.log_path, 0, 0}, e.what());
     }
   }
-  rt::HilLoop<Model> hil(model, force, &rig, rig, loop, sink ? &ring : nullptr);
+  rt::ShakerController controller(examples::make_controller_config(config, Model::kSamplePeriod),
+                                  loop);
+  rt::HilLoop<Model> hil(model, force, &rig, rig, controller, loop, sink ? &ring : nullptr);
   // The writer thread starts before the loop thread raises its priority (threads inherit it).
   std::unique_ptr<rt::LogWriter> writer;
   if (sink)

@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "io/yaml_mapping.hpp"
-#include "rtmor/rt/pid_tuning.hpp"
+#include "rtmor/rt/paper_rig/pid_tuning.hpp"
 #include "support/errors.hpp"
 #include "support/file_io.hpp"
 
@@ -317,22 +317,27 @@ rt::HilLoopConfig make_loop_config(const RigConfig& config, double period_s) {
   rt::HilLoopConfig loop;
   loop.period = rt::from_seconds(period_s);
   loop.releases = static_cast<std::uint64_t>(std::llround(config.duration_s / period_s));
-  loop.controller = config.controller;
-  loop.feedforward = config.feedforward;
-  const double tf = config.derivative_filter_s.value_or(period_s);
-  const double limit = config.output_limit_a.value_or(config.limits.max_command_a);
-  if (config.tuning == PidTuning::manual) {
-    loop.pid = rt::PidGains{config.kp, config.ki, config.kd, tf, -limit, limit};
-  } else if (config.bandwidth_fraction != RigConfig{}.bandwidth_fraction ||
-             config.derivative_filter_s || config.output_limit_a) {
-    loop.pid = rt::pid_gains_by_pole_placement(
-        config.simulated.shaker, rt::bandwidth_for_period(period_s, config.bandwidth_fraction), tf,
-        limit);
-  }  // else unset: the runtime's default_pid_gains for this period
-  loop.shaker = config.simulated.shaker;
   loop.limits = config.limits;
   loop.overrun = config.overrun;
   return loop;
+}
+
+rt::ShakerControllerConfig make_controller_config(const RigConfig& config, double period_s) {
+  rt::ShakerControllerConfig controller;
+  controller.mode = config.controller;
+  controller.feedforward = config.feedforward;
+  const double tf = config.derivative_filter_s.value_or(period_s);
+  const double limit = config.output_limit_a.value_or(config.limits.max_command_a);
+  if (config.tuning == PidTuning::manual) {
+    controller.pid = rt::PidGains{config.kp, config.ki, config.kd, tf, -limit, limit};
+  } else if (config.bandwidth_fraction != RigConfig{}.bandwidth_fraction ||
+             config.derivative_filter_s || config.output_limit_a) {
+    controller.pid = rt::pid_gains_by_pole_placement(
+        config.simulated.shaker, rt::bandwidth_for_period(period_s, config.bandwidth_fraction), tf,
+        limit);
+  }  // else unset: the runtime's default_pid_gains for this period
+  controller.shaker = config.simulated.shaker;
+  return controller;
 }
 
 RigConfig load_rig_config(const std::string& path) {

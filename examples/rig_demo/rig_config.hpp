@@ -15,17 +15,19 @@
 
 #include "rtmor/rt/deadline_monitor.hpp"
 #include "rtmor/rt/hil_loop.hpp"
+#include "rtmor/rt/paper_rig/shaker_controller.hpp"
+#include "rtmor/rt/paper_rig/simulated_rig.hpp"
 #include "rtmor/rt/realtime_setup.hpp"
 #include "rtmor/rt/safety.hpp"
-#include "rtmor/rt/simulated_rig.hpp"
 #include "rtmor/rt/udp_rig_io.hpp"
 
 namespace rtmor::examples {
 
 enum class Backend { simulated, udp };
 // How the PID gains are chosen: as written (kp, ki, kd), or by pole placement at
-// w = bandwidth_fraction / T from the shaker's values (rt/pid_tuning.hpp). A file that writes
-// no gains gets pole placement, the runtime's own default (HilLoopConfig::pid unset).
+// w = bandwidth_fraction / T from the shaker's values (rt/paper_rig/pid_tuning.hpp). A file
+// that writes no gains gets pole placement, the runtime's own default
+// (ShakerControllerConfig::pid unset).
 enum class PidTuning { manual, pole_placement };
 enum class LogFormat { csv, binary };
 
@@ -57,10 +59,14 @@ struct RigConfig {
 };
 
 // The loop configuration for `config` at the model's sample period (the excitation and the
-// faults are left for the caller to set). With PidTuning::pole_placement and every tuning key
-// at its default the gains are left to the runtime (HilLoopConfig::pid unset); otherwise they
-// are computed here, for this period.
+// faults are left for the caller to set).
 rt::HilLoopConfig make_loop_config(const RigConfig& config, double period_s);
+
+// The shaker controller's configuration for `config` at the model's sample period. With
+// PidTuning::pole_placement and every tuning key at its default the gains are left to the
+// runtime (ShakerControllerConfig::pid unset: default_pid_gains); otherwise they are computed
+// here, for this period.
+rt::ShakerControllerConfig make_controller_config(const RigConfig& config, double period_s);
 
 // Reads the rig YAML at `path` over the defaults above; throws rtmor::InputError.
 RigConfig load_rig_config(const std::string& path);

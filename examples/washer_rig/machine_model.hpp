@@ -6,8 +6,8 @@
 // What is added around the reduced model G (inputs [T_left, T_right], outputs [δ_l, δ_r, δ̇_l,
 // δ̇_r], D = 0):
 //   the right strut, in software: T_right = F_w + F_0 atan(δ̇_r / v_s) + C δ̇_r + K δ_r (the
-//     paper's Eq. 5, the same law and parameters as the simulated hardware strut), evaluated on
-//     the model's own right elongation and rate at step k;
+//     paper's Eq. 5, rt/paper_rig/strut.hpp: the same law and parameters as the simulated
+//     hardware strut), evaluated on the model's own right elongation and rate at step k;
 //   the drum's unbalance: the reduced model has no input at the drum (only the strut tensions),
 //     so the rotating unbalance force F_u = m_u r ω² (cos φ, sin φ) in the tub's x–z plane is
 //     applied as the pair of strut-tension biases (b_l, b_r) whose resultant force on the tub
@@ -28,22 +28,9 @@
 #include <array>
 #include <cmath>
 
+#include "rtmor/rt/paper_rig/strut.hpp"
+
 namespace washer_rig {
-
-// The paper's Eq. 5 with F_0 and the smoothing velocity v_s separate (docs/runtime.md).
-struct StrutLaw {
-  double preload_n = 0.0;                 // F_w
-  double friction_n = 15.0;               // F_0
-  double smoothing_velocity_m_s = 0.005;  // v_s
-  double damping_n_s_m = 40.0;            // C
-  double stiffness_n_m = 1500.0;          // K
-
-  // The strut's tension (N, positive pulling its ends together) at elongation x and rate v.
-  double tension(double x, double v) const noexcept {
-    return preload_n + friction_n * std::atan(v / smoothing_velocity_m_s) + damping_n_s_m * v +
-           stiffness_n_m * x;
-  }
-};
 
 struct Unbalance {
   double mass_radius_kg_m = 0.1;  // m_u r: 0.5 kg of laundry at 0.2 m
@@ -72,7 +59,8 @@ class MachineWithStrutAndUnbalance {
   static constexpr double kSamplePeriod = Reduced::kSamplePeriod;
   static constexpr int kLeftElongation = 0, kRightElongation = 1, kLeftRate = 2, kRightRate = 3;
 
-  MachineWithStrutAndUnbalance(const StrutLaw& right_strut, const Unbalance& unbalance) noexcept
+  MachineWithStrutAndUnbalance(const rtmor::rt::StrutParameters& right_strut,
+                               const Unbalance& unbalance) noexcept
       : strut_(right_strut), unbalance_(unbalance) {
     // Solve b_l e_l + b_r e_r = F for unit vectors e (2 x 2, x and z rows) once.
     const StrutGeometry g;
@@ -124,8 +112,9 @@ class MachineWithStrutAndUnbalance {
     // The outputs from the state alone (D = 0), for the right strut's elongation and rate.
     const std::array<Scalar, 2> zero{};
     model_.output(zero.data(), last_.data());
-    right_tension_ = strut_.tension(static_cast<double>(last_[kRightElongation]),
-                                    static_cast<double>(last_[kRightRate]));
+    // The strut's tension (positive pulling its ends together) at its elongation and rate.
+    right_tension_ = rtmor::rt::strut_force(strut_, static_cast<double>(last_[kRightElongation]),
+                                            static_cast<double>(last_[kRightRate]));
     const double omega = drum_speed_rad_s(static_cast<double>(updates_) * kSamplePeriod);
     const double force = unbalance_.mass_radius_kg_m * omega * omega;
     const double fx = force * std::cos(phase_), fz = force * std::sin(phase_);
@@ -136,7 +125,7 @@ class MachineWithStrutAndUnbalance {
   }
 
   Reduced model_;
-  StrutLaw strut_;
+  rtmor::rt::StrutParameters strut_;
   Unbalance unbalance_;
   std::array<double, 4> inverse_{};  // row-major inverse of [e_l e_r] (x, z rows)
   std::array<Scalar, 2> full_{};

@@ -34,10 +34,11 @@
 #include "rtmor/rt/csv_log.hpp"
 #include "rtmor/rt/hil_loop.hpp"
 #include "rtmor/rt/log_writer.hpp"
-#include "rtmor/rt/pid_tuning.hpp"
+#include "rtmor/rt/paper_rig/pid_tuning.hpp"
+#include "rtmor/rt/paper_rig/shaker_controller.hpp"
+#include "rtmor/rt/paper_rig/simulated_rig.hpp"
 #include "rtmor/rt/realtime_setup.hpp"
 #include "rtmor/rt/run_end.hpp"
-#include "rtmor/rt/simulated_rig.hpp"
 
 namespace {
 
@@ -203,23 +204,12 @@ int run(const Options& o) {
   rt::SimulatedRig rig(rig_parameters);
 
   // The software right strut has the hardware strut's law and parameters.
-  const rt::StrutParameters& s = rig_parameters.strut;
-  const washer_rig::StrutLaw right_strut{s.preload_n, s.friction_n, s.smoothing_velocity_m_s,
-                                         s.damping_n_s_m, s.stiffness_n_m};
-  Machine machine(right_strut, o.unbalance);
+  Machine machine(rig_parameters.strut, o.unbalance);
   machine.reset();
 
   rt::HilLoopConfig loop;
   loop.period = rt::from_seconds(Reduced::kSamplePeriod);
   loop.releases = static_cast<std::uint64_t>(std::llround(o.duration_s / Reduced::kSamplePeriod));
-  loop.controller = o.controller;
-  loop.feedforward = true;
-  loop.shaker = rig_parameters.shaker;
-  // The PID acts on the shaker's tracking error, which does not depend on the washer model:
-  // gains by pole placement at w = 0.2 / T (rt/pid_tuning.hpp, docs/paper-validation.md), with
-  // 0.01 A of authority on top of the feedforward.
-  loop.pid = rt::pid_gains_by_pole_placement(
-      loop.shaker, rt::bandwidth_for_period(Reduced::kSamplePeriod), Reduced::kSamplePeriod, 0.01);
   loop.force_input = 0;  // the machine's one input: the left strut's tension
   loop.displacement_output = Machine::kLeftElongation;
   loop.force_sign = 1.0;  // the load cell reads the strut force, which is its tension
@@ -242,7 +232,18 @@ int run(const Options& o) {
       return 2;
     }
   }
-  rt::HilLoop<Machine> hil(machine, rig, &rig, rig, loop, sink ? &ring : nullptr);
+  rt::ShakerControllerConfig control;
+  control.mode = o.controller;
+  control.feedforward = true;
+  control.shaker = rig_parameters.shaker;
+  // The PID acts on the shaker's tracking error, which does not depend on the washer model:
+  // gains by pole placement at w = 0.2 / T (rt/paper_rig/pid_tuning.hpp,
+  // docs/paper-validation.md), with 0.01 A of authority on top of the feedforward.
+  control.pid = rt::pid_gains_by_pole_placement(control.shaker,
+                                                rt::bandwidth_for_period(Reduced::kSamplePeriod),
+                                                Reduced::kSamplePeriod, 0.01);
+  rt::ShakerController controller(control, loop);
+  rt::HilLoop<Machine> hil(machine, rig, &rig, rig, controller, loop, sink ? &ring : nullptr);
   // The writer thread starts before the loop thread raises its priority (threads inherit it).
   std::unique_ptr<rt::LogWriter> writer;
   if (sink)

@@ -130,9 +130,7 @@ TEST_CASE("allocation hook: counts an over-aligned allocation too") {
 
 TEST_CASE("hil loop: no cycle allocates (counting operator new)") {
   rtmor::test::RigFixture<2000> f;
-  f.config.releases = 20000;  // ends at the safe stop (~cycle 400); margin for skipped periods
-  f.config.overrun.max_consecutive = 0;  // a trip would end the run early; not tested here
-  f.config.overrun.max_in_window = 0;
+  f.config.releases = 20000;            // ends at the safe stop (cycle 300 + the ramp)
   f.config.faults.overrun_cycle = 100;  // exercise the overrun path too
   f.config.faults.overrun_count = 2;
   f.config.faults.overrun_extra = 1'000'000;
@@ -144,7 +142,7 @@ TEST_CASE("hil loop: no cycle allocates (counting operator new)") {
     void write(const rtmor::rt::CycleRecord&) override {}
   } sink;
   rtmor::rt::LogWriter writer(ring, sink);
-  rtmor::rt::HilLoop<decltype(f.model)> loop(f.model, force, &f.rig, f.rig, f.config, &ring);
+  auto loop = f.loop_reading(force, &ring);
 
   counting = true;
   allocations = 0;
@@ -152,6 +150,9 @@ TEST_CASE("hil loop: no cycle allocates (counting operator new)") {
   counting = false;
   writer.stop();
   CHECK(result.stopped_safely);
-  CHECK(result.cycles > 300);
+  CHECK(loop.monitor().overruns() == 2);
+  REQUIRE(loop.safety().trip_count() == 1);
+  CHECK(loop.safety().trip_at(0).cause == rtmor::rt::TripCause::force_not_finite);
+  CHECK(result.cycles == 300 + loop.safety().ramp_cycles());
   CHECK(allocations == 0);
 }

@@ -1,8 +1,12 @@
-// The HIL loop end to end with the simulated rig: a 2 s run at 5 kHz, an injected overrun
-// detected and acted on, NaN and limit trips ending in the exact ramp, the log accounting.
+// The HIL loop end to end with the simulated rig, in synthetic time with the overrun policy on:
+// a 2 s run at 5 kHz, the controller contract (preview, motion sensor), injected overruns
+// detected and acted on at the exact cycle, NaN and limit trips ending in the exact ramp, the
+// log accounting.
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <limits>
+#include <stdexcept>
 #include <vector>
 
 #include "rig_fixture.hpp"
@@ -31,34 +35,46 @@ std::vector<CycleRecord> run_logged(Loop& loop, SpscRing<CycleRecord>& ring, Hil
   return sink.records;
 }
 
+// A controller that commands nothing and keeps what the loop gave it, cycle by cycle.
+class RecordingController final : public Controller {
+ public:
+  RecordingController(bool preview, bool motion) : preview_(preview), motion_(motion) {}
+  bool needs_motion_sensor() const noexcept override { return motion_; }
+  bool needs_preview() const noexcept override { return preview_; }
+  double command(const ControlInput& input) noexcept override {
+    if (inputs.size() < inputs.capacity())
+      inputs.push_back(input);  // capacity reserved by the test: no allocation in the cycle
+    return 0.0;
+  }
+  std::vector<ControlInput> inputs;
+
+ private:
+  bool preview_, motion_;
+};
+
 }  // namespace
 
 TEST_CASE("hil loop: 2 s at 5 kHz, the washer model tracked by the simulated shaker") {
   rtmor::test::RigFixture<5000> f;
   f.config.releases = 10000;
-  // This test checks the control and the bookkeeping, not the machine: on a loaded shared VM
-  // a burst of scheduling delays must not stop the run, so the overrun policy is off here
-  // (the policy has its own tests with injected overruns).
-  f.config.overrun.max_consecutive = 0;
-  f.config.overrun.max_in_window = 0;
   SpscRing<CycleRecord> ring(1 << 15);
-  HilLoop<decltype(f.model)> loop(f.model, f.rig, &f.rig, f.rig, f.config, &ring);
+  auto loop = f.loop(&ring);
   HilRunResult result;
   const auto records = run_logged(loop, ring, result);
   CHECK(result.ran_to_end);
   CHECK(loop.safety().trip_count() == 0);
-  // Every release of the run is either a cycle or a skipped period, exactly: the last cycle's
-  // skipped periods stop at the run's end.
-  REQUIRE(records.size() == loop.monitor().cycles());
-  const auto& last = records.back();
-  const std::int64_t last_release = last.release_ns / f.config.period;
-  CHECK(last.release_ns % f.config.period == 0);
-  CHECK(last_release == static_cast<std::int64_t>(loop.monitor().cycles()) - 1 +
-                            loop.monitor().skipped_periods() - last.skipped_periods);
-  CHECK(last_release + 1 + last.skipped_periods == 10000);
-  CHECK(loop.monitor().cycles() + static_cast<std::uint64_t>(loop.monitor().skipped_periods()) ==
-        10000);
+  // In synthetic time every cycle wakes at its release and takes no time: no overrun, no
+  // skipped period, whatever the machine's load (the overrun policy is on).
+  CHECK(loop.monitor().cycles() == 10000);
+  CHECK(loop.monitor().overruns() == 0);
+  CHECK(loop.monitor().skipped_periods() == 0);
+  CHECK(loop.monitor().wake_latency().max() == 0);
   CHECK(loop.monitor().wake_latency().count() == loop.monitor().cycles());
+  REQUIRE(records.size() == 10000);
+  for (std::size_t k = 0; k < records.size(); ++k)
+    REQUIRE(records[k].release_ns == static_cast<std::int64_t>(k) * f.config.period);
+  // The synthetic clock ran from 0 to the last release: first release at one period, 9999 more.
+  CHECK(loop.clock().now() == 10000 * f.config.period);
   // The washer moves by millimetres (40 N on 6000 N/m + the strut) and the shaker follows it
   // to within a few percent of that.
   double x2_peak = 0;
@@ -73,13 +89,9 @@ TEST_CASE(
     "hil loop: the shaker without PID lags the model (the paper's Fig. 8a), the PID closes the "
     "gap") {
   rtmor::test::RigFixture<2000> none, pid;
-  none.config.controller = ControllerMode::none;
-  for (auto* f : {&none.config, &pid.config}) {
-    f->overrun.max_consecutive = 0;  // as above: not a latency test
-    f->overrun.max_in_window = 0;
-  }
-  HilLoop<decltype(none.model)> a(none.model, none.rig, &none.rig, none.rig, none.config, nullptr);
-  HilLoop<decltype(pid.model)> b(pid.model, pid.rig, &pid.rig, pid.rig, pid.config, nullptr);
+  none.control.mode = ControllerMode::none;
+  auto a = none.loop();
+  auto b = pid.loop();
   a.run();
   b.run();
   CHECK(b.tracking().rms() * 10 < a.tracking().rms());
@@ -89,30 +101,64 @@ TEST_CASE("hil loop: a PID given no gains runs the pole-placement defaults for i
   // Before, HilLoopConfig{} with controller = pid had all-zero gains: the loop silently ran
   // the feedforward alone.
   rtmor::test::RigFixture<2000> unset, zero;
-  unset.config.pid.reset();
-  zero.config.pid = PidGains{};  // explicit zero gains are still honoured
-  for (auto* f : {&unset.config, &zero.config}) {
-    f->controller = ControllerMode::pid;
-    f->overrun.max_consecutive = 0;  // not a latency test
-    f->overrun.max_in_window = 0;
-  }
-  HilLoop<decltype(unset.model)> a(unset.model, unset.rig, &unset.rig, unset.rig, unset.config,
-                                   nullptr);
-  HilLoop<decltype(zero.model)> b(zero.model, zero.rig, &zero.rig, zero.rig, zero.config, nullptr);
+  unset.control.pid.reset();
+  zero.control.pid = PidGains{};  // explicit zero gains are still honoured
+  for (auto* f : {&unset.control, &zero.control})
+    f->mode = ControllerMode::pid;
+  auto a = unset.loop();
+  auto b = zero.loop();
   const double period = to_seconds(unset.config.period);
-  const PidGains expected = pid_gains_by_pole_placement(
-      unset.config.shaker, bandwidth_for_period(period), period, unset.config.limits.max_command_a);
-  CHECK(a.pid_gains().kp == expected.kp);
-  CHECK(a.pid_gains().ki == expected.ki);
-  CHECK(a.pid_gains().kd == expected.kd);
-  CHECK(a.pid_gains().derivative_filter_s == period);
-  CHECK(a.pid_gains().output_max == unset.config.limits.max_command_a);
-  CHECK(a.pid_gains().kp > 0);
-  CHECK(b.pid_gains().kp == 0);
+  const PidGains expected =
+      pid_gains_by_pole_placement(unset.control.shaker, bandwidth_for_period(period), period,
+                                  unset.config.limits.max_command_a);
+  const PidGains& gains = unset.controller->pid_gains();
+  CHECK(gains.kp == expected.kp);
+  CHECK(gains.ki == expected.ki);
+  CHECK(gains.kd == expected.kd);
+  CHECK(gains.derivative_filter_s == period);
+  CHECK(gains.output_max == unset.config.limits.max_command_a);
+  CHECK(gains.kp > 0);
+  CHECK(zero.controller->pid_gains().kp == 0);
   a.run();
   b.run();
   // Feedforward alone leaves the shaker's residual error; the tuned PID removes most of it.
   CHECK(a.tracking().rms() < b.tracking().rms());
+}
+
+TEST_CASE("hil loop: a controller with preview gets X2 one period ahead, one without gets NaN") {
+  // The washer model has D = 0, so y_{k+1} = C x_{k+1} + D u_k is exactly the next cycle's X2.
+  for (const bool preview : {true, false}) {
+    CAPTURE(preview);
+    rtmor::test::RigFixture<1000> f;
+    f.config.releases = 200;
+    RecordingController controller(preview, false);
+    controller.inputs.reserve(200);
+    HilLoop<decltype(f.model), SyntheticClock> loop(f.model, f.rig, nullptr, f.rig, controller,
+                                                    f.config, nullptr);
+    REQUIRE(loop.run().ran_to_end);
+    const auto& in = controller.inputs;
+    REQUIRE(in.size() == 200);
+    CHECK(std::fabs(in[100].reference) > 0);  // the excitation moves the model
+    for (std::size_t k = 0; k + 1 < in.size(); ++k) {
+      if (preview)
+        REQUIRE(in[k].reference_next == in[k + 1].reference);
+      else
+        REQUIRE(std::isnan(in[k].reference_next));
+      REQUIRE(std::isnan(in[k].measured));  // no motion sensor given
+    }
+  }
+}
+
+TEST_CASE("hil loop: a controller that needs a motion sensor is refused without one") {
+  rtmor::test::RigFixture<1000> f;
+  ShakerController pid(f.control, f.config);  // the PID compares X1 with X2
+  CHECK_THROWS_WITH_AS(
+      HilLoop<decltype(f.model)>(f.model, f.rig, nullptr, f.rig, pid, f.config, nullptr),
+      "HilLoop: the controller needs a motion sensor", std::invalid_argument);
+  f.control.mode = ControllerMode::none;  // the static inverse reads no X1
+  ShakerController none(f.control, f.config);
+  CHECK_NOTHROW(
+      HilLoop<decltype(f.model)>(f.model, f.rig, nullptr, f.rig, none, f.config, nullptr));
 }
 
 TEST_CASE("hil loop: an injected 5 ms overrun is detected, the missed periods skipped") {
@@ -121,21 +167,22 @@ TEST_CASE("hil loop: an injected 5 ms overrun is detected, the missed periods sk
   f.config.faults.overrun_cycle = 200;
   f.config.faults.overrun_count = 1;
   f.config.faults.overrun_extra = 5'000'000;
-  f.config.overrun.max_consecutive = 0;  // count and continue
-  f.config.overrun.max_in_window = 0;
   SpscRing<CycleRecord> ring(1024);
-  HilLoop<decltype(f.model)> loop(f.model, f.rig, &f.rig, f.rig, f.config, &ring);
+  auto loop = f.loop(&ring);
   HilRunResult result;
   const auto records = run_logged(loop, ring, result);
-  CHECK(result.ran_to_end);
-  REQUIRE(records.size() > 200);
+  CHECK(result.ran_to_end);  // one overrun: the policy counts it and runs on
+  REQUIRE(records.size() == 496);
+  CHECK(records[199].overrun == 0);
   CHECK(records[200].overrun == 1);
-  CHECK(records[200].exec_ns >= 5'000'000);
-  // The cycle ended >= 5 ms after its release: the releases at +1..+4 ms (at least) passed.
-  CHECK(records[200].skipped_periods >= 4);
-  CHECK(records[201].release_ns - records[200].release_ns ==
-        (1 + records[200].skipped_periods) * 1'000'000);
-  CHECK(loop.monitor().overruns() >= 1);
+  CHECK(records[200].exec_ns == 5'000'000);
+  // The cycle released at 200 ms ends at 205 ms: the releases at 201..204 ms have passed and
+  // are skipped; the one at 205 ms has not (it is now) and runs, on time.
+  CHECK(records[200].skipped_periods == 4);
+  CHECK(records[201].release_ns == 205'000'000);
+  CHECK(records[201].overrun == 0);
+  CHECK(loop.monitor().overruns() == 1);
+  CHECK(loop.monitor().skipped_periods() == 4);
 }
 
 TEST_CASE("hil loop: an overrun in the last cycle skips no period past the run's end") {
@@ -147,63 +194,91 @@ TEST_CASE("hil loop: an overrun in the last cycle skips no period past the run's
   f.config.faults.overrun_cycle = 299;
   f.config.faults.overrun_count = 1;
   f.config.faults.overrun_extra = 5'000'000;
-  f.config.overrun.max_consecutive = 0;  // count and continue
-  f.config.overrun.max_in_window = 0;
   SpscRing<CycleRecord> ring(1024);
-  HilLoop<decltype(f.model)> loop(f.model, f.rig, &f.rig, f.rig, f.config, &ring);
+  auto loop = f.loop(&ring);
   HilRunResult result;
   const auto records = run_logged(loop, ring, result);
   CHECK(result.ran_to_end);
-  REQUIRE(!records.empty());
+  REQUIRE(records.size() == 300);
   const auto& last = records.back();
-  // The last cycle's release plus its skipped periods ends exactly at the 300th release.
-  CHECK(last.release_ns % f.config.period == 0);
-  CHECK(last.release_ns / f.config.period + 1 + last.skipped_periods == 300);
-  // When the loaded machine skipped nothing earlier, the last cycle is cycle 299, the injected
-  // overrun (otherwise the run had fewer cycles and 299 never came; the counts above still hold).
-  if (records.size() == 300) {
-    CHECK(last.overrun == 1);
-    CHECK(last.exec_ns >= 5'000'000);
-    CHECK(last.skipped_periods == 0);
-  }
-  CHECK(result.cycles + static_cast<std::uint64_t>(loop.monitor().skipped_periods()) == 300);
+  CHECK(last.release_ns == 299 * f.config.period);
+  CHECK(last.overrun == 1);
+  CHECK(last.exec_ns == 5'000'000);
+  CHECK(last.skipped_periods == 0);
+  CHECK(loop.monitor().skipped_periods() == 0);
 }
 
 TEST_CASE(
-    "hil loop: 12 consecutive injected overruns trip the policy at the 10th, then ramp down") {
+    "hil loop: 12 consecutive injected overruns trip the policy at the 10th, cycle 309, then "
+    "ramp down; the same run twice gives the same records") {
+  std::vector<CycleRecord> first_run;
+  for (int run = 0; run < 2; ++run) {
+    CAPTURE(run);
+    rtmor::test::RigFixture<1000> f;
+    f.config.releases = 2000;
+    f.config.faults.overrun_cycle = 300;
+    f.config.faults.overrun_count = 12;
+    f.config.faults.overrun_extra = 1'500'000;  // each cycle 1.5 ms long at a 1 ms period
+    SpscRing<CycleRecord> ring(4096);
+    auto loop = f.loop(&ring);
+    HilRunResult result;
+    const auto records = run_logged(loop, ring, result);
+    CHECK(result.stopped_safely);
+    const auto& safety = loop.safety();
+    REQUIRE(safety.trip_count() == 1);
+    const Trip& trip = safety.trip_at(0);
+    CHECK(trip.cause == TripCause::overrun_policy);
+    CHECK(loop.monitor().stop_rule() == OverrunRule::consecutive);
+    CHECK(trip.cycle == 309);        // cycles 300..309: the 10th overrun in a row
+    CHECK(trip.value == 1'500'000);  // the cycle's end, 1.5 ms after its release
+    CHECK(records[299].overrun == 0);
+    CHECK(records[309].overrun == 1);
+    CHECK(records[309].new_trip == static_cast<std::uint8_t>(TripCause::overrun_policy));
+    CHECK(loop.monitor().overruns() == 12);  // the ramp's first cycles overran too
+    CHECK(records.back().command_a == 0.0);
+    CHECK(records.back().cycle == trip.cycle + safety.ramp_cycles());
+    if (run == 0) {
+      first_run = records;
+      continue;
+    }
+    REQUIRE(records.size() == first_run.size());
+    for (std::size_t k = 0; k < records.size(); ++k) {
+      CAPTURE(k);
+      REQUIRE(records[k].release_ns == first_run[k].release_ns);
+      REQUIRE(records[k].exec_ns == first_run[k].exec_ns);
+      REQUIRE(records[k].wake_latency_ns == first_run[k].wake_latency_ns);
+      REQUIRE(records[k].command_a == first_run[k].command_a);
+    }
+  }
+}
+
+TEST_CASE("hil loop: overruns injected in the start-up grace period are counted, never stop") {
+  // 20 overruns in a row from cycle 10 at 1 kHz, each skipping one period: they end at 50 ms,
+  // inside the default 100 ms grace, so the run goes on to its end.
   rtmor::test::RigFixture<1000> f;
-  f.config.releases = 2000;
-  f.config.faults.overrun_cycle = 300;
-  f.config.faults.overrun_count = 12;
-  f.config.faults.overrun_extra = 1'500'000;  // each cycle 1.5 ms long at a 1 ms period
-  SpscRing<CycleRecord> ring(4096);
-  HilLoop<decltype(f.model)> loop(f.model, f.rig, &f.rig, f.rig, f.config, &ring);
-  HilRunResult result;
-  const auto records = run_logged(loop, ring, result);
-  CHECK(result.stopped_safely);
-  const auto& safety = loop.safety();
-  REQUIRE(safety.trip_count() >= 1);
-  const Trip& trip = safety.trip_at(safety.trip_count() - 1);
-  CHECK(trip.cause == TripCause::overrun_policy);
-  // At the 10th consecutive overrun: cycle 309, or earlier only if the loaded machine added
-  // overruns of its own right before the injected ones.
-  CHECK(trip.cycle <= 309);
-  CHECK(trip.cycle >= 300 - 9);
-  CHECK(records.back().command_a == 0.0);
-  CHECK(records.back().cycle == trip.cycle + safety.ramp_cycles());
+  f.config.releases = 500;
+  f.config.faults.overrun_cycle = 10;
+  f.config.faults.overrun_count = 20;
+  f.config.faults.overrun_extra = 1'500'000;
+  auto loop = f.loop();
+  const HilRunResult result = loop.run();
+  CHECK(result.ran_to_end);
+  CHECK(loop.safety().trip_count() == 0);
+  CHECK(loop.monitor().overruns() == 20);
+  CHECK(loop.monitor().max_consecutive_overruns() == 20);
+  CHECK(loop.monitor().skipped_periods() == 20);
+  CHECK(result.cycles == 480);
 }
 
 TEST_CASE(
     "hil loop: a NaN force from cycle 400 trips at 400 and the command ramps linearly to zero") {
   rtmor::test::RigFixture<2000> f;
   f.config.releases = 4000;
-  f.config.overrun.max_consecutive = 0;  // not a latency test
-  f.config.overrun.max_in_window = 0;
   FaultPlan nan;
   nan.nan_cycle = 400;
   FaultInjectingForceSensor force(f.rig, nan);
   SpscRing<CycleRecord> ring(8192);
-  HilLoop<decltype(f.model)> loop(f.model, force, &f.rig, f.rig, f.config, &ring);
+  auto loop = f.loop_reading(force, &ring);
   HilRunResult result;
   const auto records = run_logged(loop, ring, result);
   CHECK(result.stopped_safely);
@@ -227,10 +302,8 @@ TEST_CASE(
 TEST_CASE("hil loop: exceeding the displacement limit trips and ramps down") {
   rtmor::test::RigFixture<2000> f;
   f.config.releases = 4000;
-  f.config.overrun.max_consecutive = 0;
-  f.config.overrun.max_in_window = 0;
   f.config.limits.max_displacement_m = 0.002;  // the excitation drives ~6 mm
-  HilLoop<decltype(f.model)> loop(f.model, f.rig, &f.rig, f.rig, f.config, nullptr);
+  auto loop = f.loop();
   const auto result = loop.run();
   CHECK(result.stopped_safely);
   REQUIRE(loop.safety().trip_count() >= 1);

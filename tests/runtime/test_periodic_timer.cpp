@@ -1,7 +1,9 @@
-// PeriodicTimer: releases on the grid t0 + kT, missed periods skipped (never caught up).
+// PeriodicTimer: releases on the grid t0 + kT, missed periods skipped (never caught up), the
+// wait on the real and on the synthetic clock.
 #include <doctest/doctest.h>
 
 #include "rtmor/rt/periodic_timer.hpp"
+#include "rtmor/rt/synthetic_clock.hpp"
 
 using rtmor::rt::PeriodicTimer;
 
@@ -36,7 +38,15 @@ TEST_CASE("periodic timer: a release at exactly the work's end has not passed, i
 
 TEST_CASE("periodic timer: wait() sleeps to the release, never earlier") {
   PeriodicTimer timer(1'000'000);
-  const auto release = rtmor::rt::monotonic_now() + 2'000'000;
+  rtmor::rt::MonotonicClock clock;
+  const auto release = clock.now() + 2'000'000;
   timer.start(release);
-  CHECK(timer.wait() >= release);
+  CHECK(timer.wait(clock) >= release);
+  // On a synthetic clock the wait is a jump to the release, and a release already past
+  // returns at once without moving time back.
+  rtmor::rt::SyntheticClock synthetic(5);
+  timer.start(1'000);
+  CHECK(timer.wait(synthetic) == 1'000);
+  timer.start(10);
+  CHECK(timer.wait(synthetic) == 1'000);
 }

@@ -124,17 +124,17 @@ TEST_CASE("rig yaml: tuning: pole_placement computes the gains for the loop's pe
                                   "rig.yaml");
   CHECK(c.tuning == rtmor::examples::PidTuning::pole_placement);
   const double period = 2e-4, w = 0.25 / period;  // 1250 rad/s
-  const auto loop = rtmor::examples::make_loop_config(c, period);
+  const auto control = rtmor::examples::make_controller_config(c, period);
   // Table 1: m_a = 0.45 kg, C_1 = 110 N s/m, K_1 = 35000 N/m, K_f = 10000 N/A.
-  REQUIRE(loop.pid.has_value());
-  CHECK(loop.pid->kp == doctest::Approx((3 * 0.45 * w * w - 35000) / 10000));
-  CHECK(loop.pid->ki == doctest::Approx(0.45 * w * w * w / 10000));
-  CHECK(loop.pid->kd == doctest::Approx((3 * 0.45 * w - 110) / 10000));
-  CHECK(loop.pid->derivative_filter_s == period);
-  CHECK(loop.pid->output_max == 0.01);
-  CHECK(loop.pid->output_min == -0.01);
+  REQUIRE(control.pid.has_value());
+  CHECK(control.pid->kp == doctest::Approx((3 * 0.45 * w * w - 35000) / 10000));
+  CHECK(control.pid->ki == doctest::Approx(0.45 * w * w * w / 10000));
+  CHECK(control.pid->kd == doctest::Approx((3 * 0.45 * w - 110) / 10000));
+  CHECK(control.pid->derivative_filter_s == period);
+  CHECK(control.pid->output_max == 0.01);
+  CHECK(control.pid->output_min == -0.01);
   // Manual gains keep what the file says; Tf and the output limit default as the runtime's.
-  const auto manual = rtmor::examples::make_loop_config(
+  const auto manual = rtmor::examples::make_controller_config(
       parse_rig_config("controller: {kp: 0.5, ki: 50}\n", "rig.yaml"), period);
   REQUIRE(manual.pid.has_value());
   CHECK(manual.pid->kp == 0.5);
@@ -167,11 +167,13 @@ TEST_CASE("rig yaml: tuning: pole_placement computes the gains for the loop's pe
 
 TEST_CASE("rig yaml: a file without controller gains runs the runtime's default tuning") {
   // Before, the demo's loader had defaults of its own (kp 0.5, ki 50) that the runtime's
-  // HilLoopConfig did not share. Now an empty file leaves the gains to the loop.
+  // HilLoopConfig did not share. Now an empty file leaves the gains to the runtime's shaker
+  // controller (rt/paper_rig/shaker_controller.hpp).
   const double period = 2e-4;
-  const auto loop = rtmor::examples::make_loop_config(parse_rig_config("{}", "rig.yaml"), period);
-  CHECK(loop.controller == rtmor::rt::ControllerMode::pid);
-  CHECK_FALSE(loop.pid.has_value());
+  const auto control =
+      rtmor::examples::make_controller_config(parse_rig_config("{}", "rig.yaml"), period);
+  CHECK(control.mode == rtmor::rt::ControllerMode::pid);
+  CHECK_FALSE(control.pid.has_value());
   // The same gains as pole placement written out at its defaults (0.2 / T, Tf = T, the
   // command limit), computed by the closed form independently of default_pid_gains.
   const double w = 0.2 / period, m = 0.45, c1 = 110, k1 = 35000, kf = 10000;

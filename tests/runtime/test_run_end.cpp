@@ -1,5 +1,6 @@
 // describe_run_end: the sentence a program's summary prints on how a run ended, for the ways a
-// run ends (to the end, the overrun policy, a limit, the watchdog).
+// run ends (to the end, the overrun policy, a limit, the watchdog). The loops run in synthetic
+// time (rig_fixture.hpp): the trips happen at cycles known in advance.
 #include <doctest/doctest.h>
 
 #include <string>
@@ -27,13 +28,11 @@ void inject_30_overruns(rtmor::rt::HilLoopConfig& config) {
 TEST_CASE("run end: a run that reaches its end says so with its cycle count") {
   rtmor::test::RigFixture<1000> f;
   f.config.releases = 200;
-  f.config.overrun.max_consecutive = 0;  // not a latency test
-  f.config.overrun.max_in_window = 0;
-  HilLoop<decltype(f.model)> loop(f.model, f.rig, &f.rig, f.rig, f.config, nullptr);
+  auto loop = f.loop();
   const HilRunResult result = loop.run();
   REQUIRE(result.ran_to_end);
   const std::string text = describe_run_end(result, loop.safety(), loop.monitor());
-  CHECK(text == "ran to the end (" + std::to_string(result.cycles) + " cycles)");
+  CHECK(text == "ran to the end (200 cycles)");
 }
 
 TEST_CASE("run end: the overrun policy names its rule, the period and the latencies") {
@@ -41,7 +40,7 @@ TEST_CASE("run end: the overrun policy names its rule, the period and the latenc
   rtmor::test::RigFixture<1000> f;
   inject_30_overruns(f.config);
   f.config.overrun.max_in_window = 0;  // only the consecutive rule can fire
-  HilLoop<decltype(f.model)> loop(f.model, f.rig, &f.rig, f.rig, f.config, nullptr);
+  auto loop = f.loop();
   const HilRunResult result = loop.run();
   REQUIRE(result.stopped_safely);
   REQUIRE(loop.safety().trip_count() >= 1);
@@ -49,10 +48,10 @@ TEST_CASE("run end: the overrun policy names its rule, the period and the latenc
   CHECK(loop.monitor().stop_rule() == OverrunRule::consecutive);
   const std::string text = describe_run_end(result, loop.safety(), loop.monitor());
   CAPTURE(text);
-  const std::uint64_t cycle = loop.safety().trip_at(0).cycle;
-  CHECK(cycle >= 209);  // the 10th overrun, at the earliest
-  CHECK(contains(text, "stopped safely at t = "));
-  CHECK(contains(text, "(cycle " + std::to_string(cycle) + ")"));
+  CHECK(loop.safety().trip_at(0).cycle == 209);  // the 10th overrun: cycles 200..209
+  // t is the cycle count times the period (run_end.hpp), not the release time: cycle 209 was
+  // released at 236 ms, each of the 9 overruns before it having skipped 3 periods.
+  CHECK(contains(text, "stopped safely at t = 0.209 s (cycle 209)"));
   CHECK(contains(text, "the overrun policy (10 overruns in a row)"));
   CHECK(contains(text, "within the 1000 us period"));
   CHECK(contains(text, "wake-up latency p99"));
@@ -63,10 +62,11 @@ TEST_CASE("run end: the window rule of the overrun policy is named as such") {
   inject_30_overruns(f.config);
   f.config.overrun.max_consecutive = 0;  // only the window rule can fire
   f.config.overrun.max_in_window = 5;
-  HilLoop<decltype(f.model)> loop(f.model, f.rig, &f.rig, f.rig, f.config, nullptr);
+  auto loop = f.loop();
   const HilRunResult result = loop.run();
   REQUIRE(result.stopped_safely);
   CHECK(loop.monitor().stop_rule() == OverrunRule::window);
+  CHECK(loop.safety().trip_at(0).cycle == 204);  // the 5th overrun, 16 ms after the 1st
   const std::string text = describe_run_end(result, loop.safety(), loop.monitor());
   CAPTURE(text);
   CHECK(contains(text, "the overrun policy (5 overruns within 1 s)"));
@@ -76,10 +76,8 @@ TEST_CASE("run end: a limit trip names the value and the limit") {
   // The excitation moves the washer by millimetres; a 0.1 mm displacement limit trips early.
   rtmor::test::RigFixture<1000> f;
   f.config.releases = 2000;
-  f.config.overrun.max_consecutive = 0;
-  f.config.overrun.max_in_window = 0;
   f.config.limits.max_displacement_m = 1e-4;
-  HilLoop<decltype(f.model)> loop(f.model, f.rig, &f.rig, f.rig, f.config, nullptr);
+  auto loop = f.loop();
   const HilRunResult result = loop.run();
   REQUIRE(result.stopped_safely);
   const Trip& first = loop.safety().trip_at(0);
@@ -95,7 +93,7 @@ TEST_CASE("run end: a limit trip names the value and the limit") {
 TEST_CASE("run end: every trip cause has its own clause") {
   // A new TripCause without a clause would fall through to "an unknown trip".
   rtmor::test::RigFixture<1000> f;
-  HilLoop<decltype(f.model)> loop(f.model, f.rig, &f.rig, f.rig, f.config, nullptr);
+  auto loop = f.loop();
   for (std::size_t c = 1; c < kTripCauseCount; ++c) {
     Trip trip;
     trip.cause = static_cast<TripCause>(c);

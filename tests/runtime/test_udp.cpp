@@ -3,6 +3,7 @@
 #include <doctest/doctest.h>
 
 #include "fake_udp_target.hpp"
+#include "rtmor/rt/paper_rig/simulated_rig.hpp"
 #include "rtmor/rt/udp_datagram.hpp"
 #include "rtmor/rt/udp_rig_io.hpp"
 
@@ -167,8 +168,8 @@ TEST_CASE("udp backend in the HIL loop: isolated losses pass, a silent target tr
     rtmor::test::RigFixture<1000> f;
     // With losses only, a loaded machine may also delay the fake target's thread by several
     // periods; a longer watchdog keeps that from tripping (the silent case keeps the default).
-    f.config = rtmor::test::udp_loop_config(f, silent ? f.config.limits.watchdog_cycles : 50);
-    HilLoop<decltype(f.model)> loop(f.model, io, &io, io, f.config, nullptr);
+    rtmor::test::configure_for_udp(f, silent ? f.config.limits.watchdog_cycles : 50);
+    auto loop = f.loop_over(io);
     const HilRunResult result = loop.run();
     if (silent) {
       CHECK(result.stopped_safely);

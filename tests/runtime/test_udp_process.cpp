@@ -121,15 +121,16 @@ TEST_CASE("udp backend across processes: a HIL loop runs to its end over the soc
   UdpRigIo io(settings);
   rtmor::test::RigFixture<1000> f;
   // A loaded machine may delay the other process by several periods: a watchdog of 50.
-  f.config = rtmor::test::udp_loop_config(f, 50);
-  HilLoop<decltype(f.model)> loop(f.model, io, &io, io, f.config, nullptr);
+  rtmor::test::configure_for_udp(f, 50);
+  auto loop = f.loop_over(io);
   const HilRunResult result = loop.run();
   CHECK(result.ran_to_end);
   CHECK(loop.safety().trip_count() == 0);
   CHECK(target.stop() == 0);
-  // One command per cycle reached the other process.
+  // In synthetic time no period is skipped: one command per release reached the other process.
+  CHECK(result.cycles == 300);
+  CHECK(io.statistics().sent == 300);
   CHECK(static_cast<unsigned long>(target.commands()) == io.statistics().sent);
-  CHECK(io.statistics().sent >= 250);
 }
 
 TEST_CASE("rtmor-fake-udp-target refuses option values that mean nothing, naming them") {

@@ -20,11 +20,13 @@ struct FaultPlan {
   static constexpr std::uint64_t kNever = std::numeric_limits<std::uint64_t>::max();
   std::uint64_t nan_cycle = kNever;
 
-  // Called by the loop at the start of each cycle's work: sleeps when the cycle is one of the
-  // injected overruns (a sleeping step, as a blocked system call or a page fault would).
-  void before_work(std::uint64_t cycle) const noexcept {
+  // Called by the loop at the start of each cycle's work: sleeps on the loop's clock when the
+  // cycle is one of the injected overruns (a sleeping step, as a blocked system call or a
+  // page fault would; on a SyntheticClock the cycle takes exactly overrun_extra longer).
+  template <class Clock>
+  void before_work(std::uint64_t cycle, Clock& clock) const noexcept {
     if (overrun_count > 0 && cycle >= overrun_cycle && cycle - overrun_cycle < overrun_count)
-      sleep_until(monotonic_now() + overrun_extra);
+      clock.sleep_until(clock.now() + overrun_extra);
   }
 };
 

@@ -1,18 +1,22 @@
 // The HIL loop: a generated model (any class following model_contract.hpp) in closed loop with
 // the rig, one cycle per period, with deadline checks, the controller, safety and logging.
 //
+// HilLoop<Model, Clock> is generic: the rig enters through the rig-I/O interfaces (rig_io.hpp:
+// force sensor, optional motion sensor, actuator) and a Controller (controller.hpp), time
+// through the clock contract (clock.hpp: MonotonicClock on a rig, SyntheticClock in tests).
+// The paper's rig (shaker model, simulated rig, shaker controller with the inverse-model
+// feedforward and the PID tuning) is the optional layer in paper_rig/ on top of it.
+//
 // One cycle (release r_k = r_0 + k T; the numbers are the order in the code):
-//   1. sleep until r_k (absolute, CLOCK_MONOTONIC); wake at w_k
-//   2. read the load cell F (and, if present, the shaker displacement X1)
+//   1. sleep on the clock until r_k (absolute); wake at w_k
+//   2. read the load cell F (and, if present, the actuator displacement X1)
 //   3. safety checks on the readings (NaN/Inf, limits, watchdog)
 //   4. model input u = excitation(t_k) + force_sign F  (the last finite F if F is not finite)
 //   5. model output y = C x + D u; X2 = y[displacement_output]
-//   6. controller: `none` drives the shaker with its static inverse i = K_1 X2 / K_f (the
-//      paper's "without PID" case); `pid` adds the inverse-model feedforward (optional; with
-//      preview it aims at X2 one period ahead, which needs step 8 first) and a PID on the
-//      error X2 - X1
+//   6. controller: command(X2, X1, F); a controller that needs_preview() gets X2 one period
+//      ahead too, y_{k+1} = C x_{k+1} + D u_k, for which step 8 comes first
 //   7. safety filter (limits, command rate; the ramp once tripped); write the command
-//   8. model update x = A x + B u (before step 6 with the feedforward preview)
+//   8. model update x = A x + B u (before step 6 for a controller with preview)
 //   9. deadline monitor (wake latency w_k - r_k, execution e_k - w_k, overrun e_k > r_k + T,
 //      overrun policy); the policy's stop becomes a safety trip (cause overrun_policy)
 //  10. push the cycle's record into the log ring (never blocks; drops are counted)
@@ -28,26 +32,20 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
-#include <optional>
 #include <stdexcept>
 
 #include "rtmor/rt/clock.hpp"
+#include "rtmor/rt/controller.hpp"
 #include "rtmor/rt/cycle_record.hpp"
 #include "rtmor/rt/deadline_monitor.hpp"
 #include "rtmor/rt/fault_injection.hpp"
 #include "rtmor/rt/model_contract.hpp"
 #include "rtmor/rt/periodic_timer.hpp"
-#include "rtmor/rt/pid.hpp"
-#include "rtmor/rt/pid_tuning.hpp"
 #include "rtmor/rt/rig_io.hpp"
 #include "rtmor/rt/safety.hpp"
-#include "rtmor/rt/shaker_feedforward.hpp"
-#include "rtmor/rt/simulated_rig.hpp"
 #include "rtmor/rt/spsc_ring.hpp"
 
 namespace rtmor::rt {
-
-enum class ControllerMode { none, pid };
 
 // An external excitation of the model (e.g. the drum's unbalance force), a plain function.
 using Excitation = double (*)(double t_s, const void* context) noexcept;
@@ -55,26 +53,11 @@ using Excitation = double (*)(double t_s, const void* context) noexcept;
 struct HilLoopConfig {
   Nanoseconds period = 1'000'000;
   std::uint64_t releases = 1000;  // periods to run (skipped ones included)
-  ControllerMode controller = ControllerMode::pid;
-  bool feedforward = true;
-  // Aim the feedforward at the model's displacement one period ahead (see work()): the command
-  // is held until the next sample, where X1 is compared with that sample's X2. On the paper's
-  // rig it lowers the step's tracking RMS by 10-25 % (docs/paper-validation.md).
-  bool feedforward_preview = true;
-  // Weight of the measured strut force in the feedforward (1: cancel it fully). The force is a
-  // period old; against a strut with steep friction a weight below 1 can help at low loop rates
-  // (docs/paper-validation.md, "Why 1 kHz stays at 10⁻⁵ m").
-  double force_feedforward_gain = 1.0;
-  // The PID's gains. Unset: default_pid_gains (pid_tuning.hpp), pole placement for this
-  // period and `shaker`, output limited to limits.max_command_a; so a loop configured with
-  // `controller = pid` and nothing else tracks, instead of running on all-zero gains.
-  std::optional<PidGains> pid;
-  ShakerParameters shaker;  // the shaker model used by the inverse gain and the feedforward
   SafetyLimits limits;
   OverrunPolicy overrun;
   int force_input = 0;
   int displacement_output = 0;
-  double force_sign = -1.0;  // the strut force acts against the washer's displacement
+  double force_sign = -1.0;  // the measured force acts against the model's displacement
   Excitation excitation = nullptr;
   const void* excitation_context = nullptr;
   FaultPlan faults;
@@ -94,53 +77,55 @@ struct HilRunResult {
   bool stopped_safely = false;
 };
 
-template <class Model>
+template <class Model, class Clock = MonotonicClock>
 class HilLoop {
   static_assert(check_model_contract<Model>());
+  static_assert(check_clock_contract<Clock>());
   using Scalar = typename Model::Scalar;
 
  public:
-  // `motion` may be null (no displacement sensor; the PID then needs one and is refused).
-  // `log` may be null (no logging). Allocation happens here, not in run().
+  // `motion` may be null (no displacement sensor; a controller that needs one is refused).
+  // `log` may be null (no logging). `controller` is called once per cycle and must outlive
+  // the loop. Allocation happens here, not in run().
   HilLoop(Model& model, ForceSensor& force, MotionSensor* motion, ShakerActuator& shaker,
-          const HilLoopConfig& config, SpscRing<CycleRecord>* log)
+          Controller& controller, const HilLoopConfig& config, SpscRing<CycleRecord>* log,
+          Clock time_source = Clock())
       : model_(model),
         force_(force),
         motion_(motion),
         shaker_(shaker),
+        controller_(controller),
+        preview_(controller.needs_preview()),
         config_(config),
         log_(log),
+        clock_(time_source),
         timer_(config.period),
         monitor_(config.period, config.overrun),
-        safety_(config.limits, to_seconds(config.period)),
-        pid_gains_(config.pid.value_or(default_pid_gains(config.shaker, to_seconds(config.period),
-                                                         config.limits.max_command_a))),
-        pid_(pid_gains_, to_seconds(config.period)),
-        feedforward_(config.shaker, to_seconds(config.period)) {
+        safety_(config.limits, to_seconds(config.period)) {
     if (config.force_input < 0 || config.force_input >= Model::kInputs ||
         config.displacement_output < 0 || config.displacement_output >= Model::kOutputs)
       throw std::invalid_argument("HilLoop: force input or displacement output out of range");
-    if (config.controller == ControllerMode::pid && motion == nullptr)
-      throw std::invalid_argument("HilLoop: the PID controller needs a motion sensor");
+    if (controller.needs_motion_sensor() && motion == nullptr)
+      throw std::invalid_argument("HilLoop: the controller needs a motion sensor");
   }
 
   // Runs the loop on the calling thread until the end or a safe stop.
   HilRunResult run() noexcept {
     u_.fill(Scalar(0));
     y_.fill(Scalar(0));
-    const Nanoseconds first = monotonic_now() + config_.period;
+    const Nanoseconds first = clock_.now() + config_.period;
     timer_.start(first);
     monitor_.start(first);
     std::uint64_t release_index = 0;
     HilRunResult result;
     while (release_index < config_.releases) {
       const Nanoseconds release = timer_.release();
-      const Nanoseconds wake = timer_.wait();
+      const Nanoseconds wake = timer_.wait(clock_);
       const std::uint64_t cycle = cycles_;
-      config_.faults.before_work(cycle);
+      config_.faults.before_work(cycle, clock_);
       CycleRecord record;
       work(cycle, static_cast<double>(release_index) * to_seconds(config_.period), record);
-      const Nanoseconds end = monotonic_now();
+      const Nanoseconds end = clock_.now();
       const DeadlineVerdict verdict = monitor_.record(release, wake, end);
       if (verdict == DeadlineVerdict::stop)
         safety_.trip(cycle, TripCause::overrun_policy, static_cast<double>(end - release));
@@ -178,8 +163,7 @@ class HilLoop {
   const DeadlineMonitor& monitor() const noexcept { return monitor_; }
   const SafetySupervisor& safety() const noexcept { return safety_; }
   const TrackingStatistics& tracking() const noexcept { return tracking_; }
-  // The gains the PID runs with: config.pid, or the defaults it was given none.
-  const PidGains& pid_gains() const noexcept { return pid_gains_; }
+  const Clock& clock() const noexcept { return clock_; }
 
  private:
   void work(std::uint64_t cycle, double t, CycleRecord& record) noexcept {
@@ -200,30 +184,25 @@ class HilLoop {
     const double x2 =
         static_cast<double>(y_[static_cast<std::size_t>(config_.displacement_output)]);
 
-    double request = 0.0;
-    bool updated = false;
-    if (config_.controller == ControllerMode::none) {
-      request = config_.shaker.stiffness_n_m * x2 / config_.shaker.force_constant_n_a;
-    } else {
-      if (config_.feedforward) {
-        double target = x2;
-        if (config_.feedforward_preview) {
-          // The current written now is held until the next sample, where X1 is compared with
-          // that sample's X2: aim the feedforward there. y_{k+1} = C x_{k+1} + D u_k (the
-          // input held too); the next cycle recomputes y with the measured input.
-          model_.update(u_.data());
-          updated = true;
-          model_.output(u_.data(), y_next_.data());
-          target =
-              static_cast<double>(y_next_[static_cast<std::size_t>(config_.displacement_output)]);
-        }
-        request = feedforward_.step(target, config_.force_feedforward_gain * last_finite_force_);
-      }
-      request += pid_.step(x2 - x1);
+    ControlInput input;
+    input.reference = x2;
+    input.reference_next = std::numeric_limits<double>::quiet_NaN();
+    input.measured = x1;
+    input.measured_acceleration = accel;
+    input.force = last_finite_force_;
+    if (preview_) {
+      // The command written now is held until the next sample, where X1 is compared with that
+      // sample's X2: the controller may aim there. y_{k+1} = C x_{k+1} + D u_k (the input held
+      // too); the next cycle recomputes y with the measured input.
+      model_.update(u_.data());
+      model_.output(u_.data(), y_next_.data());
+      input.reference_next =
+          static_cast<double>(y_next_[static_cast<std::size_t>(config_.displacement_output)]);
     }
+    const double request = controller_.command(input);
     const double command = safety_.filter_command(cycle, request);
     shaker_.write_current(command);
-    if (!updated)
+    if (!preview_)
       model_.update(u_.data());
 
     if (motion_ != nullptr && !safety_.tripped() && std::isfinite(x1)) {
@@ -243,14 +222,14 @@ class HilLoop {
   ForceSensor& force_;
   MotionSensor* motion_;
   ShakerActuator& shaker_;
+  Controller& controller_;
+  bool preview_;  // controller_.needs_preview(), asked once
   HilLoopConfig config_;
   SpscRing<CycleRecord>* log_;
+  Clock clock_;
   PeriodicTimer timer_;
   DeadlineMonitor monitor_;
   SafetySupervisor safety_;
-  PidGains pid_gains_;  // before pid_, which is built from it
-  Pid pid_;
-  ShakerFeedforward feedforward_;
   TrackingStatistics tracking_;
   std::array<Scalar, static_cast<std::size_t>(Model::kInputs)> u_{};
   std::array<Scalar, static_cast<std::size_t>(Model::kOutputs)> y_{};

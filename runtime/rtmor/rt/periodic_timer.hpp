@@ -1,4 +1,5 @@
-// The periodic release of the loop: release k happens at t0 + k*T on CLOCK_MONOTONIC.
+// The periodic release of the loop: release k happens at t0 + k*T on the loop's clock
+// (CLOCK_MONOTONIC on a rig, clock.hpp).
 //
 // A cycle released at r has its deadline at r + T (implicit deadline: the work must end
 // before the next release). When the work ends after the deadline (an overrun), the timer
@@ -28,10 +29,12 @@ class PeriodicTimer {
   // The release time of the current cycle.
   Nanoseconds release() const noexcept { return release_; }
 
-  // Sleeps until the current release; returns the time actually woken at.
-  Nanoseconds wait() const noexcept {
-    sleep_until(release_);
-    return monotonic_now();
+  // Sleeps on `clock` (clock.hpp's contract) until the current release; returns the time
+  // actually woken at.
+  template <class Clock>
+  Nanoseconds wait(Clock& clock) const noexcept {
+    clock.sleep_until(release_);
+    return clock.now();
   }
 
   // Moves to the next release after the cycle's work ended at `work_end`. Returns the number

@@ -2,8 +2,8 @@
 // motion sensor (shaker displacement in metres and acceleration in m/s^2), and the shaker
 // actuator (amplifier current command in amperes).
 //
-// Backends (simulated_rig.hpp, udp_rig_io.hpp) implement all three; the loop calls them once
-// per cycle through these interfaces. Every call is noexcept and must not allocate, lock or
+// Backends (paper_rig/simulated_rig.hpp, udp_rig_io.hpp) implement all three; the loop calls them
+// once per cycle through these interfaces. Every call is noexcept and must not allocate, lock or
 // block longer than the backend's documented timeout: the loop's deadline depends on it.
 #pragma once
 

@@ -31,9 +31,10 @@
 #include "rtmor/rt/deadline_monitor.hpp"
 #include "rtmor/rt/hil_loop.hpp"
 #include "rtmor/rt/log_writer.hpp"
+#include "rtmor/rt/paper_rig/shaker_controller.hpp"
+#include "rtmor/rt/paper_rig/simulated_rig.hpp"
 #include "rtmor/rt/realtime_setup.hpp"
 #include "rtmor/rt/safety.hpp"
-#include "rtmor/rt/simulated_rig.hpp"
 #include "rtmor/rt/spsc_ring.hpp"
 
 using namespace rtmor;
@@ -99,14 +100,16 @@ Percentiles runtime_latency(double seconds, int priority, bool& fifo_ok) {
   rt::HilLoopConfig c;
   c.period = rt::from_seconds(Model::kSamplePeriod);
   c.releases = static_cast<std::uint64_t>(seconds * RateHz);
-  c.pid = {0.5, 50.0, 0.0, 0.0005, -0.05, 0.05};
   c.excitation = &sine;
   c.overrun.max_consecutive = 0;  // measure, never stop
   c.overrun.max_in_window = 0;
   std::vector<std::uint64_t> bins(10000, 0);
   CollectSink sink(bins);
   rt::SpscRing<rt::CycleRecord> ring(1 << 16);
-  rt::HilLoop<Model> loop(model, rig, &rig, rig, c, &ring);
+  rt::ShakerControllerConfig control;
+  control.pid = rt::PidGains{0.5, 50.0, 0.0, 0.0005, -0.05, 0.05};
+  rt::ShakerController controller(control, c);
+  rt::HilLoop<Model> loop(model, rig, &rig, rig, controller, c, &ring);
   Percentiles p;
   {
     rt::LogWriter writer(ring, sink);

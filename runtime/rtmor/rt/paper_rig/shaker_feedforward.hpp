@@ -2,8 +2,8 @@
 //   i_ff = (m_a a + C_1 v + K_1 x + F) / K_f
 // where x is the displacement the model asks for, v and a its velocity and acceleration, and
 // F the measured strut force the shaker must also overcome (the reaction in Eq. 9 as used by
-// simulated_rig.hpp). With a perfect shaker model the PID only corrects what the model does
-// not know.
+// simulated_rig.hpp; shaker.hpp has the parameters). With a perfect shaker model the PID only
+// corrects what the model does not know.
 //
 // v and a come from the model's displacement by backward differences at the loop period T:
 //   v_k = (x_k - x_{k-1}) / T,   a_k = (x_k - 2 x_{k-1} + x_{k-2}) / T^2,
@@ -12,7 +12,7 @@
 // outputs, pass them to current_from() directly instead.
 #pragma once
 
-#include "rtmor/rt/simulated_rig.hpp"
+#include "rtmor/rt/paper_rig/shaker.hpp"
 
 namespace rtmor::rt {
 

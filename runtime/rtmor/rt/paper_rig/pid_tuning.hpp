@@ -32,8 +32,8 @@
 
 #include <algorithm>
 
+#include "rtmor/rt/paper_rig/shaker.hpp"
 #include "rtmor/rt/pid.hpp"
-#include "rtmor/rt/simulated_rig.hpp"
 
 namespace rtmor::rt {
 
@@ -58,7 +58,8 @@ inline constexpr double bandwidth_for_period(double period_s, double fraction = 
   return fraction / period_s;
 }
 
-// The gains a HIL loop runs with when it is given none: pole placement at the default
+// The gains the shaker controller runs with when it is given none (shaker_controller.hpp):
+// pole placement at the default
 // bandwidth 0.2 / T, the derivative filter Tf = T, and the PID's output limited to the
 // command limit (a larger PID output could only be clipped by the safety filter).
 inline PidGains default_pid_gains(const ShakerParameters& shaker, double period_s,

@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-#include "rtmor/rt/simulated_rig.hpp"
+#include "rtmor/rt/paper_rig/simulated_rig.hpp"
 
 using namespace rtmor::rt;
 

@@ -1,12 +1,12 @@
-// Pole-placement PID gains (rt/pid_tuning.hpp): the closed loop's poles computed from the gains
-// by an eigensolver, and the discrete loop on the simulated shaker.
+// Pole-placement PID gains (rt/paper_rig/pid_tuning.hpp): the closed loop's poles computed from
+// the gains by an eigensolver, and the discrete loop on the simulated shaker.
 #include <doctest/doctest.h>
 
 #include <Eigen/Eigenvalues>
 #include <cmath>
 
-#include "rtmor/rt/pid_tuning.hpp"
-#include "rtmor/rt/simulated_rig.hpp"
+#include "rtmor/rt/paper_rig/pid_tuning.hpp"
+#include "rtmor/rt/paper_rig/simulated_rig.hpp"
 
 using namespace rtmor::rt;
 

@@ -10,11 +10,8 @@
 //   shaker, Eq. 9 with the strut's reaction:  m_a x'' + C_1 x' + K_1 x = F_shaker - F_strut
 //   amplifier and coil:  F_shaker = clamp(K_f clamp(i, +-i_max), +-F_max)
 //   strut, Eq. 5:        F_strut = F_w + F_0 atan(v / v_s) + C v + K x
-// Eq. 5 in the paper writes atan(x'), i.e. v_s = 1 m/s implicitly; the smoothing velocity v_s
-// is kept as its own parameter because real dampers switch over within mm/s. Table 1 gives
-// m_a = 0.45 kg, C_1 = 110 N s/m, K_1 = 35000 N/m, K_f = 10000 N/A (the defaults below). The
-// paper gives no numbers for the strut; the defaults are plausible for a top-loader strut
-// (a few tens of newtons of friction), labelled as such.
+// The shaker's parameters (Table 1: m_a = 0.45 kg, C_1 = 110 N s/m, K_1 = 35000 N/m,
+// K_f = 10000 N/A) are in shaker.hpp, the strut's law and its defaults in strut.hpp.
 //
 // Stroke: beyond +-x_max the armature hits its end stop: the position is held at the stop
 // and the velocity into the stop is removed (an inelastic stop); `end_stop_hits` counts it.
@@ -31,27 +28,11 @@
 #include <cstdint>
 #include <stdexcept>
 
+#include "rtmor/rt/paper_rig/shaker.hpp"
+#include "rtmor/rt/paper_rig/strut.hpp"
 #include "rtmor/rt/rig_io.hpp"
 
 namespace rtmor::rt {
-
-struct ShakerParameters {
-  double moving_mass_kg = 0.45;       // m_a, Table 1
-  double damping_n_s_m = 110.0;       // C_1, Table 1
-  double stiffness_n_m = 35000.0;     // K_1, Table 1
-  double force_constant_n_a = 10000;  // K_f, Table 1
-  double max_current_a = 0.05;        // amplifier current limit
-  double max_force_n = 400.0;         // rated shaker force
-  double max_stroke_m = 0.025;        // end stops at +-max_stroke_m
-};
-
-struct StrutParameters {
-  double preload_n = 0.0;                 // F_w (0: the load cell is tared with the preload)
-  double friction_n = 15.0;               // F_0
-  double smoothing_velocity_m_s = 0.005;  // v_s
-  double damping_n_s_m = 40.0;            // C
-  double stiffness_n_m = 1500.0;          // K
-};
 
 struct LoadCellParameters {
   double bias_n = 0.0;
@@ -80,9 +61,7 @@ class SimulatedRig final : public ForceSensor, public MotionSensor, public Shake
 
   // Eq. 5: the strut force at displacement x and velocity v.
   double strut_force(double x, double v) const noexcept {
-    const auto& s = p_.strut;
-    return s.preload_n + s.friction_n * std::atan(v / s.smoothing_velocity_m_s) +
-           s.damping_n_s_m * v + s.stiffness_n_m * x;
+    return ::rtmor::rt::strut_force(p_.strut, x, v);
   }
 
   // The force the coil applies for a current command, after the current and force limits.
