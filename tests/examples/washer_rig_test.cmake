@@ -81,9 +81,11 @@ endif()
 
 # A log on a full disk (a 64 KiB file-size limit, `ulimit -f 128` in sh's 512-byte blocks, with
 # SIGXFSZ ignored so that writes past it fail with EFBIG): exit 1 with the reason, the loop run
-# to its end, the accounting exact, and the CSV holding exactly the rows counted written.
+# to its end, the accounting exact, and the CSV holding exactly the rows counted written. Overruns
+# are counted, not a stop (as in the run above): on a loaded CI machine the stop policy once
+# tripped at cycle 4553 and the run did not reach its end, which is not what this step checks.
 set(full_summary_file ${WORK_DIR}/full_disk_summary.json)
-set(limited "trap '' XFSZ; ulimit -f 128; exec \"$0\" --duration 1 --summary \"$1\" --log \"$2\"")
+set(limited "trap '' XFSZ; ulimit -f 128; exec \"$0\" --duration 1 --overrun-policy count --summary \"$1\" --log \"$2\"")
 execute_process(COMMAND sh -c "${limited}" ${build}/washer_rig ${full_summary_file}
                         ${WORK_DIR}/full_disk_log.csv
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
