@@ -92,7 +92,7 @@ TEST_CASE(
 
 TEST_CASE(
     "compile with reduce: {method: hna, stability_boundary: ...}: the summary and header "
-    "state hna's bound; both boundary and margin is exit 2 at the key") {
+    "state hna's bound, both boundary and margin is exit 2 at the key") {
   rtmor::test::TempDir dir;
   const auto model = write_example(dir);
   const auto spec = dir / "spec.yaml";

@@ -210,7 +210,7 @@ TEST_CASE("hil loop: an overrun in the last cycle skips no period past the run's
 
 TEST_CASE(
     "hil loop: 12 consecutive injected overruns trip the policy at the 10th, cycle 309, then "
-    "ramp down; the same run twice gives the same records") {
+    "ramp down, and the same run twice gives the same records") {
   std::vector<CycleRecord> first_run;
   for (int run = 0; run < 2; ++run) {
     CAPTURE(run);

@@ -62,7 +62,7 @@ TEST_CASE(
   }
 }
 
-TEST_CASE("shaker controller: the feedforward off leaves the PID alone; preview needs it on") {
+TEST_CASE("shaker controller: the feedforward off leaves the PID alone, preview needs it on") {
   ShakerControllerConfig config;
   config.feedforward = false;  // feedforward_preview stays true: it has nothing to aim
   ShakerController c(config, loop_at(1e-3));
